@@ -1,0 +1,10 @@
+add_executable(rummage
+  main.cc
+  command_common.cc
+  command_prior.cc
+  command_posterior.cc
+  command_query.cc
+  command_demo.cc)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports CLI11::CLI11 fmt::fmt)
+rummage_set_warnings(rummage)
+install(TARGETS rummage RUNTIME DESTINATION bin)

@@ -1,0 +1,24 @@
+// Helpers shared by the rummage subcommands: parsing observed counts, writing outputs, printing JSON.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "inference/composition_prior.h"
+#include "inference/posterior_sampler.h"
+
+namespace rummage::cli {
+
+// "cup=3,can=1" -> counts in the prior's type order. Empty string -> all zero.
+// Throws InputError("--observed", "<type>", ...) on unknown types or bad numbers.
+Eigen::VectorXd ParseObservedCounts(const std::string& text, const CompositionPrior& prior);
+
+// Writes JSON (pretty, newline-terminated) atomically to path, or prints it when path is "-".
+void WriteJson(const nlohmann::json& json, const std::string& path);
+
+// Posterior options from the common flags, validated (throws InputError naming the flag).
+PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin);
+
+}  // namespace rummage::cli

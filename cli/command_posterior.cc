@@ -1,0 +1,67 @@
+// rummage posterior --prior P --observed cup=3,can=1 --samples N --seed S [--json]
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command_common.h"
+#include "cli/commands.h"
+#include "core/random.h"
+#include "inference/composition_prior.h"
+#include "inference/posterior_sampler.h"
+
+namespace rummage::cli {
+
+void RegisterPosteriorCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("posterior", "Sample the posterior composition of one container");
+  struct Args {
+    std::string prior, observed;
+    int samples = 1000, burn_in = 100, thin = 1;
+    uint64_t seed = 1;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--prior", args->prior, "Prior file (rummage prior fit)")->required();
+  cmd->add_option("--observed", args->observed, "Observed objects, e.g. cup=3,can=1");
+  cmd->add_option("--samples", args->samples, "Kept posterior samples")->capture_default_str();
+  cmd->add_option("--burn-in", args->burn_in, "Discarded chain steps")->capture_default_str();
+  cmd->add_option("--thin", args->thin, "Chain steps per kept sample")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print JSON");
+  cmd->callback([args] {
+    const CompositionPrior prior = CompositionPrior::Load(args->prior);
+    const Eigen::VectorXd counts = ParseObservedCounts(args->observed, prior);
+    const PosteriorSampler sampler(prior, MakePosteriorOptions(args->samples, args->burn_in, args->thin));
+    Rng rng(args->seed);
+    const PosteriorSamples samples = sampler.Sample(counts, rng);
+    const Eigen::VectorXd mean = samples.Mean();
+    nlohmann::json theta_mean = nlohmann::json::object(), quantiles = nlohmann::json::object();
+    for (size_t t = 0; t < prior.num_types(); ++t) {
+      const int ti = static_cast<int>(t);
+      theta_mean[prior.types()[t]] = mean[ti];
+      quantiles[prior.types()[t]] = {samples.Quantile(ti, 0.05), samples.Quantile(ti, 0.5), samples.Quantile(ti, 0.95)};
+    }
+    if (args->json) {
+      nlohmann::json out = {{"types", prior.types()},
+                            {"theta_mean", theta_mean},
+                            {"theta_quantiles", quantiles},
+                            {"quantile_levels", {0.05, 0.5, 0.95}},
+                            {"acceptance", samples.acceptance_rate},
+                            {"ess", samples.ess},
+                            {"samples", samples.num_samples()},
+                            {"exact_prior_draws", samples.exact_prior_draws},
+                            {"seed", args->seed}};
+      WriteJson(out, "-");
+      return;
+    }
+    std::cout << fmt::format("{:<16}{:>10}{:>10}{:>10}{:>10}\n", "type", "mean", "q05", "q50", "q95");
+    for (size_t t = 0; t < prior.num_types(); ++t) {
+      const auto& q = quantiles[prior.types()[t]];
+      std::cout << fmt::format("{:<16}{:>10.4f}{:>10.4f}{:>10.4f}{:>10.4f}\n", prior.types()[t], mean[static_cast<int>(t)],
+                               q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+    }
+    std::cout << fmt::format("acceptance {:.3f}, effective samples {:.0f} of {}\n", samples.acceptance_rate,
+                             samples.ess, samples.num_samples());
+  });
+}
+
+}  // namespace rummage::cli

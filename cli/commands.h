@@ -1,0 +1,13 @@
+// Registration of the rummage subcommands (one file each).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace rummage::cli {
+
+void RegisterPriorCommand(CLI::App& app);      // rummage prior fit
+void RegisterPosteriorCommand(CLI::App& app);  // rummage posterior
+void RegisterQueryCommand(CLI::App& app);      // rummage query
+void RegisterDemoCommand(CLI::App& app);       // rummage demo cups-cans
+
+}  // namespace rummage::cli

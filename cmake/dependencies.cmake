@@ -1,0 +1,25 @@
+# Every dependency comes from Debian 12 packages (scripts/install-deps.sh); quirks are in third_party_notes/.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(octomap 1.9 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# OctoMap 1.9.7 exports plain variables, not targets: wrap them once so modules link a target.
+if(NOT TARGET rummage_octomap)
+  add_library(rummage_octomap INTERFACE)
+  target_include_directories(rummage_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_directories(rummage_octomap INTERFACE ${OCTOMAP_LIBRARY_DIRS})
+  target_link_libraries(rummage_octomap INTERFACE octomap octomath)
+endif()
+
+if(RUMMAGE_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+endif()
+if(RUMMAGE_BUILD_BENCHMARKS)
+  find_package(benchmark 1.7 REQUIRED)
+endif()
+find_package(Python3 COMPONENTS Interpreter)

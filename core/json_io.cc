@@ -1,0 +1,92 @@
+#include "core/json_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace rummage {
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file for reading");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw InputError(path, "", "malformed JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
+  }
+}
+
+bool JsonField::Has(const std::string& key) const { return value_->is_object() && value_->contains(key); }
+
+JsonField JsonField::operator[](const std::string& key) const {
+  ExpectObject();
+  const std::string child = path_.empty() ? key : path_ + "." + key;
+  if (!value_->contains(key)) throw InputError(source_, child, "missing field");
+  return JsonField(value_->at(key), source_, child);
+}
+
+JsonField JsonField::operator[](size_t index) const {
+  ExpectArray();
+  const std::string child = path_ + "[" + std::to_string(index) + "]";
+  if (index >= value_->size()) throw InputError(source_, child, "index out of range");
+  return JsonField(value_->at(index), source_, child);
+}
+
+size_t JsonField::Size() const {
+  if (!value_->is_array() && !value_->is_object()) Fail("expected an array or an object");
+  return value_->size();
+}
+
+void JsonField::ExpectObject() const {
+  if (!value_->is_object()) Fail("expected an object, got " + std::string(value_->type_name()));
+}
+
+void JsonField::ExpectArray() const {
+  if (!value_->is_array()) Fail("expected an array, got " + std::string(value_->type_name()));
+}
+
+std::string JsonField::AsString() const {
+  if (!value_->is_string()) Fail("expected a string, got " + std::string(value_->type_name()));
+  return value_->get<std::string>();
+}
+
+double JsonField::AsFiniteDouble() const {
+  if (!value_->is_number()) Fail("expected a number, got " + std::string(value_->type_name()));
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) Fail("expected a finite number");
+  return v;
+}
+
+double JsonField::AsPositiveDouble() const {
+  const double v = AsFiniteDouble();
+  if (!(v > 0.0)) Fail("expected a positive number, got " + value_->dump());
+  return v;
+}
+
+int64_t JsonField::AsNonNegativeInt() const {
+  if (!value_->is_number_integer() && !value_->is_number_unsigned()) {
+    Fail("expected a non-negative integer, got " + value_->dump());
+  }
+  const int64_t v = value_->get<int64_t>();
+  if (v < 0) Fail("expected a non-negative integer, got " + value_->dump());
+  return v;
+}
+
+std::vector<double> JsonField::AsFiniteDoubles(size_t expected_size) const {
+  ExpectArray();
+  if (expected_size != 0 && value_->size() != expected_size) {
+    Fail("expected " + std::to_string(expected_size) + " numbers, got " + std::to_string(value_->size()));
+  }
+  std::vector<double> out;
+  out.reserve(value_->size());
+  for (size_t i = 0; i < value_->size(); ++i) out.push_back((*this)[i].AsFiniteDouble());
+  return out;
+}
+
+void JsonField::Fail(const std::string& problem) const { throw InputError(source_, path_, problem); }
+
+}  // namespace rummage

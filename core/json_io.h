@@ -1,0 +1,47 @@
+// Reading JSON input with errors that name the file and the field.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace rummage {
+
+// Parses a JSON file; throws InputError naming the file (missing, unreadable, malformed with line/column).
+nlohmann::json ReadJsonFile(const std::string& path);
+
+// A JSON value plus where it came from, so every accessor can report "file: field: problem".
+class JsonField {
+ public:
+  JsonField(const nlohmann::json& value, std::string source, std::string path = "")
+      : value_(&value), source_(std::move(source)), path_(std::move(path)) {}
+
+  const nlohmann::json& value() const { return *value_; }
+  const std::string& source() const { return source_; }
+  const std::string& path() const { return path_; }
+
+  bool Has(const std::string& key) const;
+  JsonField operator[](const std::string& key) const;  // throws if missing or not an object
+  JsonField operator[](size_t index) const;            // throws if out of range or not an array
+  size_t Size() const;                                 // array or object size; throws otherwise
+
+  void ExpectObject() const;
+  void ExpectArray() const;
+  std::string AsString() const;
+  double AsFiniteDouble() const;
+  double AsPositiveDouble() const;
+  int64_t AsNonNegativeInt() const;
+  std::vector<double> AsFiniteDoubles(size_t expected_size) const;  // expected_size 0 = any size
+
+  [[noreturn]] void Fail(const std::string& problem) const;
+
+ private:
+  const nlohmann::json* value_;
+  std::string source_;
+  std::string path_;
+};
+
+}  // namespace rummage

@@ -1,0 +1,83 @@
+#include "inference/container.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace rummage {
+
+std::array<int, 3> ContainerGeometry::Cells() const {
+  std::array<int, 3> cells{};
+  for (int k = 0; k < 3; ++k) cells[k] = static_cast<int>(std::floor(interior[k] / resolution + 1e-6));
+  return cells;
+}
+
+bool ContainerGeometry::IsValid(std::string* error) const {
+  for (int k = 0; k < 3; ++k) {
+    if (!(interior[k] > 0.0) || !std::isfinite(interior[k])) {
+      *error = "interior sizes must be positive finite numbers of metres";
+      return false;
+    }
+  }
+  if (!(resolution >= 0.001 && resolution <= 0.5)) {
+    *error = "resolution must be in [0.001, 0.5] metres";
+    return false;
+  }
+  const std::array<int, 3> cells = Cells();
+  for (int k = 0; k < 3; ++k) {
+    if (cells[k] < 1) {
+      *error = "interior is smaller than one cell of the resolution";
+      return false;
+    }
+  }
+  if (cells[0] > 512 || cells[1] > 1024 || cells[2] > 1024) {
+    *error = "too many cells (at most 512 across, 1024 deep and 1024 high): use a coarser resolution";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+Box3 ReadBox(const JsonField& field) {
+  const std::vector<double> v = field.AsFiniteDoubles(6);
+  Box3 box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+  if (box.IsEmpty()) field.Fail("expected [xmin, ymin, zmin, xmax, ymax, zmax] with max > min on every axis");
+  return box;
+}
+
+}  // namespace
+
+ContainerDescription ContainerDescription::FromJson(const nlohmann::json& json, const std::string& source) {
+  const JsonField root(json, source);
+  root.ExpectObject();
+  ContainerDescription description;
+  description.geometry.name = root["name"].AsString();
+  const JsonField interior = root["interior"];
+  const std::vector<double> size = interior.AsFiniteDoubles(3);
+  for (int k = 0; k < 3; ++k) {
+    if (!(size[k] > 0.0)) interior[static_cast<size_t>(k)].Fail("expected a positive size in metres");
+    description.geometry.interior[k] = size[k];
+  }
+  if (root.Has("resolution")) description.geometry.resolution = root["resolution"].AsPositiveDouble();
+  std::string error;
+  if (!description.geometry.IsValid(&error)) throw InputError(source, "interior", error);
+  for (const char* key : {"known_free", "known_occupied"}) {
+    if (!root.Has(key)) continue;
+    const JsonField list = root[key];
+    list.ExpectArray();
+    for (size_t i = 0; i < list.Size(); ++i) {
+      const Box3 box = ReadBox(list[i]);
+      if (!description.geometry.InteriorBox().Overlaps(box)) list[i].Fail("box lies outside the container interior");
+      (std::string(key) == "known_free" ? description.known_free : description.known_occupied).push_back(box);
+    }
+  }
+  return description;
+}
+
+ContainerDescription ContainerDescription::Load(const std::string& path) {
+  return FromJson(ReadJsonFile(path), path);
+}
+
+}  // namespace rummage

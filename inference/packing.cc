@@ -1,0 +1,147 @@
+#include "inference/packing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rummage {
+namespace {
+
+// s &= s >> k over a little-endian multi-word bit row (bit i of the row = column i).
+inline void AndShiftedRight(uint64_t* s, int words, int k) {
+  const int word_shift = k / 64;
+  const int bit_shift = k % 64;
+  for (int w = 0; w < words; ++w) {
+    const uint64_t lo = w + word_shift < words ? s[w + word_shift] : 0;
+    const uint64_t hi = w + word_shift + 1 < words ? s[w + word_shift + 1] : 0;
+    const uint64_t shifted = bit_shift == 0 ? lo : (lo >> bit_shift) | (hi << (64 - bit_shift));
+    s[w] &= shifted;
+  }
+}
+
+// After this, bit i of s is set iff columns i .. i+run-1 were all set.
+inline void KeepRunStarts(uint64_t* s, int words, int run) {
+  int length = 1;
+  while (2 * length <= run) {
+    AndShiftedRight(s, words, length);
+    length *= 2;
+  }
+  if (length < run) AndShiftedRight(s, words, run - length);
+}
+
+inline int LowestSetBit(const uint64_t* s, int words) {
+  for (int w = 0; w < words; ++w) {
+    if (s[w] != 0) return w * 64 + __builtin_ctzll(s[w]);
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::array<int, 3> TemplateCells(const std::array<double, 3>& size, double resolution) {
+  std::array<int, 3> cells{};
+  for (int k = 0; k < 3; ++k) cells[k] = std::max(1, static_cast<int>(std::ceil(size[k] / resolution - 1e-6)));
+  return cells;
+}
+
+Box3 Placement::ToBox(double resolution) const {
+  return Box3{{i * resolution, j * resolution, 0.0}, {(i + fx) * resolution, (j + fy) * resolution, fz * resolution}};
+}
+
+PackingSpace::PackingSpace(const OccupancyGrid& grid, const std::vector<std::array<double, 3>>& template_sizes)
+    : cells_(grid.cells()), resolution_(grid.resolution()), words_((grid.cells()[0] + 63) / 64) {
+  if (words_ > kMaxWords) throw std::invalid_argument("PackingSpace: container wider than 512 cells");
+  const int nx = cells_[0], ny = cells_[1], nz = cells_[2];
+  clearance_.assign(static_cast<size_t>(nx) * ny, 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      int k = 0;
+      while (k < nz && grid.at(i, j, k) == CellState::kUnknown) ++k;
+      clearance_[static_cast<size_t>(j) * nx + i] = k;
+    }
+  }
+  for (const auto& size : template_sizes) templates_.push_back(TemplateCells(size, resolution_));
+  fit_rows_.assign(templates_.size() * ny * words_, 0);
+  fits_empty_.assign(templates_.size(), 0);
+  for (size_t t = 0; t < templates_.size(); ++t) {
+    for (int j = 0; j < ny; ++j) {
+      uint64_t* row = fit_rows_.data() + (t * ny + j) * words_;
+      for (int i = 0; i < nx; ++i) {
+        if (clearance_[static_cast<size_t>(j) * nx + i] >= templates_[t][2]) row[i / 64] |= uint64_t{1} << (i % 64);
+      }
+    }
+  }
+  for (size_t t = 0; t < templates_.size(); ++t) {
+    Packer packer(*this);
+    fits_empty_[t] = 1;  // let FindBest run
+    Placement p;
+    fits_empty_[t] = packer.TryPlace(static_cast<int>(t), &p) ? 1 : 0;
+  }
+}
+
+Packer::Packer(const PackingSpace& space)
+    : space_(space), used_(static_cast<size_t>(space.cells()[1]) * space.words(), 0) {}
+
+void Packer::Reset() { std::fill(used_.begin(), used_.end(), 0); }
+
+bool Packer::FindBest(int type, Placement* best) const {
+  const std::array<int, 3>& tc = space_.template_cells(type);
+  const int nx = space_.cells()[0], ny = space_.cells()[1], nz = space_.cells()[2];
+  const int words = space_.words();
+  bool found = false;
+  int best_back = -1;
+  const int orientations = tc[0] == tc[1] ? 1 : 2;
+  for (int o = 0; o < orientations; ++o) {
+    const int fx = o == 0 ? tc[0] : tc[1];
+    const int fy = o == 0 ? tc[1] : tc[0];
+    if (fx > nx || fy > ny || tc[2] > nz) continue;
+    for (int j0 = ny - fy; j0 >= 0; --j0) {
+      const int back = j0 + fy;
+      if (found && back < best_back) break;  // cannot beat the placement already found
+      uint64_t run[PackingSpace::kMaxWords];
+      uint64_t any = 0;
+      for (int w = 0; w < words; ++w) run[w] = ~uint64_t{0};
+      for (int j = j0; j < j0 + fy; ++j) {
+        const uint64_t* fit = space_.fit_row(type, j);
+        const uint64_t* taken = used_.data() + static_cast<size_t>(j) * words;
+        any = 0;
+        for (int w = 0; w < words; ++w) {
+          run[w] &= fit[w] & ~taken[w];
+          any |= run[w];
+        }
+        if (any == 0) break;
+      }
+      if (any == 0) continue;
+      KeepRunStarts(run, words, fx);
+      const int i = LowestSetBit(run, words);
+      if (i < 0) continue;
+      // Deeper back face wins; then leftmost; then the unturned orientation (tried first).
+      if (!found || back > best_back || (back == best_back && i < best->i)) {
+        *best = Placement{type, i, j0, fx, fy, tc[2], o == 1};
+        best_back = back;
+        found = true;
+      }
+      break;
+    }
+  }
+  return found;
+}
+
+void Packer::Take(const Placement& p) {
+  const int words = space_.words();
+  for (int j = p.j; j < p.j + p.fy; ++j) {
+    uint64_t* row = used_.data() + static_cast<size_t>(j) * words;
+    for (int i = p.i; i < p.i + p.fx; ++i) row[i / 64] |= uint64_t{1} << (i % 64);
+  }
+}
+
+bool Packer::TryPlace(int type, Placement* placement) {
+  if (!space_.fits_empty(type)) return false;
+  Placement best;
+  if (!FindBest(type, &best)) return false;
+  Take(best);
+  *placement = best;
+  return true;
+}
+
+}  // namespace rummage

@@ -1,0 +1,101 @@
+#include "inference/unobserved_space.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace rummage {
+
+UnobservedSpace::UnobservedSpace(const ContainerGeometry& geometry) : geometry_(geometry) {
+  std::string error;
+  if (!geometry_.IsValid(&error)) throw InputError(geometry_.name, "interior", error);
+  cells_ = geometry_.Cells();
+  tree_ = std::make_unique<octomap::OcTree>(geometry_.resolution);
+}
+
+UnobservedSpace::~UnobservedSpace() = default;
+UnobservedSpace::UnobservedSpace(UnobservedSpace&&) noexcept = default;
+UnobservedSpace& UnobservedSpace::operator=(UnobservedSpace&&) noexcept = default;
+UnobservedSpace::UnobservedSpace(const UnobservedSpace& other)
+    : geometry_(other.geometry_), cells_(other.cells_), tree_(std::make_unique<octomap::OcTree>(*other.tree_)) {}
+
+void UnobservedSpace::MarkFree(const Box3& box) { SetCellsInBox(box, false); }
+void UnobservedSpace::MarkOccupied(const Box3& box) { SetCellsInBox(box, true); }
+
+void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied) {
+  const double r = geometry_.resolution;
+  constexpr double kSlack = 1e-9;
+  std::array<int, 3> lo{}, hi{};  // half-open cell ranges
+  for (int k = 0; k < 3; ++k) {
+    if (occupied) {  // any overlap
+      lo[k] = static_cast<int>(std::floor(box.min[k] / r + kSlack));
+      hi[k] = static_cast<int>(std::ceil(box.max[k] / r - kSlack));
+    } else {  // cells entirely inside
+      lo[k] = static_cast<int>(std::ceil(box.min[k] / r - kSlack));
+      hi[k] = static_cast<int>(std::floor(box.max[k] / r + kSlack));
+    }
+    lo[k] = std::max(lo[k], 0);
+    hi[k] = std::min(hi[k], cells_[k]);
+    if (lo[k] >= hi[k]) return;
+  }
+  const float value = occupied ? tree_->getClampingThresMaxLog() : tree_->getClampingThresMinLog();
+  for (int k = lo[2]; k < hi[2]; ++k) {
+    for (int j = lo[1]; j < hi[1]; ++j) {
+      for (int i = lo[0]; i < hi[0]; ++i) {
+        const octomap::point3d centre((i + 0.5) * r, (j + 0.5) * r, (k + 0.5) * r);
+        tree_->setNodeValue(centre, value, /*lazy_eval=*/true);
+      }
+    }
+  }
+  tree_->updateInnerOccupancy();
+}
+
+void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
+                                       double max_range) {
+  octomap::Pointcloud cloud;
+  cloud.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) {
+    cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+  }
+  const octomap::point3d sensor(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                                static_cast<float>(origin.z()));
+  tree_->insertPointCloud(cloud, sensor, max_range);
+}
+
+OccupancyGrid UnobservedSpace::ToGrid() const {
+  OccupancyGrid grid(cells_, geometry_.resolution);
+  const double r = geometry_.resolution;
+  const octomap::point3d lo(0.0f, 0.0f, 0.0f);
+  const octomap::point3d hi(static_cast<float>((cells_[0] - 0.5) * r), static_cast<float>((cells_[1] - 0.5) * r),
+                            static_cast<float>((cells_[2] - 0.5) * r));
+  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    // A pruned leaf is a cube of several cells: paint all of them that lie in the interior.
+    const double half = 0.5 * it.getSize();
+    const octomap::point3d c = it.getCoordinate();
+    const CellState state = tree_->isNodeOccupied(*it) ? CellState::kOccupied : CellState::kFree;
+    std::array<int, 3> from{}, to{};
+    const std::array<double, 3> centre = {c.x(), c.y(), c.z()};
+    for (int k = 0; k < 3; ++k) {
+      from[k] = std::max(0, static_cast<int>(std::lround((centre[k] - half) / r)));
+      to[k] = std::min(cells_[k], static_cast<int>(std::lround((centre[k] + half) / r)));
+    }
+    for (int k = from[2]; k < to[2]; ++k) {
+      for (int j = from[1]; j < to[1]; ++j) {
+        for (int i = from[0]; i < to[0]; ++i) grid.set(i, j, k, state);
+      }
+    }
+  }
+  return grid;
+}
+
+CellState UnobservedSpace::CellAt(int i, int j, int k) const {
+  const double r = geometry_.resolution;
+  const octomap::OcTreeNode* node = tree_->search((i + 0.5) * r, (j + 0.5) * r, (k + 0.5) * r);
+  if (node == nullptr) return CellState::kUnknown;
+  return tree_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
+}
+
+}  // namespace rummage
