@@ -9,7 +9,6 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Rummage: manipulation-based search for occluded objects (Wong, Kaelbling, Lozano-Perez 2013)"};
-  app.require_subcommand(1);
   app.set_version_flag("--version", "rummage 0.1.0");
   rummage::cli::RegisterPriorCommand(app);
   rummage::cli::RegisterPosteriorCommand(app);
@@ -32,6 +31,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "rummage: internal error: " << e.what() << "\n";
     return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo); see rummage --help\n";
+    return 2;
   }
   return 0;
 }

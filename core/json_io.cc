@@ -13,7 +13,7 @@ nlohmann::json ReadJsonFile(const std::string& path) {
   buffer << in.rdbuf();
   try {
     return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow (1e400), bad UTF-8
     std::string what = e.what();
     const auto pos = what.find("parse error");
     throw InputError(path, "", "malformed JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");

@@ -29,8 +29,9 @@ struct Placement {
   Box3 ToBox(double resolution) const;
 };
 
-// Everything the inner loop needs, precomputed once per map change: per row of cells, a bit mask over x of the
-// columns whose unknown clearance from the floor is at least each template's height.
+// Everything the inner loop needs, precomputed once per map change: per template, orientation and row of cells,
+// a bit mask over x of the columns where an object could start, i.e. where the next fx columns all have unknown
+// clearance from the floor of at least the template's height ("run starts").
 class PackingSpace {
  public:
   static constexpr int kMaxWords = 8;  // 512 cells across
@@ -43,9 +44,18 @@ class PackingSpace {
   const std::array<int, 3>& cells() const { return cells_; }
   double resolution() const { return resolution_; }
   int words() const { return words_; }
-  // Bits of the columns in row j where template t's height fits.
+  // Footprint (fx, fy) of template t in orientation o (0 as listed, 1 turned); o = 1 only if it differs.
+  int orientations(int t) const { return template_cells(t)[0] == template_cells(t)[1] ? 1 : 2; }
+  // Columns of row j where template t's height fits.
   const uint64_t* fit_row(int t, int j) const {
     return fit_rows_.data() + (static_cast<size_t>(t) * cells_[1] + static_cast<size_t>(j)) * words_;
+  }
+  // Run starts of row j for template t in orientation o with nothing packed yet.
+  const uint64_t* initial_starts(int t, int o, int j) const {
+    return initial_starts_.data() + StartsIndex(t, o, j) * words_;
+  }
+  size_t StartsIndex(int t, int o, int j) const {
+    return (static_cast<size_t>(t) * 2 + static_cast<size_t>(o)) * cells_[1] + static_cast<size_t>(j);
   }
   bool fits_empty(int t) const { return fits_empty_[static_cast<size_t>(t)] != 0; }
   // Unknown clearance of column (i, j) in cells, for tests and reference packers.
@@ -58,10 +68,12 @@ class PackingSpace {
   std::vector<std::array<int, 3>> templates_;
   std::vector<int> clearance_;
   std::vector<uint64_t> fit_rows_;
+  std::vector<uint64_t> initial_starts_;
   std::vector<uint8_t> fits_empty_;  // whether a template fits with nothing else packed
 };
 
-// One packing configuration in progress: the columns taken so far.
+// One packing configuration in progress: the columns taken so far. Rows that no object touched since Reset use
+// the space's precomputed run starts; touched rows are recomputed once per template and cached until touched again.
 class Packer {
  public:
   explicit Packer(const PackingSpace& space);
@@ -70,11 +82,17 @@ class Packer {
   bool TryPlace(int type, Placement* placement);
 
  private:
-  bool FindBest(int type, Placement* best) const;
+  bool FindBest(int type, Placement* best);
+  const uint64_t* Starts(int type, int o, int fx, int j);
   void Take(const Placement& p);
 
   const PackingSpace& space_;
   std::vector<uint64_t> used_;  // rows x words
+  uint64_t stamp_ = 1;          // increases on every Reset and Take
+  uint64_t reset_stamp_ = 1;
+  std::vector<uint64_t> row_stamp_;     // when each row was last taken from
+  std::vector<uint64_t> cache_;         // run starts of touched rows, indexed like the space's initial starts
+  std::vector<uint64_t> cache_stamp_;   // when each cached entry was computed
 };
 
 }  // namespace rummage

@@ -69,7 +69,11 @@ void CheckCounts(const Eigen::VectorXd& counts, size_t num_types) {
 }
 
 // Fills the kept-sample diagnostics that both samplers share.
-void FinishDiagnostics(PosteriorSamples& samples) {
+void FinishDiagnostics(PosteriorSamples& samples, bool compute_ess) {
+  if (!compute_ess) {
+    samples.ess = -1.0;
+    return;
+  }
   const int n = samples.num_samples();
   double ess = static_cast<double>(n);
   for (int k = 0; k < samples.num_types; ++k) {
@@ -108,7 +112,7 @@ PosteriorSamples PosteriorSampler::SamplePrior(Rng& rng) const {
     }
     CompositionPrior::ThetaFromEta(eta.data(), d, out.theta.data() + static_cast<size_t>(s) * T);
   }
-  FinishDiagnostics(out);
+  FinishDiagnostics(out, options_.compute_ess);
   return out;
 }
 
@@ -209,7 +213,7 @@ PosteriorSamples PosteriorSampler::SampleWithProposal(const Eigen::VectorXd& cou
     }
   }
   out.acceptance_rate = static_cast<double>(accepted) / static_cast<double>(steps);
-  FinishDiagnostics(out);
+  FinishDiagnostics(out, options_.compute_ess);
   return out;
 }
 

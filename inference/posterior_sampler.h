@@ -23,6 +23,8 @@ struct PosteriorOptions {
   // and cheap: -2 log of a product of nu/2 uniforms).
   int proposal_dof = 4;
   double proposal_scale = 1.0;  // multiplies the Laplace covariance, in (0, 100]
+  // Compute the effective sample size of the kept samples (O(samples x lags) work; search loops can skip it).
+  bool compute_ess = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -33,7 +35,7 @@ struct PosteriorSamples {
   std::vector<double> theta;  // num_samples x num_types, row-major
   Eigen::VectorXd mode_eta;   // centre of the proposal (T-1)
   double acceptance_rate = 1.0;
-  double ess = 0.0;           // smallest effective sample size over the theta coordinates
+  double ess = 0.0;           // smallest effective sample size over the theta coordinates (-1: not computed)
   bool exact_prior_draws = false;  // no observations: i.i.d. draws from the prior, no chain
 
   int num_samples() const { return num_types == 0 ? 0 : static_cast<int>(theta.size()) / num_types; }

@@ -79,8 +79,8 @@ OccupancyGrid UnobservedSpace::ToGrid() const {
     std::array<int, 3> from{}, to{};
     const std::array<double, 3> centre = {c.x(), c.y(), c.z()};
     for (int k = 0; k < 3; ++k) {
-      from[k] = std::max(0, static_cast<int>(std::lround((centre[k] - half) / r)));
-      to[k] = std::min(cells_[k], static_cast<int>(std::lround((centre[k] + half) / r)));
+      from[k] = std::max(0, static_cast<int>((centre[k] - half) / r + 0.5));
+      to[k] = std::min(cells_[k], static_cast<int>((centre[k] + half) / r + 0.5));
     }
     for (int k = from[2]; k < to[2]; ++k) {
       for (int j = from[1]; j < to[1]; ++j) {

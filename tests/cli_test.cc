@@ -1,0 +1,134 @@
+// End-to-end tests of the rummage binary: outputs, determinism, and a one-line error with exit code 2 for every
+// kind of bad input.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+using testing::RunRummage;
+using testing::SourcePath;
+using testing::WriteTempFile;
+
+const std::string kCatalog = SourcePath("models/objects/catalog.json");
+const std::string kTraining = SourcePath("models/training/kitchen-example.json");
+const std::string kContainer = SourcePath("models/containers/shelf-80x40x40.json");
+
+std::string FitPrior() {
+  const std::string prior = WriteTempFile("prior.json", "");
+  const auto result = RunRummage("prior fit --catalog " + kCatalog + " --training " + kTraining + " -o " + prior);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return prior;
+}
+
+void ExpectCleanError(const testing::CommandResult& result, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err.find("rummage: error: "), 0u) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << "not one line: " << result.err;
+  for (const std::string& f : fragments) EXPECT_NE(result.err.find(f), std::string::npos) << f << " in " << result.err;
+}
+
+TEST(CliTest, EverySubcommandHasHelp) {
+  for (const char* sub : {"", "prior", "prior fit", "posterior", "query", "demo", "demo cups-cans"}) {
+    const auto result = RunRummage(std::string(sub) + " --help");
+    EXPECT_EQ(result.exit_code, 0) << sub;
+    EXPECT_NE(result.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(CliTest, PosteriorJsonHasTheDocumentedFieldsAndIsDeterministic) {
+  const std::string prior = FitPrior();
+  const std::string args = "posterior --prior " + prior + " --observed cup=3,glass=1 --samples 500 --seed 4 --json";
+  const auto a = RunRummage(args);
+  const auto b = RunRummage(args);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  const auto json = nlohmann::json::parse(a.out);
+  EXPECT_EQ(json["types"].size(), 9u);
+  EXPECT_GT(json["theta_mean"]["cup"].get<double>(), json["theta_mean"]["pot"].get<double>());
+  const auto& q = json["theta_quantiles"]["cup"];
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_LE(q[0].get<double>(), q[1].get<double>());
+  EXPECT_LE(q[1].get<double>(), q[2].get<double>());
+  EXPECT_GT(json["acceptance"].get<double>(), 0.5);
+  EXPECT_GT(json["ess"].get<double>(), 100.0);
+  const auto c = RunRummage("posterior --prior " + prior + " --observed cup=3,glass=1 --samples 500 --seed 5 --json");
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST(CliTest, QueryJsonHasProbabilitiesForEveryType) {
+  const std::string prior = FitPrior();
+  const auto result = RunRummage("query --catalog " + kCatalog + " --prior " + prior + " --container " + kContainer +
+                                 " --observed cup=2 --samples 300 --seed 1 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["p_in"].size(), 9u);
+  EXPECT_EQ(json["theta_mean"].size(), 9u);
+  for (const auto& [type, p] : json["p_in"].items()) {
+    EXPECT_GE(p.get<double>(), 0.0) << type;
+    EXPECT_LE(p.get<double>(), 1.0) << type;
+  }
+  EXPECT_GT(json["expected_hidden"].get<double>(), 1.0);
+}
+
+TEST(CliTest, DemoWritesCsvAndPlots) {
+  const std::string dir = std::filesystem::path(WriteTempFile("x", "")).parent_path().string() + "/demo";
+  const auto result = RunRummage("demo cups-cans --samples 200 -o " + dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cups_cans.csv"));
+  EXPECT_GT(std::filesystem::file_size(dir + "/cups_cans.png"), 10000u);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cups_cans.svg"));
+}
+
+TEST(CliTest, BadInputsGiveOneLineErrorsAndExitTwo) {
+  const std::string prior = FitPrior();
+  const std::string bad_shape = WriteTempFile(
+      "shape.json", R"({"types":[{"name":"a","shape":"cone","size":[1,1,1],"color":[0,0,0]}]})");
+  ExpectCleanError(RunRummage("prior fit --catalog " + bad_shape + " --training " + kTraining + " -o -"),
+                   {bad_shape, "types[0].shape", "unknown shape"});
+  const std::string one = WriteTempFile("one.json", R"([{"cup": 2}])");
+  ExpectCleanError(RunRummage("prior fit --catalog " + kCatalog + " --training " + one + " -o -"),
+                   {one, "at least 2 training containers"});
+  const std::string unknown = WriteTempFile("unknown.json", R"([{"cup": 2}, {"unicorn": 1}])");
+  ExpectCleanError(RunRummage("prior fit --catalog " + kCatalog + " --training " + unknown + " -o -"),
+                   {unknown, "[1].unicorn", "unknown object type"});
+  const std::string singular =
+      WriteTempFile("singular.json", R"({"types":["a","b","c"],"mu":[0,0],"sigma":[[1,1],[1,1]]})");
+  ExpectCleanError(RunRummage("posterior --prior " + singular), {singular, "sigma", "positive definite"});
+  ExpectCleanError(RunRummage("posterior --prior /no/such/prior.json"), {"/no/such/prior.json", "cannot open"});
+  const std::string malformed = WriteTempFile("malformed.json", "{\"types\": [");
+  ExpectCleanError(RunRummage("posterior --prior " + malformed), {malformed, "malformed JSON"});
+  ExpectCleanError(RunRummage("posterior --prior " + prior + " --observed unicorn=2"),
+                   {"--observed", "unicorn", "unknown object type"});
+  ExpectCleanError(RunRummage("posterior --prior " + prior + " --observed cup=-1"), {"--observed", "cup", "count"});
+  ExpectCleanError(RunRummage("posterior --prior " + prior + " --observed cup"), {"--observed", "type=count"});
+  ExpectCleanError(RunRummage("posterior --prior " + prior + " --samples 0"), {"--samples", "num_samples"});
+  const std::string flat = WriteTempFile("flat.json", R"({"name": "flat", "interior": [0.5, 0.3, 0]})");
+  ExpectCleanError(RunRummage("query --catalog " + kCatalog + " --prior " + prior + " --container " + flat),
+                   {flat, "interior[2]", "positive"});
+  const std::string outside =
+      WriteTempFile("outside.json", R"({"name": "c", "interior": [0.5, 0.3, 0.3], "known_free": [[1,1,1,2,2,2]]})");
+  ExpectCleanError(RunRummage("query --catalog " + kCatalog + " --prior " + prior + " --container " + outside),
+                   {outside, "known_free[0]", "outside"});
+  const std::string other_types =
+      WriteTempFile("other.json", R"({"types":["x","y"],"mu":[0],"sigma":[[1]]})");
+  ExpectCleanError(RunRummage("query --catalog " + kCatalog + " --prior " + other_types + " --container " + kContainer),
+                   {other_types, "types[0]", "not in the object catalog"});
+  ExpectCleanError(RunRummage("posterior"), {"--prior"});
+  ExpectCleanError(RunRummage("frobnicate"), {"frobnicate"});
+}
+
+TEST(CliTest, FailedFitLeavesNoOutputFile) {
+  const std::string one = WriteTempFile("one.json", R"([{"cup": 2}])");
+  const std::string out = std::filesystem::path(one).parent_path().string() + "/never.json";
+  std::filesystem::remove(out);
+  ExpectCleanError(RunRummage("prior fit --catalog " + kCatalog + " --training " + one + " -o " + out), {one});
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace rummage

@@ -1,0 +1,76 @@
+#include "tests/test_helpers.h"
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace rummage::testing {
+
+CompositionPrior RandomPrior(int types, Rng& rng) {
+  const int d = types - 1;
+  Eigen::VectorXd mu(d);
+  Eigen::MatrixXd a(d, d);
+  for (int i = 0; i < d; ++i) {
+    mu[i] = 2.0 * rng.Uniform() - 1.0;
+    for (int j = 0; j < d; ++j) a(i, j) = rng.Normal();
+  }
+  Eigen::MatrixXd sigma = a * a.transpose() / d + 0.3 * Eigen::MatrixXd::Identity(d, d);
+  std::vector<std::string> names;
+  for (int t = 0; t < types; ++t) names.push_back("t" + std::to_string(t));
+  return CompositionPrior::Create(names, mu, sigma);
+}
+
+void ExpectInputError(const std::function<void()>& fn, const std::vector<std::string>& fragments) {
+  try {
+    fn();
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "error spans several lines: " << message;
+    for (const std::string& fragment : fragments) {
+      EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' missing from: " << message;
+    }
+  }
+}
+
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rummage_tests" /
+                                    (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+CommandResult RunRummage(const std::string& arguments) {
+  const std::string out = WriteTempFile("stdout.txt", "");
+  const std::string err = WriteTempFile("stderr.txt", "");
+  const std::string command = std::string(RUMMAGE_CLI_PATH) + " " + arguments + " >" + out + " 2>" + err + " </dev/null";
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = Slurp(out);
+  result.err = Slurp(err);
+  return result;
+}
+
+std::string SourcePath(const std::string& relative) { return std::string(RUMMAGE_SOURCE_DIR) + "/" + relative; }
+
+}  // namespace rummage::testing

@@ -1,0 +1,33 @@
+// Small helpers shared by the test suites.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "core/random.h"
+#include "inference/composition_prior.h"
+
+namespace rummage::testing {
+
+// A random well-conditioned prior over `types` types: mu in [-1, 1], Sigma = A A^T / d + 0.3 I.
+CompositionPrior RandomPrior(int types, Rng& rng);
+
+// Runs fn, expects an InputError whose message contains every fragment (e.g. the file and the field).
+void ExpectInputError(const std::function<void()>& fn, const std::vector<std::string>& fragments);
+
+// Writes text to a fresh file under the test's temporary directory and returns its path.
+std::string WriteTempFile(const std::string& name, const std::string& text);
+
+// Result of running the rummage binary.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+CommandResult RunRummage(const std::string& arguments);
+
+std::string SourcePath(const std::string& relative);
+
+}  // namespace rummage::testing
