@@ -45,8 +45,11 @@ PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin) {
   options.num_samples = samples;
   options.burn_in = burn_in;
   options.thin = thin;
+  if (samples < 1) throw InputError("--samples", "", "expected at least 1 sample, got " + std::to_string(samples));
+  if (burn_in < 0) throw InputError("--burn-in", "", "expected a non-negative number of steps");
+  if (thin < 1) throw InputError("--thin", "", "expected at least 1 step per kept sample");
   std::string error;
-  if (!options.IsValid(&error)) throw InputError("--samples/--burn-in/--thin", "", error);
+  if (!options.IsValid(&error)) throw InputError("posterior options", "", error);
   return options;
 }
 

@@ -3,6 +3,7 @@
 
 #include "cli/command_common.h"
 #include "cli/commands.h"
+#include "core/error.h"
 #include "inference/catalog.h"
 #include "inference/prior_fit.h"
 
@@ -31,7 +32,12 @@ void RegisterPriorCommand(CLI::App& app) {
       ->capture_default_str();
   fit->add_flag("--json", args->json, "Print a JSON summary on stdout");
   fit->callback([args] {
+    std::string error;
+    if (!args->options.IsValid(&error)) {
+      throw InputError("--pseudo-count/--shrinkage-strength/--shrinkage-variance", "", error);
+    }
     const Catalog catalog = Catalog::Load(args->catalog);
+    if (catalog.size() < 2) throw InputError(args->catalog, "types", "a prior needs at least 2 object types");
     std::vector<std::string> types;
     for (const ObjectType& t : catalog.types()) types.push_back(t.name);
     const std::vector<TypeCounts> training = LoadTrainingContainers(args->training);

@@ -13,6 +13,9 @@ CompositionPrior CompositionPrior::Create(std::vector<std::string> types, Eigen:
   if (types.size() < 2) throw InputError(source, "types", "expected at least 2 object types");
   for (size_t i = 0; i < types.size(); ++i) {
     if (types[i].empty()) throw InputError(source, "types[" + std::to_string(i) + "]", "empty type name");
+    if (types[i].find_first_of(",= \t") != std::string::npos) {
+      throw InputError(source, "types[" + std::to_string(i) + "]", "a type name may not contain ',', '=' or spaces");
+    }
     for (size_t j = 0; j < i; ++j) {
       if (types[i] == types[j]) {
         throw InputError(source, "types[" + std::to_string(i) + "]", "duplicate object type '" + types[i] + "'");
@@ -59,6 +62,9 @@ CompositionPrior CompositionPrior::FromJson(const nlohmann::json& json, const st
   std::vector<std::string> types;
   for (size_t i = 0; i < types_field.Size(); ++i) types.push_back(types_field[i].AsString());
   if (types.size() < 2) types_field.Fail("expected at least 2 object types");
+  if (root.Has("reference_type") && root["reference_type"].AsString() != types.back()) {
+    root["reference_type"].Fail("must name the last listed type '" + types.back() + "' (the log-ratio reference)");
+  }
   const size_t d = types.size() - 1;
   const std::vector<double> mu = root["mu"].AsFiniteDoubles(d);
   const JsonField sigma_field = root["sigma"];

@@ -60,7 +60,13 @@ ContainerDescription ContainerDescription::FromJson(const nlohmann::json& json, 
     if (!(size[k] > 0.0)) interior[static_cast<size_t>(k)].Fail("expected a positive size in metres");
     description.geometry.interior[k] = size[k];
   }
-  if (root.Has("resolution")) description.geometry.resolution = root["resolution"].AsPositiveDouble();
+  if (root.Has("resolution")) {
+    const JsonField resolution = root["resolution"];
+    description.geometry.resolution = resolution.AsPositiveDouble();
+    if (description.geometry.resolution < 0.001 || description.geometry.resolution > 0.5) {
+      resolution.Fail("expected a resolution in [0.001, 0.5] metres");
+    }
+  }
   std::string error;
   if (!description.geometry.IsValid(&error)) throw InputError(source, "interior", error);
   for (const char* key : {"known_free", "known_occupied"}) {

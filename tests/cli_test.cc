@@ -106,7 +106,7 @@ TEST(CliTest, BadInputsGiveOneLineErrorsAndExitTwo) {
                    {"--observed", "unicorn", "unknown object type"});
   ExpectCleanError(RunRummage("posterior --prior " + prior + " --observed cup=-1"), {"--observed", "cup", "count"});
   ExpectCleanError(RunRummage("posterior --prior " + prior + " --observed cup"), {"--observed", "type=count"});
-  ExpectCleanError(RunRummage("posterior --prior " + prior + " --samples 0"), {"--samples", "num_samples"});
+  ExpectCleanError(RunRummage("posterior --prior " + prior + " --samples 0"), {"--samples", "at least 1"});
   const std::string flat = WriteTempFile("flat.json", R"({"name": "flat", "interior": [0.5, 0.3, 0]})");
   ExpectCleanError(RunRummage("query --catalog " + kCatalog + " --prior " + prior + " --container " + flat),
                    {flat, "interior[2]", "positive"});

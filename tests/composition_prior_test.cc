@@ -80,6 +80,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadPrior{"OneType", R"({"types":["a"],"mu":[],"sigma":[]})", "types", "at least 2"},
         BadPrior{"DuplicateType", R"({"types":["a","a","c"],"mu":[0,0],"sigma":[[1,0],[0,1]]})", "types[1]",
                  "duplicate"},
+        BadPrior{"WrongReference", R"({"types":["a","b"],"reference_type":"a","mu":[0],"sigma":[[1]]})",
+                 "reference_type", "last listed type"},
+        BadPrior{"CommaInName", R"({"types":["a,b","c"],"mu":[0],"sigma":[[1]]})", "types[0]", "may not contain"},
         BadPrior{"MissingSigma", R"({"types":["a","b"],"mu":[0]})", "sigma", "missing field"},
         BadPrior{"StringInMu", R"({"types":["a","b"],"mu":["x"],"sigma":[[1]]})", "mu[0]", "expected a number"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
