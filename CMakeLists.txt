@@ -20,6 +20,8 @@ include(cmake/warnings.cmake)
 
 add_subdirectory(core)
 add_subdirectory(inference)
+add_subdirectory(env)
+add_subdirectory(planners)
 add_subdirectory(benchmark)
 add_subdirectory(cli)
 

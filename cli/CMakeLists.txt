@@ -4,7 +4,8 @@ add_executable(rummage
   command_prior.cc
   command_posterior.cc
   command_query.cc
-  command_demo.cc)
-target_link_libraries(rummage PRIVATE rummage::inference rummage::reports CLI11::CLI11 fmt::fmt)
+  command_demo.cc
+  command_bench.cc)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner CLI11::CLI11 fmt::fmt)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION bin)

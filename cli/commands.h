@@ -9,5 +9,7 @@ void RegisterPriorCommand(CLI::App& app);      // rummage prior fit
 void RegisterPosteriorCommand(CLI::App& app);  // rummage posterior
 void RegisterQueryCommand(CLI::App& app);      // rummage query
 void RegisterDemoCommand(CLI::App& app);       // rummage demo cups-cans
+void RegisterBenchCommand(CLI::App& app);      // rummage bench run / report
+void RegisterPoliciesCommand(CLI::App& app);   // rummage policies
 
 }  // namespace rummage::cli

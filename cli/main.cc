@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   rummage::cli::RegisterPosteriorCommand(app);
   rummage::cli::RegisterQueryCommand(app);
   rummage::cli::RegisterDemoCommand(app);
+  rummage::cli::RegisterBenchCommand(app);
+  rummage::cli::RegisterPoliciesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (app.get_subcommands().empty()) {
-    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo); see rummage --help\n";
+    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo, bench, policies); see rummage --help\n";
     return 2;
   }
   return 0;

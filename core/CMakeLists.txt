@@ -1,7 +1,8 @@
 add_library(rummage_core
   error.cc
   json_io.cc
-  atomic_file.cc)
+  atomic_file.cc
+  front_view.cc)
 add_library(rummage::core ALIAS rummage_core)
 target_include_directories(rummage_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rummage_core PUBLIC nlohmann_json::nlohmann_json)

@@ -69,6 +69,22 @@ class Rng {
     return u * factor;
   }
 
+  // Gamma(shape, 1) by Marsaglia and Tsang's method (shape > 0; shape < 1 via the u^(1/shape) boost).
+  double Gamma(double shape) {
+    if (shape < 1.0) return Gamma(shape + 1.0) * std::pow(UniformPositive(), 1.0 / shape);
+    const double d = shape - 1.0 / 3.0, c = 1.0 / std::sqrt(9.0 * d);
+    while (true) {
+      double x, v;
+      do {
+        x = Normal();
+        v = 1.0 + c * x;
+      } while (v <= 0.0);
+      v = v * v * v;
+      const double u = UniformPositive();
+      if (std::log(u) < 0.5 * x * x + d - d * v + d * std::log(v)) return d * v;
+    }
+  }
+
   // Derives an independent generator, e.g. one per trial or per container, from this one's stream.
   Rng Split() { return Rng((*this)()); }
 

@@ -44,6 +44,13 @@ void ContainerBelief::MarkOccupied(const Box3& box) {
   estimate_.reset();
 }
 
+void ContainerBelief::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied) {
+  if (free.empty() && occupied.empty()) return;
+  space_.MarkBoxes(free, occupied);
+  packing_.reset();
+  estimate_.reset();
+}
+
 void ContainerBelief::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                                        double max_range) {
   space_.InsertPointCloud(points, origin, max_range);

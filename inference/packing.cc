@@ -62,6 +62,7 @@ PackingSpace::PackingSpace(const OccupancyGrid& grid, const std::vector<std::arr
       int k = 0;
       while (k < nz && grid.at(i, j, k) == CellState::kUnknown) ++k;
       clearance_[static_cast<size_t>(j) * nx + i] = k;
+      has_unknown_ |= k > 0;
     }
   }
   for (const auto& size : template_sizes) templates_.push_back(TemplateCells(size, resolution_));

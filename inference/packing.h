@@ -58,6 +58,8 @@ class PackingSpace {
     return (static_cast<size_t>(t) * 2 + static_cast<size_t>(o)) * cells_[1] + static_cast<size_t>(j);
   }
   bool fits_empty(int t) const { return fits_empty_[static_cast<size_t>(t)] != 0; }
+  // Whether any cell is unknown at all (whether anything, however small, could still be hidden).
+  bool has_unknown() const { return has_unknown_; }
   // Unknown clearance of column (i, j) in cells, for tests and reference packers.
   int clearance(int i, int j) const { return clearance_[static_cast<size_t>(j) * cells_[0] + i]; }
 
@@ -70,6 +72,7 @@ class PackingSpace {
   std::vector<uint64_t> fit_rows_;
   std::vector<uint64_t> initial_starts_;
   std::vector<uint8_t> fits_empty_;  // whether a template fits with nothing else packed
+  bool has_unknown_ = false;
 };
 
 // One packing configuration in progress: the columns taken so far. Rows that no object touched since Reset use

@@ -22,8 +22,14 @@ UnobservedSpace& UnobservedSpace::operator=(UnobservedSpace&&) noexcept = defaul
 UnobservedSpace::UnobservedSpace(const UnobservedSpace& other)
     : geometry_(other.geometry_), cells_(other.cells_), tree_(std::make_unique<octomap::OcTree>(*other.tree_)) {}
 
-void UnobservedSpace::MarkFree(const Box3& box) { SetCellsInBox(box, false); }
-void UnobservedSpace::MarkOccupied(const Box3& box) { SetCellsInBox(box, true); }
+void UnobservedSpace::MarkFree(const Box3& box) { MarkBoxes({box}, {}); }
+void UnobservedSpace::MarkOccupied(const Box3& box) { MarkBoxes({}, {box}); }
+
+void UnobservedSpace::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied) {
+  for (const Box3& box : free) SetCellsInBox(box, false);
+  for (const Box3& box : occupied) SetCellsInBox(box, true);
+  tree_->updateInnerOccupancy();
+}
 
 void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied) {
   const double r = geometry_.resolution;
@@ -50,7 +56,6 @@ void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied) {
       }
     }
   }
-  tree_->updateInnerOccupancy();
 }
 
 void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,

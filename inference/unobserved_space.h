@@ -32,6 +32,9 @@ class UnobservedSpace {
   // Both are definitive and override earlier states: a removed object's cells can later be marked free.
   void MarkFree(const Box3& box);
   void MarkOccupied(const Box3& box);
+  // Many boxes at once, free ones first, then occupied ones (so an object's cells win over a gap next to it);
+  // the octree's inner nodes are updated once at the end.
+  void MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied);
 
   // Sensor update for rendering worlds: rays from origin (container frame) to each point mark free space, the
   // end points are occupied; rays longer than max_range mark only free space up to max_range.
@@ -46,7 +49,7 @@ class UnobservedSpace {
   const octomap::OcTree& octree() const { return *tree_; }
 
  private:
-  void SetCellsInBox(const Box3& box, bool occupied);
+  void SetCellsInBox(const Box3& box, bool occupied);  // leaves only; callers update inner nodes
 
   ContainerGeometry geometry_;
   std::array<int, 3> cells_;

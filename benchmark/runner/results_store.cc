@@ -1,0 +1,102 @@
+#include "benchmark/runner/results_store.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace rummage {
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context, const std::string& suite_hash)
+    : dir_(dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "", "cannot create results directory: " + ec.message());
+  const std::string context_path = ContextPath(dir);
+  if (std::filesystem::exists(context_path)) {
+    const nlohmann::json existing = ReadJsonFile(context_path);
+    const std::string hash = existing.value("suite_hash", "");
+    if (hash != suite_hash) {
+      throw InputError(context_path, "suite_hash",
+                       "these results come from a different suite or catalog (" + hash + ", now " + suite_hash +
+                           "); use another output directory");
+    }
+  } else {
+    WriteFileAtomically(context_path, context.dump(2) + "\n");
+  }
+  const std::string trials_path = TrialsPath(dir);
+  // Keep every complete line; cut a torn last line (a run killed mid-write).
+  std::string text;
+  if (std::ifstream in{trials_path, std::ios::binary}) {
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  const size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  std::stringstream lines(text.substr(0, keep));
+  std::string line;
+  size_t line_number = 0;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    try {
+      completed_.insert(nlohmann::json::parse(line).at("trial").get<size_t>());
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(trials_path, "line " + std::to_string(line_number), "not a trial record; refusing to append");
+    }
+  }
+  fd_ = ::open(trials_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(trials_path, "", std::string("cannot open for appending: ") + std::strerror(errno));
+  if (keep < text.size() && ::ftruncate(fd_, static_cast<off_t>(keep)) != 0) {
+    throw InputError(trials_path, "", std::string("cannot cut off the torn last line: ") + std::strerror(errno));
+  }
+  last_sync_ = Now();
+}
+
+ResultsStore::~ResultsStore() {
+  if (fd_ >= 0) {
+    ::fdatasync(fd_);
+    ::close(fd_);
+  }
+}
+
+void ResultsStore::Append(const nlohmann::json& record) {
+  const std::string line = record.dump() + "\n";
+  std::lock_guard<std::mutex> lock(mutex_);
+  size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(TrialsPath(dir_), "", std::string("cannot append: ") + std::strerror(errno));
+    written += static_cast<size_t>(n);
+  }
+  completed_.insert(record.at("trial").get<size_t>());
+  if (Now() - last_sync_ > 1.0) {
+    ::fdatasync(fd_);
+    last_sync_ = Now();
+  }
+}
+
+void ResultsStore::Sync() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ::fdatasync(fd_);
+  last_sync_ = Now();
+}
+
+}  // namespace rummage

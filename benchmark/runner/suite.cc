@@ -1,0 +1,135 @@
+#include "benchmark/runner/suite.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace rummage {
+namespace {
+
+uint64_t Fnv1a(const std::string& text, uint64_t hash = 1469598103934665603ULL) {
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+double OptionalNumber(const JsonField& parent, const char* key, double fallback) {
+  return parent.Has(key) ? parent[key].AsFiniteDouble() : fallback;
+}
+
+}  // namespace
+
+std::string Suite::Hash() const {
+  return fmt::format("{:016x}", Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump())));
+}
+
+Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
+  Suite suite;
+  suite.path = path;
+  suite.json = ReadJsonFile(path);
+  const JsonField root(suite.json, path);
+  root.ExpectObject();
+  static const std::vector<std::string> kKnown = {"name", "version", "description", "world", "catalog", "generator",
+                                                  "prior_fit", "cost_model", "policies", "targets", "trials", "seed",
+                                                  "max_removals"};
+  for (const auto& [key, value] : suite.json.items()) {
+    if (std::find(kKnown.begin(), kKnown.end(), key) == kKnown.end()) root.Fail("unknown field '" + key + "'");
+  }
+  suite.name = root["name"].AsString();
+  if (root.Has("world")) suite.world = root["world"].AsString();
+  if (suite.world != "shelf") {
+    root["world"].Fail("unknown world '" + suite.world + "' (known: shelf)");
+  }
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  suite.catalog_path = (base / root["catalog"].AsString()).lexically_normal().string();
+  suite.catalog = Catalog::Load(suite.catalog_path);
+
+  const JsonField generator = root["generator"];
+  generator.ExpectObject();
+  const std::string generator_name = generator["name"].AsString();
+  if (generator_name != "kitchen") generator["name"].Fail("unknown domain generator '" + generator_name + "' (known: kitchen)");
+  suite.generator.containers = static_cast<int>(generator.Has("containers") ? generator["containers"].AsNonNegativeInt() : 10);
+  suite.generator.resolution = OptionalNumber(generator, "resolution", suite.generator.resolution);
+  suite.generator.min_fill = OptionalNumber(generator, "min_fill", suite.generator.min_fill);
+  suite.generator.max_fill = OptionalNumber(generator, "max_fill", suite.generator.max_fill);
+  suite.generator.concentration = OptionalNumber(generator, "concentration", suite.generator.concentration);
+  suite.training_containers =
+      static_cast<int>(generator.Has("training_containers") ? generator["training_containers"].AsNonNegativeInt() : 9);
+  std::string error;
+  if (!suite.generator.IsValid(&error)) generator.Fail(error);
+  if (suite.training_containers < 2) generator["training_containers"].Fail("expected at least 2");
+
+  if (root.Has("prior_fit")) {
+    const JsonField fit = root["prior_fit"];
+    suite.prior_fit.pseudo_count = OptionalNumber(fit, "pseudo_count", suite.prior_fit.pseudo_count);
+    suite.prior_fit.shrinkage_strength = OptionalNumber(fit, "shrinkage_strength", suite.prior_fit.shrinkage_strength);
+    suite.prior_fit.shrinkage_variance = OptionalNumber(fit, "shrinkage_variance", suite.prior_fit.shrinkage_variance);
+    if (!suite.prior_fit.IsValid(&error)) fit.Fail(error);
+  }
+  if (root.Has("cost_model")) {
+    const std::string model = root["cost_model"].AsString();
+    if (model == "unit") {
+      suite.world_options.cost_model = ShelfWorldOptions::CostModel::kUnit;
+    } else if (model == "volume") {
+      suite.world_options.cost_model = ShelfWorldOptions::CostModel::kVolume;
+    } else {
+      root["cost_model"].Fail("unknown cost model '" + model + "' (known: unit, volume)");
+    }
+  }
+
+  const JsonField policies = root["policies"];
+  policies.ExpectArray();
+  if (policies.Size() == 0) policies.Fail("expected at least one policy");
+  for (size_t i = 0; i < policies.Size(); ++i) {
+    const JsonField entry = policies[i];
+    SuitePolicy policy;
+    policy.name = entry["name"].AsString();
+    registry.Require(policy.name, path, entry["name"].path());
+    policy.label = entry.Has("label") ? entry["label"].AsString() : policy.name;
+    policy.params = entry.Has("params") ? entry["params"].value() : nlohmann::json();
+    policy.values = registry.ValidateParams(policy.name, policy.params, path, entry.path() + ".params");
+    for (const SuitePolicy& other : suite.policies) {
+      if (other.name == policy.name && other.params == policy.params) entry.Fail("the same policy is listed twice");
+    }
+    suite.policies.push_back(policy);
+  }
+
+  const JsonField targets = root["targets"];
+  targets.ExpectArray();
+  if (targets.Size() == 0) targets.Fail("expected at least one target");
+  for (size_t i = 0; i < targets.Size(); ++i) {
+    const JsonField entry = targets[i];
+    SuiteTarget target;
+    target.name = entry["type"].AsString();
+    target.type = static_cast<int>(suite.catalog.IndexOf(target.name, path, entry["type"].path()));
+    target.label = entry.Has("label") ? entry["label"].AsString() : target.name;
+    suite.targets.push_back(target);
+  }
+  const int64_t trials = root["trials"].AsNonNegativeInt();
+  if (trials < 1 || trials > 10000000) root["trials"].Fail("expected between 1 and 10000000 trials");
+  suite.trials = static_cast<int>(trials);
+  suite.seed = static_cast<uint64_t>(root["seed"].AsNonNegativeInt());
+  if (root.Has("max_removals")) {
+    const int64_t max_removals = root["max_removals"].AsNonNegativeInt();
+    if (max_removals < 1) root["max_removals"].Fail("expected at least 1");
+    suite.max_removals = static_cast<int>(max_removals);
+  }
+  // A target that fits in no container can never be found: refuse the suite now, not in trial 1.
+  const KitchenDomainGenerator check(suite.catalog, suite.generator, path);
+  for (size_t i = 0; i < suite.targets.size(); ++i) {
+    bool fits = false;
+    for (int c = 0; c < static_cast<int>(check.containers().size()); ++c) fits |= check.Fits(suite.targets[i].type, c);
+    if (!fits) {
+      throw InputError(path, "targets[" + std::to_string(i) + "].type",
+                       "target '" + suite.targets[i].name + "' cannot fit in any container");
+    }
+  }
+  return suite;
+}
+
+}  // namespace rummage

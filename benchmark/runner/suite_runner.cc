@@ -1,0 +1,130 @@
+#include "benchmark/runner/suite_runner.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <Eigen/Core>
+#include <ceres/version.h>
+#include <fmt/format.h>
+
+#include "benchmark/runner/progress_bar.h"
+#include "benchmark/runner/results_store.h"
+#include "benchmark/runner/trial.h"
+
+#ifndef RUMMAGE_GIT_REVISION
+#define RUMMAGE_GIT_REVISION "unknown"
+#endif
+
+namespace rummage {
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void RequestStop(int) { g_stop_requested.store(true); }
+
+// Installs SIGINT/SIGTERM handlers for the run and restores the previous ones afterwards.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_requested.store(false);
+    struct sigaction action {};
+    action.sa_handler = RequestStop;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &previous_int_);
+    ::sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &previous_int_, nullptr);
+    ::sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
+}  // namespace
+
+nlohmann::json RunContext(const Suite& suite, int threads) {
+  char host[256] = {};
+  ::gethostname(host, sizeof(host) - 1);
+  return {{"suite", suite.json},
+          {"suite_path", suite.path},
+          {"suite_hash", suite.Hash()},
+          {"catalog", suite.catalog.ToJson()},
+          {"containers", [&] {
+             nlohmann::json names = nlohmann::json::array();
+             const KitchenDomainGenerator generator(suite.catalog, suite.generator, suite.path);
+             for (const auto& c : generator.containers()) names.push_back(c.name);
+             return names;
+           }()},
+          {"seed", suite.seed},
+          {"trials_total", suite.num_trials()},
+          {"git_revision", RUMMAGE_GIT_REVISION},
+          {"host", host},
+          {"threads", threads},
+          {"versions",
+           {{"rummage", "0.1.0"},
+            {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
+            {"ceres", CERES_VERSION_STRING},
+            {"octomap", RUMMAGE_OCTOMAP_VERSION},
+            {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
+                                          NLOHMANN_JSON_VERSION_PATCH)},
+            {"compiler", __VERSION__}}}};
+}
+
+RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  ResultsStore store(options.output_dir, RunContext(suite, threads), suite.Hash());
+  const SuiteSetup setup(suite, registry);
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < suite.num_trials(); ++i) {
+    if (!store.completed().count(i)) pending.push_back(i);
+  }
+  RunSummary summary;
+  summary.total = suite.num_trials();
+  summary.already_done = summary.total - pending.size();
+  const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, pending.size()) : pending.size();
+
+  StopSignals signals;
+  std::unique_ptr<ProgressBar> bar;
+  if (options.progress) bar = std::make_unique<ProgressBar>(suite.name, summary.total, summary.already_done);
+  std::atomic<size_t> next{0}, ran{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    while (!g_stop_requested.load()) {
+      const size_t slot = next.fetch_add(1);
+      if (slot >= limit) return;
+      try {
+        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot])));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        g_stop_requested.store(true);
+        return;
+      }
+      ran.fetch_add(1);
+      if (bar) bar->Advance();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  store.Sync();
+  if (bar) bar->Finish();
+  if (failure) std::rethrow_exception(failure);
+  summary.ran = ran.load();
+  summary.interrupted = g_stop_requested.load() && summary.already_done + summary.ran < summary.total;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace rummage

@@ -1,0 +1,29 @@
+// Runs a suite's trials on several threads into a results directory, resuming where an earlier run stopped.
+#pragma once
+
+#include <string>
+
+#include "benchmark/runner/suite.h"
+#include "planners/policy_registry.h"
+
+namespace rummage {
+
+struct RunOptions {
+  std::string output_dir;
+  int threads = 0;            // 0 = all cores
+  bool progress = true;       // progress bar on stderr
+  size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
+};
+
+struct RunSummary {
+  size_t total = 0, already_done = 0, ran = 0;
+  bool interrupted = false;   // Ctrl-C / SIGTERM: completed trials are kept, rerun to resume
+  double seconds = 0.0;
+};
+
+// The context block: suite, hash, git revision, library versions, host, thread count.
+nlohmann::json RunContext(const Suite& suite, int threads);
+
+RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options);
+
+}  // namespace rummage

@@ -1,0 +1,154 @@
+#include "benchmark/runner/trial.h"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "env/shelf_sim/shelf_world.h"
+#include "planners/search_belief.h"
+
+namespace rummage {
+namespace {
+
+uint64_t Mix(uint64_t a, uint64_t b) {
+  uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double Round(double value, double scale) { return std::round(value * scale) / scale; }
+
+std::vector<std::string> TypeNames(const Catalog& catalog) {
+  std::vector<std::string> names;
+  for (const ObjectType& t : catalog.types()) names.push_back(t.name);
+  return names;
+}
+
+// Stop a trial whose policy keeps asking for refused actions.
+constexpr int kMaxRefusals = 20;
+
+}  // namespace
+
+size_t TrialKey::Index(const Suite& suite) const {
+  return (static_cast<size_t>(domain) * suite.targets.size() + static_cast<size_t>(target)) * suite.policies.size() +
+         static_cast<size_t>(policy);
+}
+
+TrialKey TrialKey::FromIndex(const Suite& suite, size_t index) {
+  TrialKey key;
+  key.policy = static_cast<int>(index % suite.policies.size());
+  index /= suite.policies.size();
+  key.target = static_cast<int>(index % suite.targets.size());
+  key.domain = static_cast<int>(index / suite.targets.size());
+  return key;
+}
+
+SuiteSetup::SuiteSetup(const Suite& s, const PolicyRegistry& r)
+    : suite(s),
+      registry(r),
+      generator(s.catalog, s.generator, s.path),
+      prior(FitPrior(TypeNames(s.catalog), generator.TrainingContainers(s.seed, s.training_containers), s.prior_fit,
+                     s.path + " (generated training containers)")) {}
+
+uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
+  return Mix(Mix(suite.seed, static_cast<uint64_t>(key.domain)),
+             static_cast<uint64_t>(key.target) * 1000003ULL + static_cast<uint64_t>(key.policy));
+}
+
+nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
+  const Suite& suite = setup.suite;
+  const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
+  const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
+  const Domain domain = setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain), target.type);
+  const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
+
+  ShelfWorld world(domain, suite.world_options);
+  SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
+  const uint64_t seed = setup.TrialSeed(key);
+  Rng rng(seed);
+  SearchContext context{world, belief, target.type, rng, policy->needs_ground_truth() ? &domain : nullptr, ""};
+
+  double cost = 0.0;
+  int looks = 0;
+  for (int c = 0; c < world.num_containers(); ++c) {
+    const StepResult r = world.Step(Action::Look(c));
+    belief.Apply(r.observation);
+    cost += r.cost;
+    ++looks;
+  }
+  policy->Reset(context);
+
+  nlohmann::json removals = nlohmann::json::array();
+  std::vector<double> planning_ms, calibration_p;
+  std::vector<int> calibration_in;
+  std::set<int> visited;
+  int refusals = 0;
+  std::string status = "found";
+  while (!belief.TypeSeen(target.type)) {
+    if (static_cast<int>(removals.size()) >= suite.max_removals) {
+      status = "budget";
+      break;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<double> predictions = policy->Predictions(context);
+    const Action action = policy->Choose(context);
+    planning_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    for (size_t c = 0; c < predictions.size(); ++c) {
+      bool hidden_target = false;
+      for (int id : domain.ObjectsIn(static_cast<int>(c))) {
+        hidden_target |= domain.objects[static_cast<size_t>(id)].type == target.type && !world.IsSeen(id);
+      }
+      calibration_p.push_back(Round(predictions[c], 1e4));
+      calibration_in.push_back(hidden_target ? 1 : 0);
+    }
+    const StepResult result = world.Step(action);
+    if (!result.ok) {
+      context.last_error = result.error;
+      if (++refusals >= kMaxRefusals) {
+        status = "policy_error: " + result.error;
+        break;
+      }
+      continue;
+    }
+    context.last_error.clear();
+    cost += result.cost;
+    if (action.kind == Action::Kind::kLook) {
+      ++looks;
+      if (result.observation.objects.empty() && result.observation.free_space.empty()) {
+        status = "gave_up";  // the policy looked again and nothing changed: it has nothing left to try
+        break;
+      }
+    } else {
+      const DomainObject& o = domain.objects[static_cast<size_t>(action.object)];
+      removals.push_back({{"container", o.container}, {"type", suite.catalog.type(static_cast<size_t>(o.type)).name}});
+      visited.insert(o.container);
+      belief.MarkRemoved(action.object);
+    }
+    belief.Apply(result.observation);
+  }
+  double total_ms = 0.0;
+  for (double& ms : planning_ms) {
+    total_ms += ms;
+    ms = Round(ms, 1e3);
+  }
+  return {{"trial", key.Index(suite)},
+          {"policy", policy_spec.name},
+          {"target", target.name},
+          {"domain", key.domain},
+          {"seed", seed},
+          {"found", status == "found"},
+          {"status", status},
+          {"items_moved", removals.size()},
+          {"containers_visited", visited.size()},
+          {"looks", looks},
+          {"cost", Round(cost, 1e6)},
+          {"decisions", planning_ms.size()},
+          {"refusals", refusals},
+          {"removals", removals},
+          {"calibration", {{"p", calibration_p}, {"in", calibration_in}}},
+          {"timing", {{"planning_ms", planning_ms}, {"planning_ms_total", Round(total_ms, 1e3)}}}};
+}
+
+}  // namespace rummage

@@ -1,0 +1,10 @@
+# The World interface (world.h, header only), the domain description and the Section IV domain generator.
+add_library(rummage_env
+  domain.cc
+  kitchen_domains.cc)
+add_library(rummage::env ALIAS rummage_env)
+target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core)
+rummage_set_warnings(rummage_env)
+
+# Backends, each its own target; policies never link them.
+add_subdirectory(shelf_sim)

@@ -1,0 +1,92 @@
+#include "env/domain.h"
+
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace rummage {
+
+std::vector<int> Domain::ObjectsIn(int c) const {
+  std::vector<int> ids;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].container == c) ids.push_back(static_cast<int>(i));
+  }
+  return ids;
+}
+
+nlohmann::json Domain::ToJson(const Catalog& catalog) const {
+  nlohmann::json containers_json = nlohmann::json::array(), objects_json = nlohmann::json::array();
+  for (const ContainerGeometry& c : containers) {
+    containers_json.push_back({{"name", c.name}, {"interior", c.interior}, {"resolution", c.resolution}});
+  }
+  for (const DomainObject& o : objects) {
+    objects_json.push_back({{"type", catalog.type(static_cast<size_t>(o.type)).name},
+                            {"container", o.container},
+                            {"box", {o.box.min[0], o.box.min[1], o.box.min[2], o.box.max[0], o.box.max[1], o.box.max[2]}}});
+  }
+  return {{"target", catalog.type(static_cast<size_t>(target_type)).name},
+          {"containers", containers_json},
+          {"objects", objects_json}};
+}
+
+Domain Domain::FromJson(const nlohmann::json& json, const Catalog& catalog, const std::string& source) {
+  const JsonField root(json, source);
+  Domain domain;
+  const JsonField target = root["target"];
+  domain.target_type = static_cast<int>(catalog.IndexOf(target.AsString(), source, "target"));
+  const JsonField containers = root["containers"];
+  containers.ExpectArray();
+  for (size_t c = 0; c < containers.Size(); ++c) {
+    const ContainerDescription description = ContainerDescription::FromJson(containers[c].value(), source);
+    domain.containers.push_back(description.geometry);
+  }
+  const JsonField objects = root["objects"];
+  objects.ExpectArray();
+  for (size_t i = 0; i < objects.Size(); ++i) {
+    const JsonField o = objects[i];
+    DomainObject object;
+    object.type = static_cast<int>(catalog.IndexOf(o["type"].AsString(), source, o["type"].path()));
+    const int64_t container = o["container"].AsNonNegativeInt();
+    if (container >= static_cast<int64_t>(domain.containers.size())) o["container"].Fail("no such container");
+    object.container = static_cast<int>(container);
+    const std::vector<double> v = o["box"].AsFiniteDoubles(6);
+    object.box = Box3{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    domain.objects.push_back(object);
+  }
+  domain.Validate(catalog, source);
+  return domain;
+}
+
+void Domain::Validate(const Catalog& catalog, const std::string& source) const {
+  if (containers.empty()) throw InputError(source, "containers", "expected at least one container");
+  bool target_present = false;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const DomainObject& o = objects[i];
+    const std::string field = "objects[" + std::to_string(i) + "].box";
+    if (o.type < 0 || o.type >= static_cast<int>(catalog.size())) {
+      throw InputError(source, "objects[" + std::to_string(i) + "].type", "unknown object type");
+    }
+    if (o.box.IsEmpty()) throw InputError(source, field, "expected max > min on every axis");
+    const ContainerGeometry& c = containers[static_cast<size_t>(o.container)];
+    if (!c.InteriorBox().Contains(o.box, 1e-6)) {
+      throw InputError(source, field, "impossible geometry: object sticks out of container '" + c.name + "'");
+    }
+    if (std::abs(o.box.min[2]) > 1e-6) throw InputError(source, field, "impossible geometry: object is not on the floor");
+    for (size_t j = 0; j < i; ++j) {
+      if (objects[j].container == o.container && objects[j].box.Overlaps(o.box)) {
+        // Touching is fine; overlapping by more than a micrometre is not.
+        Box3 shrunk = o.box;
+        for (int k = 0; k < 3; ++k) {
+          shrunk.min[k] += 1e-6;
+          shrunk.max[k] -= 1e-6;
+        }
+        if (objects[j].box.Overlaps(shrunk)) {
+          throw InputError(source, field, "impossible geometry: overlaps objects[" + std::to_string(j) + "]");
+        }
+      }
+    }
+    target_present |= o.type == target_type;
+  }
+  if (!target_present) throw InputError(source, "target", "no object of the target type is in the domain");
+}
+
+}  // namespace rummage

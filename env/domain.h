@@ -1,0 +1,36 @@
+// A search domain: containers with their true contents and the target type. The one description both worlds
+// instantiate (the shelf simulator now, MuJoCo scenes later); see docs/formats.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/box.h"
+#include "inference/catalog.h"
+#include "inference/container.h"
+
+namespace rummage {
+
+struct DomainObject {
+  int type = -1;       // catalog index
+  int container = -1;  // index into Domain::containers
+  Box3 box;            // container frame, resting on the floor (min z = 0)
+};
+
+struct Domain {
+  std::vector<ContainerGeometry> containers;
+  std::vector<DomainObject> objects;  // object id = index
+  int target_type = -1;
+
+  // Objects of container c, in id order.
+  std::vector<int> ObjectsIn(int c) const;
+
+  nlohmann::json ToJson(const Catalog& catalog) const;
+  // Validates type names, containers, and geometry: every object inside its container, on the floor, not
+  // overlapping another; at least one target object. Throws InputError(source, field, ...).
+  static Domain FromJson(const nlohmann::json& json, const Catalog& catalog, const std::string& source);
+  void Validate(const Catalog& catalog, const std::string& source) const;
+};
+
+}  // namespace rummage

@@ -1,0 +1,316 @@
+#include "env/kitchen_domains.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/front_view.h"
+#include "core/random.h"
+#include "inference/packing.h"
+
+namespace rummage {
+namespace {
+
+// Interior sizes (width, depth, height) of the ten fixed containers: deep and shallow, tall and low, so that the
+// large types fit in some of them only.
+constexpr std::array<std::array<double, 3>, 10> kContainerSizes = {{{0.60, 0.40, 0.30},
+                                                                    {0.80, 0.35, 0.25},
+                                                                    {0.50, 0.45, 0.35},
+                                                                    {0.70, 0.30, 0.20},
+                                                                    {0.40, 0.40, 0.40},
+                                                                    {0.90, 0.40, 0.30},
+                                                                    {0.60, 0.26, 0.30},
+                                                                    {0.50, 0.30, 0.14},
+                                                                    {0.70, 0.45, 0.30},
+                                                                    {0.46, 0.34, 0.25}}};
+
+// Theme name, probability, then weights over the kitchen types (normalised below).
+struct ThemeSpec {
+  const char* name;
+  double probability;
+  std::vector<std::pair<const char*, double>> weights;
+};
+
+const std::vector<ThemeSpec>& ThemeSpecs() {
+  static const std::vector<ThemeSpec> specs = {
+      {"drinkware", 0.25, {{"cup", 0.45}, {"glass", 0.40}, {"bowl", 0.10}}},
+      {"dishes", 0.25, {{"bowl", 0.35}, {"plate_stack", 0.30}, {"cup", 0.25}, {"glass", 0.10}}},
+      {"pantry", 0.25, {{"can", 0.35}, {"spice_jar", 0.35}, {"cereal_box", 0.30}}},
+      {"cleaning", 0.13, {{"detergent", 0.70}, {"spice_jar", 0.15}, {"can", 0.15}}},
+      {"cookware", 0.12, {{"pot", 0.40}, {"bowl", 0.25}, {"plate_stack", 0.15}, {"detergent", 0.20}}}};
+  return specs;
+}
+
+constexpr const char* kKitchenTypes[] = {"cup", "glass", "bowl", "plate_stack", "can",
+                                         "spice_jar", "cereal_box", "detergent", "pot"};
+constexpr double kBackgroundWeight = 0.01;  // every type appears now and then anywhere
+constexpr int kGapCells = 2;             // random depth gap 0..2 cm around each object when filling
+constexpr double kFillResolution = 0.01;
+
+uint64_t Mix(uint64_t a, uint64_t b) {
+  uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+bool KitchenDomainOptions::IsValid(std::string* error) const {
+  if (containers < 1 || containers > 10) {
+    *error = "containers must be between 1 and 10";
+  } else if (!(resolution >= 0.005 && resolution <= 0.05)) {
+    *error = "resolution must be in [0.005, 0.05] metres";
+  } else if (!(min_fill > 0.0 && min_fill <= max_fill && max_fill <= 1.0)) {
+    *error = "fill fractions must satisfy 0 < min_fill <= max_fill <= 1";
+  } else if (!(concentration > 0.0 && std::isfinite(concentration))) {
+    *error = "concentration must be positive";
+  } else {
+    return true;
+  }
+  return false;
+}
+
+KitchenDomainGenerator::KitchenDomainGenerator(const Catalog& catalog, const KitchenDomainOptions& options,
+                                               const std::string& source)
+    : catalog_(catalog), options_(options), source_(source) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw InputError(source, "generator", error);
+  for (const char* name : kKitchenTypes) {
+    if (!catalog_.Find(name)) {
+      throw InputError(source, "catalog", std::string("the kitchen generator needs object type '") + name + "'");
+    }
+  }
+  // Filling packs at 1 cm with templates deepened by a gap of 0, 1 or 2 cm: template index = type * 3 + gap.
+  // Objects stand side by side across the shelf (no gaps to peek through) but at uneven depths.
+  std::vector<std::array<double, 3>> templates;
+  for (const ObjectType& t : catalog_.types()) {
+    for (int gap = 0; gap <= kGapCells; ++gap) {
+      templates.push_back({t.size[0], t.size[1] + gap * kFillResolution, t.size[2]});
+    }
+  }
+  for (int c = 0; c < options_.containers; ++c) {
+    containers_.push_back(ContainerGeometry{std::string("shelf-") + static_cast<char>('A' + c),
+                                            kContainerSizes[static_cast<size_t>(c)], options_.resolution});
+    const ContainerGeometry fine{containers_.back().name, containers_.back().interior, kFillResolution};
+    fill_spaces_.push_back(std::make_unique<PackingSpace>(OccupancyGrid(fine.Cells(), kFillResolution), templates));
+  }
+  for (const ThemeSpec& spec : ThemeSpecs()) {
+    Theme theme{spec.name, spec.probability, std::vector<double>(catalog_.size(), kBackgroundWeight)};
+    for (const auto& [name, weight] : spec.weights) theme.mean[*catalog_.Find(name)] += weight;
+    double total = 0.0;
+    for (double w : theme.mean) total += w;
+    for (double& w : theme.mean) w /= total;
+    themes_.push_back(theme);
+  }
+}
+
+std::vector<double> KitchenDomainGenerator::DrawComposition(Rng& rng) const {
+  double u = rng.Uniform(), running = 0.0;
+  const Theme* theme = &themes_.back();
+  for (const Theme& t : themes_) {
+    running += t.probability;
+    if (u < running) {
+      theme = &t;
+      break;
+    }
+  }
+  std::vector<double> theta(catalog_.size());
+  double total = 0.0;
+  for (size_t k = 0; k < theta.size(); ++k) total += theta[k] = rng.Gamma(options_.concentration * theme->mean[k]);
+  for (double& t : theta) t /= total;
+  return theta;
+}
+
+bool KitchenDomainGenerator::Fits(int type, int c) const {
+  const auto& size = catalog_.type(static_cast<size_t>(type)).size;
+  const auto& interior = containers_[static_cast<size_t>(c)].interior;
+  const bool upright = size[0] <= interior[0] && size[1] <= interior[1];
+  const bool turned = size[1] <= interior[0] && size[0] <= interior[1];
+  return size[2] <= interior[2] && (upright || turned);
+}
+
+std::vector<DomainObject> KitchenDomainGenerator::Fill(int c, const std::vector<double>& theta, int forced_first,
+                                                       Rng& rng) const {
+  const ContainerGeometry& geometry = containers_[static_cast<size_t>(c)];
+  Packer packer(*fill_spaces_[static_cast<size_t>(c)]);
+  const double floor_area = geometry.interior[0] * geometry.interior[1];
+  // A container refilled around a forced target is filled to the brim (types that do not fit are skipped, up to
+  // kMaxMisses in a row), so that rows in front can hide it; others stop at a random fill fraction or at the
+  // first type that does not fit.
+  const bool brim = forced_first >= 0;
+  const double fill = brim ? 1.0 : options_.min_fill + (options_.max_fill - options_.min_fill) * rng.Uniform();
+  constexpr int kMaxMisses = 12;
+  int misses = 0;
+  double covered = 0.0;
+  std::vector<DomainObject> objects;
+  bool first = true;
+  while (covered < fill * floor_area) {
+    int type = 0;
+    const bool forced = first && forced_first >= 0;
+    if (forced) {
+      type = forced_first;
+    } else {
+      const double u = rng.Uniform();
+      double running = 0.0;
+      type = static_cast<int>(theta.size()) - 1;
+      for (size_t k = 0; k < theta.size(); ++k) {
+        running += theta[k];
+        if (u < running) {
+          type = static_cast<int>(k);
+          break;
+        }
+      }
+    }
+    first = false;
+    const int gap = forced ? 0 : static_cast<int>(rng.Below(kGapCells + 1));
+    Placement slot;
+    if (!packer.TryPlace(type * (kGapCells + 1) + gap, &slot)) {
+      if (brim && !forced && ++misses < kMaxMisses) continue;
+      break;
+    }
+    misses = 0;
+    objects.push_back(PlaceInSlot(type, c, slot, gap, rng));
+    covered += (objects.back().box.max[0] - objects.back().box.min[0]) * (objects.back().box.max[1] - objects.back().box.min[1]);
+  }
+  if (brim) {
+    // To the brim: every type, most likely first, as many times as it still fits.
+    std::vector<int> order(theta.size());
+    for (size_t t = 0; t < order.size(); ++t) order[t] = static_cast<int>(t);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return theta[static_cast<size_t>(a)] > theta[static_cast<size_t>(b)]; });
+    for (int type : order) {
+      if (type == forced_first) continue;
+      Placement slot;
+      while (packer.TryPlace(type * (kGapCells + 1), &slot)) objects.push_back(PlaceInSlot(type, c, slot, 0, rng));
+    }
+  }
+  return objects;
+}
+
+DomainObject KitchenDomainGenerator::PlaceInSlot(int type, int c, const Placement& slot, int gap, Rng& rng) const {
+  const auto& size = catalog_.type(static_cast<size_t>(type)).size;
+  const double sx = slot.rotated ? size[1] : size[0], sy = slot.rotated ? size[0] : size[1];
+  // The object sits at the left of its slot, the depth gap in front of or behind it at random.
+  const double x0 = slot.i * kFillResolution;
+  const double y1 = (slot.j + slot.fy) * kFillResolution - (rng.Below(2) == 0 ? 0.0 : gap * kFillResolution);
+  return {type, c, Box3{{x0, y1 - sy, 0.0}, {x0 + sx, y1, size[2]}}};
+}
+
+std::vector<int> KitchenDomainGenerator::VisibleTargets(const std::vector<DomainObject>& objects, int c,
+                                                        int target_type) const {
+  const ContainerGeometry& geometry = containers_[static_cast<size_t>(c)];
+  const std::array<int, 3> cells = geometry.Cells();
+  std::vector<Box3> boxes;
+  for (const DomainObject& o : objects) boxes.push_back(o.box);
+  std::vector<int> visible;
+  for (const RayHit& hit : CastFrontRays(FrontViewGrid{cells[0], geometry.resolution, geometry.interior[1]}, boxes)) {
+    if (hit.box >= 0 && objects[static_cast<size_t>(hit.box)].type == target_type &&
+        std::find(visible.begin(), visible.end(), hit.box) == visible.end()) {
+      visible.push_back(hit.box);
+    }
+  }
+  return visible;
+}
+
+void KitchenDomainGenerator::HideTargets(std::vector<DomainObject>& objects, int c, int target_type) const {
+  // A target in the front layer would make the search trivial: it becomes the non-target type with the largest
+  // footprint that fits in its place (so nothing can overlap); repeat, since a narrower object may uncover another.
+  const double height = containers_[static_cast<size_t>(c)].interior[2];
+  while (true) {
+    const std::vector<int> visible = VisibleTargets(objects, c, target_type);
+    if (visible.empty()) return;
+    for (int index : visible) {
+      DomainObject& o = objects[static_cast<size_t>(index)];
+      const double w = o.box.max[0] - o.box.min[0], d = o.box.max[1] - o.box.min[1];
+      int best = -1;
+      double best_area = 0.0;
+      for (size_t t = 0; t < catalog_.size(); ++t) {
+        const auto& size = catalog_.type(t).size;
+        if (static_cast<int>(t) == target_type || size[2] > height) continue;
+        if (size[0] <= w + 1e-9 && size[1] <= d + 1e-9 && size[0] * size[1] > best_area) {
+          best = static_cast<int>(t);
+          best_area = size[0] * size[1];
+        }
+      }
+      if (best < 0) {  // nothing fits in its place: take it out of the domain
+        o.type = -1;
+        continue;
+      }
+      const auto& size = catalog_.type(static_cast<size_t>(best)).size;
+      o = {best, c, Box3{{o.box.min[0], o.box.max[1] - size[1], 0.0}, {o.box.min[0] + size[0], o.box.max[1], size[2]}}};
+    }
+    objects.erase(std::remove_if(objects.begin(), objects.end(), [](const DomainObject& o) { return o.type < 0; }),
+                  objects.end());
+  }
+}
+
+Domain KitchenDomainGenerator::Generate(uint64_t seed, uint64_t index, int target_type) const {
+  Rng rng(Mix(Mix(seed, index), static_cast<uint64_t>(target_type) + 1));
+  Domain domain;
+  domain.containers = containers_;
+  domain.target_type = target_type;
+  std::vector<std::vector<double>> thetas;
+  std::vector<std::vector<DomainObject>> contents;
+  bool present = false;
+  for (int c = 0; c < static_cast<int>(containers_.size()); ++c) {
+    thetas.push_back(DrawComposition(rng));
+    contents.push_back(Fill(c, thetas.back(), -1, rng));
+    HideTargets(contents.back(), c, target_type);
+    for (const DomainObject& o : contents.back()) present |= o.type == target_type;
+  }
+  // No hidden target anywhere: put one at the back of a container that likes the type (probability proportional
+  // to its theta of the target, among containers it fits in), refilling until something hides it.
+  // A container that failed to hide it kMaxTries times is given up (it may be too shallow to hide anything).
+  constexpr int kMaxTries = 10;
+  std::vector<int> failures(containers_.size(), 0);
+  while (!present) {
+    std::vector<double> weight(containers_.size(), 0.0);
+    double total = 0.0;
+    for (size_t c = 0; c < containers_.size(); ++c) {
+      if (Fits(target_type, static_cast<int>(c)) && failures[c] < kMaxTries) {
+        total += weight[c] = std::max(thetas[c][static_cast<size_t>(target_type)], 1e-12);
+      }
+    }
+    if (total <= 0.0) break;
+    const double u = rng.Uniform() * total;
+    double running = 0.0;
+    size_t chosen = weight.size();
+    for (size_t c = 0; c < weight.size(); ++c) {
+      if (weight[c] <= 0.0) continue;
+      chosen = c;  // the last eligible one also absorbs rounding at the top end
+      running += weight[c];
+      if (u < running) break;
+    }
+    std::vector<DomainObject> refill = Fill(static_cast<int>(chosen), thetas[chosen], target_type, rng);
+    if (!refill.empty() && refill.front().type == target_type &&
+        VisibleTargets(refill, static_cast<int>(chosen), target_type).empty()) {
+      contents[chosen] = std::move(refill);
+      present = true;
+    } else {
+      ++failures[chosen];
+    }
+  }
+  if (!present) {
+    throw InputError(source_, "targets",
+                     "target type '" + catalog_.type(static_cast<size_t>(target_type)).name +
+                         "' cannot be hidden in any container");
+  }
+  for (const auto& objects : contents) domain.objects.insert(domain.objects.end(), objects.begin(), objects.end());
+  return domain;
+}
+
+std::vector<TypeCounts> KitchenDomainGenerator::TrainingContainers(uint64_t seed, int count) const {
+  Rng rng(Mix(seed, 0x7472616E));  // "tran"
+  std::vector<TypeCounts> training;
+  while (static_cast<int>(training.size()) < count) {
+    const int c = static_cast<int>(rng.Below(containers_.size()));
+    const std::vector<DomainObject> objects = Fill(c, DrawComposition(rng), -1, rng);
+    if (objects.empty()) continue;
+    TypeCounts counts;
+    for (const DomainObject& o : objects) counts[catalog_.type(static_cast<size_t>(o.type)).name] += 1.0;
+    training.push_back(counts);
+  }
+  return training;
+}
+
+}  // namespace rummage

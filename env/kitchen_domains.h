@@ -1,0 +1,74 @@
+// The domain generator of the paper's Section IV experiment: a fixed universe of 9 kitchen types, 10 containers
+// of fixed varied sizes, and contents drawn from a documented ground-truth co-occurrence model.
+//
+// Ground truth: each container gets a theme (drinkware, dishes, pantry, cleaning, cookware) with fixed
+// probabilities; its composition is theta ~ Dirichlet(concentration * theme mean), so types of one theme co-occur.
+// It is then filled as people fill shelves: types drawn from theta are placed back to front, left to right, side by
+// side across the shelf with a random 0-2 cm depth gap, until a drawn type does not fit or the footprints cover a random fraction
+// (uniform in [min_fill, max_fill]) of the floor. The target is always hidden at the start: a target object in
+// the front layer is replaced by the largest non-target type that fits in its place. If then no container hides
+// a target, one container (chosen with probability proportional to its theta of the target, among those where the
+// target fits) is refilled to the brim with the target drawn first, so it sits at the back, until something hides
+// it.
+// Training containers come from the same model.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/random.h"
+#include "env/domain.h"
+#include "inference/catalog.h"
+#include "inference/packing.h"
+#include "inference/prior_fit.h"
+
+namespace rummage {
+
+struct KitchenDomainOptions {
+  int containers = 10;            // how many of the fixed containers to use, 1..10
+  double resolution = 0.02;       // map resolution of each container, metres
+  double min_fill = 0.25;         // floor fraction at which filling may stop, in (0, 1]
+  double max_fill = 0.7;
+  double concentration = 6.0;     // Dirichlet concentration around the theme mean, > 0
+
+  bool IsValid(std::string* error) const;
+};
+
+class KitchenDomainGenerator {
+ public:
+  // Throws InputError(source, "catalog", ...) if the catalog lacks one of the 9 kitchen types.
+  KitchenDomainGenerator(const Catalog& catalog, const KitchenDomainOptions& options, const std::string& source);
+
+  // Domain `index` of a suite: a function of (seed, index, target) only. Throws InputError if the target fits in
+  // no container.
+  Domain Generate(uint64_t seed, uint64_t index, int target_type) const;
+  // Fully observed example containers for the maximum-likelihood prior.
+  std::vector<TypeCounts> TrainingContainers(uint64_t seed, int count) const;
+
+  const std::vector<ContainerGeometry>& containers() const { return containers_; }
+  // Whether the type fits in an empty container c.
+  bool Fits(int type, int c) const;
+
+ private:
+  struct Theme {
+    const char* name;
+    double probability;
+    std::vector<double> mean;  // per catalog type
+  };
+  std::vector<DomainObject> Fill(int c, const std::vector<double>& theta, int forced_first, Rng& rng) const;
+  std::vector<double> DrawComposition(Rng& rng) const;
+  DomainObject PlaceInSlot(int type, int c, const Placement& slot, int gap, Rng& rng) const;
+  std::vector<int> VisibleTargets(const std::vector<DomainObject>& objects, int c, int target_type) const;
+  void HideTargets(std::vector<DomainObject>& objects, int c, int target_type) const;
+
+  const Catalog& catalog_;
+  KitchenDomainOptions options_;
+  std::string source_;
+  std::vector<ContainerGeometry> containers_;
+  std::vector<Theme> themes_;
+  std::vector<std::unique_ptr<PackingSpace>> fill_spaces_;  // per container, empty, at 1 cm
+};
+
+}  // namespace rummage

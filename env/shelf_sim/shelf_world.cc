@@ -1,0 +1,122 @@
+#include "env/shelf_sim/shelf_world.h"
+
+#include <cmath>
+
+#include "core/front_view.h"
+
+namespace rummage {
+namespace {
+
+FrontViewGrid GridOf(const ContainerGeometry& c) {
+  const std::array<int, 3> cells = c.Cells();
+  return FrontViewGrid{cells[0], c.resolution, c.interior[1]};
+}
+
+}  // namespace
+
+ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options)
+    : domain_(domain),
+      options_(options),
+      removed_(domain.objects.size(), false),
+      seen_(domain.objects.size(), false) {
+  for (const ContainerGeometry& c : domain_.containers) {
+    const FrontViewGrid grid = GridOf(c);
+    reported_depth_.emplace_back(static_cast<size_t>(grid.nx), 0.0);
+  }
+}
+
+double ShelfWorld::ActionCost(const Action& action) const {
+  if (action.kind == Action::Kind::kLook) return options_.look_cost;
+  if (options_.cost_model == ShelfWorldOptions::CostModel::kUnit) return 1.0;
+  if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
+  return 0.5 + 50.0 * domain_.objects[static_cast<size_t>(action.object)].box.Volume();
+}
+
+bool ShelfWorld::Blocked(int object) const {
+  const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
+  for (int other : domain_.ObjectsIn(o.container)) {
+    if (other == object || removed_[static_cast<size_t>(other)]) continue;
+    const Box3& b = domain_.objects[static_cast<size_t>(other)].box;
+    const bool in_front = b.min[1] < o.box.min[1];
+    const bool x_overlap = b.min[0] < o.box.max[0] - 1e-9 && o.box.min[0] < b.max[0] - 1e-9;
+    if (in_front && x_overlap) return true;
+  }
+  return false;
+}
+
+std::string ShelfWorld::RemoveError(int object) const {
+  if (object < 0 || object >= static_cast<int>(domain_.objects.size())) return "no such object";
+  if (removed_[static_cast<size_t>(object)]) return "object was already removed";
+  if (!seen_[static_cast<size_t>(object)]) return "object has not been seen";
+  if (Blocked(object)) return "another object is in front of it";
+  return "";
+}
+
+std::vector<int> ShelfWorld::RemovableObjects(int container) const {
+  std::vector<int> ids;
+  for (int id : domain_.ObjectsIn(container)) {
+    if (RemoveError(id).empty()) ids.push_back(id);
+  }
+  return ids;
+}
+
+StepResult ShelfWorld::Step(const Action& action) {
+  StepResult result;
+  if (action.kind == Action::Kind::kLook) {
+    if (action.container < 0 || action.container >= num_containers()) {
+      return StepResult{false, "look: no such container", {}, 0.0};
+    }
+    result.observation = View(action.container);
+    result.cost = options_.look_cost;
+    return result;
+  }
+  const std::string error = RemoveError(action.object);
+  if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
+  result.cost = ActionCost(action);
+  removed_[static_cast<size_t>(action.object)] = true;
+  // The robot watches the container while it takes the object out: what the removal uncovers is observed.
+  result.observation = View(domain_.objects[static_cast<size_t>(action.object)].container);
+  return result;
+}
+
+Observation ShelfWorld::View(int c) {
+  const ContainerGeometry& geometry = domain_.containers[static_cast<size_t>(c)];
+  const FrontViewGrid grid = GridOf(geometry);
+  const std::vector<int> ids = domain_.ObjectsIn(c);
+  std::vector<Box3> boxes;
+  std::vector<bool> ignore;
+  for (int id : ids) {
+    boxes.push_back(domain_.objects[static_cast<size_t>(id)].box);
+    ignore.push_back(removed_[static_cast<size_t>(id)]);
+  }
+  const std::vector<RayHit> hits = CastFrontRays(grid, boxes, ignore);
+  Observation observation;
+  for (const RayHit& hit : hits) {
+    if (hit.box < 0) continue;
+    const int id = ids[static_cast<size_t>(hit.box)];
+    if (!seen_[static_cast<size_t>(id)]) {
+      seen_[static_cast<size_t>(id)] = true;
+      const DomainObject& o = domain_.objects[static_cast<size_t>(id)];
+      observation.objects.push_back({id, o.type, c, o.box});
+    }
+  }
+  // New free space per line of sight: the column's full-height slab, merged over neighbouring columns alike.
+  std::vector<double>& reported = reported_depth_[static_cast<size_t>(c)];
+  const double r = grid.resolution, height = geometry.interior[2];
+  int i = 0;
+  while (i < grid.nx) {
+    const double from = reported[static_cast<size_t>(i)], to = hits[static_cast<size_t>(i)].y;
+    if (to <= from + 1e-12) {
+      ++i;
+      continue;
+    }
+    int end = i + 1;
+    while (end < grid.nx && reported[static_cast<size_t>(end)] == from && hits[static_cast<size_t>(end)].y == to) ++end;
+    observation.free_space.push_back({c, Box3{{i * r, from, 0.0}, {end * r, to, height}}});
+    for (int k = i; k < end; ++k) reported[static_cast<size_t>(k)] = to;
+    i = end;
+  }
+  return observation;
+}
+
+}  // namespace rummage

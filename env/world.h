@@ -1,0 +1,68 @@
+// The World interface every backend implements (the geometric shelf simulator now, the MuJoCo world later).
+// Conventions of the benchmark suites users know: Step(action) returns the observation, its cost and whether
+// it succeeded; a failed precondition is an error the policy sees, never a crash.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/box.h"
+#include "inference/container.h"
+
+namespace rummage {
+
+struct ObjectSighting {
+  int object = -1;     // world-wide object id
+  int type = -1;       // catalog index (recognition is perfect, as in the paper)
+  int container = -1;
+  Box3 box;            // in the container frame
+};
+
+struct FreeSpaceSighting {
+  int container = -1;
+  Box3 box;            // observed empty, container frame
+};
+
+struct PointCloudSighting {
+  int container = -1;
+  std::vector<Eigen::Vector3d> points;  // container frame
+  Eigen::Vector3d origin;               // sensor position, container frame
+  double max_range = 5.0;
+};
+
+struct Observation {
+  std::vector<ObjectSighting> objects;     // newly seen
+  std::vector<FreeSpaceSighting> free_space;  // newly seen to be free
+  std::vector<PointCloudSighting> clouds;  // raw sensor data, for rendering worlds
+};
+
+struct Action {
+  enum class Kind { kLook, kRemove };
+  Kind kind = Kind::kLook;
+  int container = -1;  // kLook
+  int object = -1;     // kRemove
+  static Action Look(int container) { return {Kind::kLook, container, -1}; }
+  static Action Remove(int object) { return {Kind::kRemove, -1, object}; }
+};
+
+struct StepResult {
+  bool ok = true;
+  std::string error;  // why the action was refused (ok == false); the world is unchanged then
+  Observation observation;
+  double cost = 0.0;
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+  virtual int num_containers() const = 0;
+  virtual const ContainerGeometry& container(int c) const = 0;
+  virtual StepResult Step(const Action& action) = 0;
+  // The cost Step would charge for this action (so cost-aware policies can plan with the real costs).
+  virtual double ActionCost(const Action& action) const = 0;
+  // Seen objects of container c that can be taken out now: visible and with nothing in front of them.
+  virtual std::vector<int> RemovableObjects(int container) const = 0;
+};
+
+}  // namespace rummage

@@ -1,0 +1,14 @@
+add_library(rummage_planners
+  search_belief.cc
+  policy_registry.cc
+  plugin_loader.cc
+  policies/policy_helpers.cc
+  policies/systematic_policy.cc
+  policies/greedy_container_policy.cc
+  policies/removal_scoring_policy.cc
+  policies/oracle_policy.cc
+  policies/builtin_policies.cc)
+add_library(rummage::planners ALIAS rummage_planners)
+# The World interface and domain vocabulary come from env's headers; a policy never includes a backend.
+target_link_libraries(rummage_planners PUBLIC rummage::inference rummage::env PRIVATE ${CMAKE_DL_LIBS})
+rummage_set_warnings(rummage_planners)

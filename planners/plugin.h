@@ -1,0 +1,31 @@
+// The plugin ABI: a shared library adds search policies by exporting one C function,
+//
+//   extern "C" const rummage::PluginInfo* rummage_plugin_info();
+//
+// returning a static PluginInfo whose abi_version is RUMMAGE_PLUGIN_ABI_VERSION as seen by the plugin's compiler.
+// Rummage refuses a plugin built against another ABI version. Build plugins against the installed package:
+// find_package(rummage) and link rummage::planners (see planners/plugin_example/).
+#pragma once
+
+#include <string>
+
+#include "planners/policy_registry.h"
+
+// Bump whenever Policy, SearchContext, PolicyRegistry or anything they expose changes layout or meaning.
+#define RUMMAGE_PLUGIN_ABI_VERSION 1
+
+namespace rummage {
+
+struct PluginInfo {
+  int abi_version;
+  const char* name;
+  void (*register_policies)(PolicyRegistry* registry);
+};
+
+// dlopen()s the library and registers its policies. Throws InputError(path, ...) if it cannot be loaded, lacks
+// the entry point, was built for another ABI version, or registers a name that is taken.
+void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry);
+
+}  // namespace rummage
+
+#define RUMMAGE_PLUGIN_ENTRY_POINT "rummage_plugin_info"

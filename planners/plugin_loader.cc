@@ -1,0 +1,44 @@
+#include <dlfcn.h>
+
+#include "core/error.h"
+#include "planners/plugin.h"
+
+namespace rummage {
+
+void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
+  // RTLD_LOCAL: two plugins may use the same internal symbol names. The handle is kept for the process lifetime
+  // because the registered factories live in the library.
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = ::dlerror();
+    throw InputError(path, "", std::string("cannot load plugin: ") + (why ? why : "unknown dlopen error"));
+  }
+  using EntryPoint = const PluginInfo* (*)();
+  void* symbol = ::dlsym(handle, RUMMAGE_PLUGIN_ENTRY_POINT);
+  if (symbol == nullptr) {
+    ::dlclose(handle);
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "not a Rummage plugin: entry point not found");
+  }
+  const PluginInfo* info = reinterpret_cast<EntryPoint>(symbol)();
+  if (info == nullptr || info->register_policies == nullptr) {
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "plugin returned no registration function");
+  }
+  if (info->abi_version != RUMMAGE_PLUGIN_ABI_VERSION) {
+    throw InputError(path, "abi_version",
+                     "plugin was built for plugin ABI " + std::to_string(info->abi_version) + ", this rummage has ABI " +
+                         std::to_string(RUMMAGE_PLUGIN_ABI_VERSION) + "; rebuild it against this version");
+  }
+  // Register into a scratch registry first so a duplicate name leaves the real one untouched.
+  PolicyRegistry staged;
+  for (const PolicyInfo& existing : registry.policies()) staged.Register(existing);
+  const size_t before = staged.policies().size();
+  try {
+    info->register_policies(&staged);
+  } catch (const InputError& e) {
+    throw InputError(path, e.field(), "plugin '" + std::string(info->name ? info->name : "?") +
+                                          "' registers a duplicate or invalid policy");
+  }
+  for (size_t i = before; i < staged.policies().size(); ++i) registry.Register(staged.policies()[i], path);
+}
+
+}  // namespace rummage

@@ -1,0 +1,81 @@
+// Policies that score every removable object by what its removal is predicted to reveal, per unit of its real
+// cost (the world reports costs; with unit costs they rank by the prediction alone):
+//  - expected cost per item (after Dogar et al., "Object search by manipulation"): P(target revealed) / cost;
+//  - information gain: expected reduction of the entropy of the target's location over containers / cost.
+// Predictions come from Algorithm 1's packed configurations. When no removal is predicted to reveal anything
+// (the target would be two layers deep), both fall back to P(target in c) / cost of the container's front object,
+// so they dig where the target most likely is instead of stalling.
+#include <cmath>
+
+#include "planners/policies/builtin_policies.h"
+#include "planners/policies/policy_helpers.h"
+#include "planners/policies/sampling_policy.h"
+
+namespace rummage {
+namespace {
+
+class RemovalScoringPolicy final : public SamplingPolicy {
+ public:
+  RemovalScoringPolicy(const PolicyParams& params, bool information_gain)
+      : SamplingPolicy(params), information_gain_(information_gain) {}
+
+  std::vector<double> Predictions(SearchContext& context) override { return TargetProbability(context); }
+
+  Action Choose(SearchContext& context) override {
+    const std::vector<double> presence = TargetProbability(context);
+    const double entropy = LocationEntropy(presence);
+    std::vector<int> objects;
+    std::vector<double> scores, fallback;
+    for (int c = 0; c < context.world.num_containers(); ++c) {
+      for (int id : context.world.RemovableObjects(c)) {
+        const double cost = std::max(context.world.ActionCost(Action::Remove(id)), 1e-9);
+        double value = 0.0;
+        if (presence[static_cast<size_t>(c)] > 0.0) {
+          const RevealPrediction prediction = PredictReveal(context, id);
+          if (information_gain_) {
+            // Revealed: location known (entropy 0). Not revealed: presence in c drops to p_hidden_after / (1 - p).
+            std::vector<double> after = presence;
+            const double p = prediction.p_reveal;
+            after[static_cast<size_t>(c)] = p < 1.0 ? prediction.p_hidden_after / (1.0 - p) : 0.0;
+            value = entropy - (1.0 - p) * LocationEntropy(after);
+          } else {
+            value = prediction.p_reveal;
+          }
+        }
+        objects.push_back(id);
+        scores.push_back(value / cost);
+        fallback.push_back(presence[static_cast<size_t>(c)] / cost);
+      }
+    }
+    if (objects.empty()) return Action::Look(0);
+    int chosen = ArgmaxWithRandomTies(scores, context.rng);
+    if (scores[static_cast<size_t>(chosen)] <= 1e-12) {
+      // Rank containers by presence, then take that container's largest front object.
+      chosen = ArgmaxWithRandomTies(fallback, context.rng);
+      const SeenObject* seen = context.belief.Find(objects[static_cast<size_t>(chosen)]);
+      const int front = seen ? LargestFrontObject(context, seen->container) : -1;
+      if (front >= 0) return Action::Remove(front);
+    }
+    return Action::Remove(objects[static_cast<size_t>(chosen)]);
+  }
+
+ private:
+  bool information_gain_;
+};
+
+}  // namespace
+
+PolicyInfo ExpectedCostPolicyInfo() {
+  return {"expected-cost",
+          "Expected cost per item (after Dogar et al.): P(target revealed by the removal) / removal cost",
+          {SamplingPolicy::SamplesParam()},
+          [](const PolicyParams& p) { return std::make_unique<RemovalScoringPolicy>(p, false); }};
+}
+
+PolicyInfo InformationGainPolicyInfo() {
+  return {"info-gain", "Expected reduction of the entropy of the target's location per unit removal cost",
+          {SamplingPolicy::SamplesParam()},
+          [](const PolicyParams& p) { return std::make_unique<RemovalScoringPolicy>(p, true); }};
+}
+
+}  // namespace rummage

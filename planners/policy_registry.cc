@@ -1,0 +1,78 @@
+#include "planners/policy_registry.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace rummage {
+
+void PolicyRegistry::Register(PolicyInfo info, const std::string& origin) {
+  if (info.name.empty() || !info.create) throw InputError(origin, "policy", "a policy needs a name and a factory");
+  if (Find(info.name) != nullptr) {
+    throw InputError(origin, info.name, "duplicate policy name (already registered)");
+  }
+  policies_.push_back(std::move(info));
+}
+
+const PolicyInfo* PolicyRegistry::Find(const std::string& name) const {
+  for (const PolicyInfo& info : policies_) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+const PolicyInfo& PolicyRegistry::Require(const std::string& name, const std::string& source,
+                                          const std::string& field) const {
+  if (const PolicyInfo* info = Find(name)) return *info;
+  std::string known;
+  for (const PolicyInfo& info : policies_) known += (known.empty() ? "" : ", ") + info.name;
+  throw InputError(source, field, "unknown policy '" + name + "' (known: " + known + ")");
+}
+
+PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohmann::json& params,
+                                            const std::string& source, const std::string& field) const {
+  const PolicyInfo& info = Require(name, source, field);
+  PolicyParams values;
+  for (const ParamSpec& spec : info.params) values.Set(spec.name, spec.default_value);
+  if (params.is_null()) return values;
+  if (!params.is_object()) throw InputError(source, field, "expected an object of parameters");
+  for (const auto& [key, value] : params.items()) {
+    const std::string where = field + "." + key;
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& s : info.params) {
+      if (s.name == key) spec = &s;
+    }
+    if (spec == nullptr) throw InputError(source, where, "policy '" + name + "' has no parameter '" + key + "'");
+    double v = 0.0;
+    switch (spec->type) {
+      case ParamSpec::Type::kBool:
+        if (!value.is_boolean()) throw InputError(source, where, "expected true or false");
+        v = value.get<bool>() ? 1.0 : 0.0;
+        break;
+      case ParamSpec::Type::kInt:
+        if (!value.is_number_integer()) throw InputError(source, where, "expected an integer");
+        v = static_cast<double>(value.get<int64_t>());
+        break;
+      case ParamSpec::Type::kDouble:
+        if (!value.is_number() || !std::isfinite(value.get<double>())) {
+          throw InputError(source, where, "expected a finite number");
+        }
+        v = value.get<double>();
+        break;
+    }
+    if (spec->type != ParamSpec::Type::kBool && (v < spec->min || v > spec->max)) {
+      throw InputError(source, where,
+                       "out of range [" + std::to_string(spec->min) + ", " + std::to_string(spec->max) + "]");
+    }
+    values.Set(key, v);
+  }
+  return values;
+}
+
+std::unique_ptr<Policy> PolicyRegistry::Create(const std::string& name, const PolicyParams& params) const {
+  const PolicyInfo* info = Find(name);
+  if (info == nullptr) throw InputError("policy", name, "unknown policy");
+  return info->create(params);
+}
+
+}  // namespace rummage
