@@ -6,6 +6,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Shared libraries: a policy plugin and the rummage program must share one copy of the registry, the policy
+# base class and the belief code. Installed binaries find them through a relative RPATH.
+set(BUILD_SHARED_LIBS ON)
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(RUMMAGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUMMAGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
@@ -24,6 +29,8 @@ add_subdirectory(env)
 add_subdirectory(planners)
 add_subdirectory(benchmark)
 add_subdirectory(cli)
+
+include(cmake/install.cmake)
 
 if(RUMMAGE_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,8 @@ add_library(rummage_core
   atomic_file.cc
   front_view.cc)
 add_library(rummage::core ALIAS rummage_core)
-target_include_directories(rummage_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+set_target_properties(rummage_core PROPERTIES EXPORT_NAME core)
+target_include_directories(rummage_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rummage>)
 target_link_libraries(rummage_core PUBLIC nlohmann_json::nlohmann_json)
 rummage_set_warnings(rummage_core)

@@ -3,6 +3,7 @@ add_library(rummage_env
   domain.cc
   kitchen_domains.cc)
 add_library(rummage::env ALIAS rummage_env)
+set_target_properties(rummage_env PROPERTIES EXPORT_NAME env)
 target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core)
 rummage_set_warnings(rummage_env)
 

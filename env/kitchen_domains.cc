@@ -13,16 +13,16 @@ namespace {
 
 // Interior sizes (width, depth, height) of the ten fixed containers: deep and shallow, tall and low, so that the
 // large types fit in some of them only.
-constexpr std::array<std::array<double, 3>, 10> kContainerSizes = {{{0.60, 0.40, 0.30},
-                                                                    {0.80, 0.35, 0.25},
-                                                                    {0.50, 0.45, 0.35},
-                                                                    {0.70, 0.30, 0.20},
-                                                                    {0.40, 0.40, 0.40},
-                                                                    {0.90, 0.40, 0.30},
-                                                                    {0.60, 0.26, 0.30},
-                                                                    {0.50, 0.30, 0.14},
-                                                                    {0.70, 0.45, 0.30},
-                                                                    {0.46, 0.34, 0.25}}};
+constexpr std::array<std::array<double, 3>, 10> kContainerSizes = {{{0.48, 0.34, 0.30},
+                                                                    {0.60, 0.30, 0.25},
+                                                                    {0.40, 0.38, 0.35},
+                                                                    {0.56, 0.26, 0.20},
+                                                                    {0.36, 0.36, 0.40},
+                                                                    {0.64, 0.34, 0.30},
+                                                                    {0.44, 0.24, 0.30},
+                                                                    {0.40, 0.28, 0.14},
+                                                                    {0.52, 0.38, 0.30},
+                                                                    {0.36, 0.30, 0.25}}};
 
 // Theme name, probability, then weights over the kitchen types (normalised below).
 struct ThemeSpec {
@@ -131,14 +131,13 @@ bool KitchenDomainGenerator::Fits(int type, int c) const {
 }
 
 std::vector<DomainObject> KitchenDomainGenerator::Fill(int c, const std::vector<double>& theta, int forced_first,
-                                                       Rng& rng) const {
+                                                       bool brim, Rng& rng) const {
   const ContainerGeometry& geometry = containers_[static_cast<size_t>(c)];
   Packer packer(*fill_spaces_[static_cast<size_t>(c)]);
   const double floor_area = geometry.interior[0] * geometry.interior[1];
-  // A container refilled around a forced target is filled to the brim (types that do not fit are skipped, up to
-  // kMaxMisses in a row), so that rows in front can hide it; others stop at a random fill fraction or at the
-  // first type that does not fit.
-  const bool brim = forced_first >= 0;
+  // Filling stops at a random fill fraction or at the first type that does not fit. Filling "to the brim" (the
+  // last resort for hiding a target) skips types that do not fit instead, up to kMaxMisses in a row, then packs
+  // every type that still fits.
   const double fill = brim ? 1.0 : options_.min_fill + (options_.max_fill - options_.min_fill) * rng.Uniform();
   constexpr int kMaxMisses = 12;
   int misses = 0;
@@ -170,7 +169,7 @@ std::vector<DomainObject> KitchenDomainGenerator::Fill(int c, const std::vector<
       break;
     }
     misses = 0;
-    objects.push_back(PlaceInSlot(type, c, slot, gap, rng));
+    objects.push_back(PlaceInSlot(type, c, slot, rng));
     covered += (objects.back().box.max[0] - objects.back().box.min[0]) * (objects.back().box.max[1] - objects.back().box.min[1]);
   }
   if (brim) {
@@ -181,18 +180,21 @@ std::vector<DomainObject> KitchenDomainGenerator::Fill(int c, const std::vector<
     for (int type : order) {
       if (type == forced_first) continue;
       Placement slot;
-      while (packer.TryPlace(type * (kGapCells + 1), &slot)) objects.push_back(PlaceInSlot(type, c, slot, 0, rng));
+      while (packer.TryPlace(type * (kGapCells + 1), &slot)) objects.push_back(PlaceInSlot(type, c, slot, rng));
     }
   }
   return objects;
 }
 
-DomainObject KitchenDomainGenerator::PlaceInSlot(int type, int c, const Placement& slot, int gap, Rng& rng) const {
+DomainObject KitchenDomainGenerator::PlaceInSlot(int type, int c, const Placement& slot, Rng& rng) const {
   const auto& size = catalog_.type(static_cast<size_t>(type)).size;
   const double sx = slot.rotated ? size[1] : size[0], sy = slot.rotated ? size[0] : size[1];
-  // The object sits at the left of its slot, the depth gap in front of or behind it at random.
+  // The object stands at the left of its slot, at the back or the front of it at random (the slot is deeper than
+  // the object by the random gap, or wider when the packer turned it).
   const double x0 = slot.i * kFillResolution;
-  const double y1 = (slot.j + slot.fy) * kFillResolution - (rng.Below(2) == 0 ? 0.0 : gap * kFillResolution);
+  const double back = (slot.j + slot.fy) * kFillResolution;
+  const double slack = std::max(0.0, slot.fy * kFillResolution - sy);
+  const double y1 = back - (rng.Below(2) == 0 ? 0.0 : slack);
   return {type, c, Box3{{x0, y1 - sy, 0.0}, {x0 + sx, y1, size[2]}}};
 }
 
@@ -254,20 +256,22 @@ Domain KitchenDomainGenerator::Generate(uint64_t seed, uint64_t index, int targe
   bool present = false;
   for (int c = 0; c < static_cast<int>(containers_.size()); ++c) {
     thetas.push_back(DrawComposition(rng));
-    contents.push_back(Fill(c, thetas.back(), -1, rng));
+    contents.push_back(Fill(c, thetas.back(), -1, false, rng));
     HideTargets(contents.back(), c, target_type);
     for (const DomainObject& o : contents.back()) present |= o.type == target_type;
   }
   // No hidden target anywhere: put one at the back of a container that likes the type (probability proportional
   // to its theta of the target, among containers it fits in), refilling until something hides it.
-  // A container that failed to hide it kMaxTries times is given up (it may be too shallow to hide anything).
-  constexpr int kMaxTries = 10;
+  // Refills use the usual random fill fraction, so the container that hides the target is full only as often as
+  // hiding needs; after kMaxTries failures a container is filled to the brim, after 2 kMaxTries it is given up
+  // (it may be too shallow to hide anything).
+  constexpr int kMaxTries = 20;
   std::vector<int> failures(containers_.size(), 0);
   while (!present) {
     std::vector<double> weight(containers_.size(), 0.0);
     double total = 0.0;
     for (size_t c = 0; c < containers_.size(); ++c) {
-      if (Fits(target_type, static_cast<int>(c)) && failures[c] < kMaxTries) {
+      if (Fits(target_type, static_cast<int>(c)) && failures[c] < 2 * kMaxTries) {
         total += weight[c] = std::max(thetas[c][static_cast<size_t>(target_type)], 1e-12);
       }
     }
@@ -281,7 +285,8 @@ Domain KitchenDomainGenerator::Generate(uint64_t seed, uint64_t index, int targe
       running += weight[c];
       if (u < running) break;
     }
-    std::vector<DomainObject> refill = Fill(static_cast<int>(chosen), thetas[chosen], target_type, rng);
+    std::vector<DomainObject> refill =
+        Fill(static_cast<int>(chosen), thetas[chosen], target_type, failures[chosen] >= kMaxTries, rng);
     if (!refill.empty() && refill.front().type == target_type &&
         VisibleTargets(refill, static_cast<int>(chosen), target_type).empty()) {
       contents[chosen] = std::move(refill);
@@ -304,7 +309,7 @@ std::vector<TypeCounts> KitchenDomainGenerator::TrainingContainers(uint64_t seed
   std::vector<TypeCounts> training;
   while (static_cast<int>(training.size()) < count) {
     const int c = static_cast<int>(rng.Below(containers_.size()));
-    const std::vector<DomainObject> objects = Fill(c, DrawComposition(rng), -1, rng);
+    const std::vector<DomainObject> objects = Fill(c, DrawComposition(rng), -1, false, rng);
     if (objects.empty()) continue;
     TypeCounts counts;
     for (const DomainObject& o : objects) counts[catalog_.type(static_cast<size_t>(o.type)).name] += 1.0;

@@ -8,8 +8,8 @@
 // (uniform in [min_fill, max_fill]) of the floor. The target is always hidden at the start: a target object in
 // the front layer is replaced by the largest non-target type that fits in its place. If then no container hides
 // a target, one container (chosen with probability proportional to its theta of the target, among those where the
-// target fits) is refilled to the brim with the target drawn first, so it sits at the back, until something hides
-// it.
+// target fits) is refilled with the target drawn first, so it sits at the back, until what is drawn in front of it
+// hides it (after 20 failures the container is filled to the brim instead, a last resort).
 // Training containers come from the same model.
 #pragma once
 
@@ -57,9 +57,9 @@ class KitchenDomainGenerator {
     double probability;
     std::vector<double> mean;  // per catalog type
   };
-  std::vector<DomainObject> Fill(int c, const std::vector<double>& theta, int forced_first, Rng& rng) const;
+  std::vector<DomainObject> Fill(int c, const std::vector<double>& theta, int forced_first, bool brim, Rng& rng) const;
   std::vector<double> DrawComposition(Rng& rng) const;
-  DomainObject PlaceInSlot(int type, int c, const Placement& slot, int gap, Rng& rng) const;
+  DomainObject PlaceInSlot(int type, int c, const Placement& slot, Rng& rng) const;
   std::vector<int> VisibleTargets(const std::vector<DomainObject>& objects, int c, int target_type) const;
   void HideTargets(std::vector<DomainObject>& objects, int c, int target_type) const;
 

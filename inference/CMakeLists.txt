@@ -12,6 +12,7 @@ add_library(rummage_inference
   contents_estimate.cc
   container_belief.cc)
 add_library(rummage::inference ALIAS rummage_inference)
+set_target_properties(rummage_inference PROPERTIES EXPORT_NAME inference)
 target_link_libraries(rummage_inference
   PUBLIC rummage::core Eigen3::Eigen
   PRIVATE Ceres::ceres rummage_octomap)

@@ -9,6 +9,7 @@ add_library(rummage_planners
   policies/oracle_policy.cc
   policies/builtin_policies.cc)
 add_library(rummage::planners ALIAS rummage_planners)
+set_target_properties(rummage_planners PROPERTIES EXPORT_NAME planners)
 # The World interface and domain vocabulary come from env's headers; a policy never includes a backend.
 target_link_libraries(rummage_planners PUBLIC rummage::inference rummage::env PRIVATE ${CMAKE_DL_LIBS})
 rummage_set_warnings(rummage_planners)

@@ -39,9 +39,11 @@ void ExpectInputError(const std::function<void()>& fn, const std::vector<std::st
 }
 
 std::string WriteTempFile(const std::string& name, const std::string& text) {
+  // Per test, so parallel ctest runs do not share files; suite set-up code runs outside any test.
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rummage_tests" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
+  const std::string leaf = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name()
+                                           : std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + ".setup";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rummage_tests" / leaf;
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / name;
   std::ofstream(path) << text;

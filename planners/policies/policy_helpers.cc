@@ -116,15 +116,9 @@ RevealPrediction PredictReveal(SearchContext& context, int object) {
   return prediction;
 }
 
-double LocationEntropy(const std::vector<double>& presence) {
-  double total = 0.0;
-  for (double p : presence) total += p;
-  if (total <= 0.0) return 0.0;
-  double h = 0.0;
-  for (double p : presence) {
-    if (p > 0.0) h -= (p / total) * std::log(p / total);
-  }
-  return h;
+double PresenceEntropy(double p) {
+  if (!(p > 0.0) || !(p < 1.0)) return 0.0;
+  return -p * std::log(p) - (1.0 - p) * std::log1p(-p);
 }
 
 }  // namespace rummage

@@ -33,7 +33,9 @@ struct RevealPrediction {
 };
 RevealPrediction PredictReveal(SearchContext& context, int object);
 
-// Entropy (nats) of the target's location over containers, from per-container presence probabilities.
-double LocationEntropy(const std::vector<double>& presence);
+// Entropy (nats) of whether a target hides in a container with presence probability p. The model treats
+// containers as independent, so the entropy of the target's location is the sum of these over containers and a
+// removal in container c changes only c's term.
+double PresenceEntropy(double p);
 
 }  // namespace rummage

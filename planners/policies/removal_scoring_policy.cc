@@ -1,7 +1,8 @@
 // Policies that score every removable object by what its removal is predicted to reveal, per unit of its real
 // cost (the world reports costs; with unit costs they rank by the prediction alone):
 //  - expected cost per item (after Dogar et al., "Object search by manipulation"): P(target revealed) / cost;
-//  - information gain: expected reduction of the entropy of the target's location over containers / cost.
+//  - information gain: expected reduction of the entropy of the target's location / cost, the location being
+//    whether a target hides in each container (independent, as in the model), so a removal in c changes c's term.
 // Predictions come from Algorithm 1's packed configurations. When no removal is predicted to reveal anything
 // (the target would be two layers deep), both fall back to P(target in c) / cost of the container's front object,
 // so they dig where the target most likely is instead of stalling.
@@ -23,7 +24,6 @@ class RemovalScoringPolicy final : public SamplingPolicy {
 
   Action Choose(SearchContext& context) override {
     const std::vector<double> presence = TargetProbability(context);
-    const double entropy = LocationEntropy(presence);
     std::vector<int> objects;
     std::vector<double> scores, fallback;
     for (int c = 0; c < context.world.num_containers(); ++c) {
@@ -33,11 +33,10 @@ class RemovalScoringPolicy final : public SamplingPolicy {
         if (presence[static_cast<size_t>(c)] > 0.0) {
           const RevealPrediction prediction = PredictReveal(context, id);
           if (information_gain_) {
-            // Revealed: location known (entropy 0). Not revealed: presence in c drops to p_hidden_after / (1 - p).
-            std::vector<double> after = presence;
+            // Revealed: presence known (entropy 0). Not revealed: presence drops to p_hidden_after / (1 - p).
             const double p = prediction.p_reveal;
-            after[static_cast<size_t>(c)] = p < 1.0 ? prediction.p_hidden_after / (1.0 - p) : 0.0;
-            value = entropy - (1.0 - p) * LocationEntropy(after);
+            const double after = p < 1.0 ? prediction.p_hidden_after / (1.0 - p) : 0.0;
+            value = PresenceEntropy(presence[static_cast<size_t>(c)]) - (1.0 - p) * PresenceEntropy(after);
           } else {
             value = prediction.p_reveal;
           }

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs this build into a scratch prefix, builds planners/plugin_example against it with find_package(rummage),
+# then loads and runs the plugin with the installed rummage; also checks the plugin errors.
+set -euo pipefail
+build_dir=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+cmake -S "$source_dir/planners/plugin_example" -B "$work/plugin" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/plugin" >/dev/null
+cmake -S "$source_dir/planners/plugin_example" -B "$work/plugin-abi" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DEXAMPLE_PLUGIN_ABI=999 >/dev/null
+cmake --build "$work/plugin-abi" >/dev/null
+rummage="$work/prefix/bin/rummage"
+plugin="$work/plugin/librummage_example_plugin.so"
+
+"$rummage" policies --plugin "$plugin" | grep -q '^nearest-first:' || fail "plugin policy not listed"
+
+cat > "$work/suite.json" <<SUITE
+{"name": "plugin-test", "world": "shelf", "catalog": "$source_dir/models/objects/catalog.json",
+ "generator": {"name": "kitchen"}, "targets": [{"type": "cup"}], "trials": 3, "seed": 1,
+ "policies": [{"name": "nearest-first", "params": {"min_probability": 0.1}}, {"name": "sim"}]}
+SUITE
+"$rummage" bench run "$work/suite.json" -o "$work/results" --plugin "$plugin" --no-progress >/dev/null
+[ "$(grep -c '"policy":"nearest-first"' "$work/results/trials.jsonl")" -eq 3 ] || fail "plugin trials missing"
+grep '"policy":"nearest-first"' "$work/results/trials.jsonl" | grep -q '"found":true' || fail "plugin never found the target"
+
+expect_error() {  # expect_error FRAGMENT ARGS...: exit code 2 and one line naming the fragment
+  local fragment=$1; shift
+  set +e
+  err=$("$rummage" "$@" 2>&1 >/dev/null)
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] || fail "expected exit 2 for '$fragment', got $code: $err"
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "not one line: $err"
+  printf '%s' "$err" | grep -q -- "$fragment" || fail "expected '$fragment' in: $err"
+}
+expect_error "plugin ABI 999" policies --plugin "$work/plugin-abi/librummage_example_plugin.so"
+expect_error "duplicate" policies --plugin "$plugin" --plugin "$plugin"
+expect_error "cannot load plugin" policies --plugin "$work/no-such-plugin.so"
+expect_error "entry point not found" policies --plugin "$(ls /lib/x86_64-linux-gnu/libm.so.6 /usr/lib/*/libm.so.6 2>/dev/null | head -n 1)"
+expect_error "unknown policy 'nearest-first'" bench run "$work/suite.json" -o "$work/results2"
+echo "plugin test passed"

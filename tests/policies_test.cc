@@ -1,0 +1,199 @@
+// Each built-in policy on small hand-made domains where the right choice is known.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "env/shelf_sim/shelf_world.h"
+#include "inference/prior_fit.h"
+#include "planners/policy_registry.h"
+#include "planners/search_belief.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+const Catalog& KitchenCatalog() {
+  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
+  return catalog;
+}
+
+const CompositionPrior& KitchenPrior() {
+  static const CompositionPrior prior = [] {
+    std::vector<std::string> types;
+    for (const ObjectType& t : KitchenCatalog().types()) types.push_back(t.name);
+    return FitPrior(types, LoadTrainingContainers(testing::SourcePath("models/training/kitchen-example.json")),
+                    PriorFitOptions{});
+  }();
+  return prior;
+}
+
+int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+
+// A row of objects of one type side by side along the front of container c, starting at x = 0, depth y0.
+void AddRow(Domain& d, int c, const char* type, int count, double y0 = 0.0) {
+  const auto& size = KitchenCatalog().type(static_cast<size_t>(Type(type))).size;
+  for (int i = 0; i < count; ++i) {
+    d.objects.push_back({Type(type), c, Box3{{i * size[0], y0, 0.0}, {(i + 1) * size[0], y0 + size[1], size[2]}}});
+  }
+}
+
+// Runs one policy on one domain, as the suite runner does (all containers looked at first).
+class Harness {
+ public:
+  Harness(Domain domain, const std::string& policy, uint64_t seed,
+          ShelfWorldOptions options = ShelfWorldOptions{})
+      : domain_(std::move(domain)), world_(domain_, options), rng_(seed) {
+    PolicyRegistry registry;
+    RegisterBuiltinPolicies(registry);
+    policy_ = registry.Create(policy, registry.ValidateParams(policy, nullptr, "test", "policy"));
+    belief_ = std::make_unique<SearchBelief>(KitchenPrior(), KitchenCatalog(), domain_.containers,
+                                             policy_->posterior_options());
+    context_ = std::make_unique<SearchContext>(
+        SearchContext{world_, *belief_, domain_.target_type, rng_, policy_->needs_ground_truth() ? &domain_ : nullptr, ""});
+    for (int c = 0; c < world_.num_containers(); ++c) belief_->Apply(world_.Step(Action::Look(c)).observation);
+    policy_->Reset(*context_);
+  }
+
+  Action Choose() { return policy_->Choose(*context_); }
+  int ContainerOf(const Action& a) const { return domain_.objects.at(static_cast<size_t>(a.object)).container; }
+
+  // Steps until the target is seen; returns the containers removals came from.
+  std::vector<int> Run(int budget = 100) {
+    std::vector<int> containers;
+    while (!belief_->TypeSeen(domain_.target_type) && static_cast<int>(containers.size()) < budget) {
+      const Action a = Choose();
+      EXPECT_EQ(a.kind, Action::Kind::kRemove);
+      const StepResult r = world_.Step(a);
+      EXPECT_TRUE(r.ok) << r.error;
+      if (!r.ok) break;
+      containers.push_back(ContainerOf(a));
+      belief_->MarkRemoved(a.object);
+      belief_->Apply(r.observation);
+    }
+    return containers;
+  }
+
+ private:
+  Domain domain_;
+  ShelfWorld world_;
+  Rng rng_;
+  std::unique_ptr<Policy> policy_;
+  std::unique_ptr<SearchBelief> belief_;
+  std::unique_ptr<SearchContext> context_;
+};
+
+TEST(SimGeomPolicyTest, SkipsAContainerWhoseHiddenSpaceCannotHoldTheTarget) {
+  // Both containers show the same four cans across the front. Behind them, container 0 has 21 cm of depth (a
+  // 24 cm pot cannot fit), container 1 has 27 cm. The pot is in container 1.
+  Domain d;
+  d.containers = {ContainerGeometry{"shallow", {0.40, 0.28, 0.30}, 0.02},
+                  ContainerGeometry{"deep", {0.40, 0.34, 0.30}, 0.02}};
+  AddRow(d, 0, "can", 4);
+  AddRow(d, 1, "can", 4);
+  d.objects.push_back({Type("pot"), 1, Box3{{0.0, 0.09, 0.0}, {0.24, 0.33, 0.16}}});
+  d.target_type = Type("pot");
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    Harness sim_geom(d, "sim-geom", seed);
+    EXPECT_EQ(sim_geom.ContainerOf(sim_geom.Choose()), 1) << "seed " << seed;
+  }
+  // Sim cannot tell them apart: over seeds it picks both.
+  std::set<int> sim_choices;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    Harness sim(d, "sim", seed);
+    sim_choices.insert(sim.ContainerOf(sim.Choose()));
+  }
+  EXPECT_EQ(sim_choices.size(), 2u);
+}
+
+TEST(SimPolicyTest, SearchesWhereTheTargetsCompanionsAre) {
+  // Training: cups come with glasses, not with detergent. Same geometry, different visible types.
+  Domain d;
+  d.containers = {ContainerGeometry{"detergents", {0.40, 0.34, 0.30}, 0.02},
+                  ContainerGeometry{"glasses", {0.40, 0.34, 0.30}, 0.02}};
+  AddRow(d, 0, "detergent", 4);
+  AddRow(d, 1, "glass", 5);
+  d.objects.push_back({Type("cup"), 1, Box3{{0.0, 0.20, 0.0}, {0.08, 0.28, 0.10}}});
+  d.target_type = Type("cup");
+  for (const char* policy : {"sim", "sim-geom"}) {
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+      Harness h(d, policy, seed);
+      EXPECT_EQ(h.ContainerOf(h.Choose()), 1) << policy << " seed " << seed;
+    }
+  }
+}
+
+TEST(SystematicPolicyTest, EmptiesOneContainerBeforeTheNext) {
+  Domain d;
+  d.containers = {ContainerGeometry{"a", {0.40, 0.30, 0.30}, 0.02}, ContainerGeometry{"b", {0.40, 0.30, 0.30}, 0.02},
+                  ContainerGeometry{"c", {0.40, 0.30, 0.30}, 0.02}};
+  for (int c = 0; c < 3; ++c) AddRow(d, c, "bowl", 2);
+  d.objects.push_back({Type("cup"), 2, Box3{{0.0, 0.20, 0.0}, {0.08, 0.28, 0.10}}});
+  d.target_type = Type("cup");
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    Harness h(d, "systematic", seed);
+    const std::vector<int> containers = h.Run();
+    ASSERT_FALSE(containers.empty());
+    // Non-interleaved: once the policy leaves a container it never comes back.
+    std::set<int> left;
+    for (size_t i = 1; i < containers.size(); ++i) {
+      if (containers[i] != containers[i - 1]) {
+        left.insert(containers[i - 1]);
+        EXPECT_FALSE(left.count(containers[i])) << "seed " << seed;
+      }
+    }
+    EXPECT_EQ(containers.back(), 2);
+  }
+}
+
+TEST(OraclePolicyTest, RemovesOnlyWhatBlocksTheCheapestView) {
+  // Two cups: one behind two objects in container 0, one behind a single can in container 1.
+  Domain d;
+  d.containers = {ContainerGeometry{"two", {0.40, 0.40, 0.30}, 0.02}, ContainerGeometry{"one", {0.40, 0.40, 0.30}, 0.02}};
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.0, 0.0, 0.0}, {0.16, 0.16, 0.08}}});
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.0, 0.16, 0.0}, {0.16, 0.32, 0.08}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.32, 0.0}, {0.10, 0.40, 0.10}}});
+  AddRow(d, 1, "bowl", 2);
+  d.objects.push_back({Type("cup"), 1, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
+  d.target_type = Type("cup");
+  Harness h(d, "oracle", 1);
+  EXPECT_EQ(h.Run(), (std::vector<int>{1}));
+}
+
+TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
+  // A can in front of a deep shadow, a bowl against the back wall (nothing can be behind it).
+  Domain d;
+  d.containers = {ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02}};
+  d.objects.push_back({Type("glass"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.12}}});
+  d.objects.push_back({Type("glass"), 0, Box3{{0.07, 0.0, 0.0}, {0.14, 0.07, 0.12}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.22, 0.18, 0.0}, {0.38, 0.34, 0.08}}});
+  d.target_type = Type("cup");
+  for (const char* policy : {"expected-cost", "info-gain"}) {
+    Harness h(d, policy, 3);
+    const Action a = h.Choose();
+    ASSERT_EQ(a.kind, Action::Kind::kRemove) << policy;
+    EXPECT_NE(a.object, 3) << policy << " chose the bowl, behind which nothing fits";
+    EXPECT_EQ(h.Run().size(), 1u) << policy;
+  }
+}
+
+TEST(PolicyRegistryTest, ParametersAreTypedAndRanged) {
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  EXPECT_EQ(registry.ValidateParams("sim-geom", nlohmann::json{{"samples", 50}}, "s.json", "policies[2].params")
+                .Int("samples"),
+            50);
+  EXPECT_EQ(registry.ValidateParams("sim-geom", nullptr, "s.json", "p").Int("samples"), 300);
+  testing::ExpectInputError([&] { registry.ValidateParams("sim-geom", {{"samples", 5}}, "s.json", "p"); },
+                            {"s.json", "p.samples", "out of range"});
+  testing::ExpectInputError([&] { registry.ValidateParams("sim-geom", {{"samples", 0.5}}, "s.json", "p"); },
+                            {"p.samples", "integer"});
+  testing::ExpectInputError([&] { registry.ValidateParams("sim", {{"temperature", 1}}, "s.json", "p"); },
+                            {"p.temperature", "no parameter"});
+  testing::ExpectInputError([&] { registry.Require("greedy", "s.json", "policies[0].name"); },
+                            {"s.json", "policies[0].name", "unknown policy 'greedy'", "sim-geom"});
+  testing::ExpectInputError([&] { RegisterBuiltinPolicies(registry); }, {"systematic", "duplicate"});
+}
+
+}  // namespace
+}  // namespace rummage

@@ -1,0 +1,178 @@
+#include "env/shelf_sim/shelf_world.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "env/kitchen_domains.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+const Catalog& KitchenCatalog() {
+  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
+  return catalog;
+}
+
+int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+
+// One 40 x 30 x 30 cm container: a can at the front left, a cup right behind it, a bowl at the back right.
+Domain HandMadeDomain() {
+  Domain d;
+  d.containers.push_back(ContainerGeometry{"c", {0.40, 0.30, 0.30}, 0.02});
+  d.objects.push_back({Type("can"), 0, Box3{{0.02, 0.02, 0.0}, {0.12, 0.09, 0.11}}});   // 0: front
+  d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.15, 0.0}, {0.11, 0.23, 0.10}}});   // 1: behind the can
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.20, 0.12, 0.0}, {0.36, 0.28, 0.08}}});  // 2: visible
+  d.target_type = Type("cup");
+  return d;
+}
+
+std::vector<int> SeenIds(const Observation& o) {
+  std::vector<int> ids;
+  for (const ObjectSighting& s : o.objects) ids.push_back(s.object);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+TEST(ShelfWorldTest, AnObjectDirectlyBehindAnotherIsNotSeenUntilTheFrontOneIsRemoved) {
+  const Domain domain = HandMadeDomain();
+  ShelfWorld world(domain, ShelfWorldOptions{});
+  const StepResult look = world.Step(Action::Look(0));
+  ASSERT_TRUE(look.ok);
+  EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
+  EXPECT_FALSE(world.IsSeen(1));
+  const StepResult removal = world.Step(Action::Remove(0));
+  ASSERT_TRUE(removal.ok) << removal.error;
+  EXPECT_EQ(removal.cost, 1.0);
+  EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
+}
+
+TEST(ShelfWorldTest, FreeSpaceStopsAtTheFirstObjectAndSpaceBehindStaysUnknown) {
+  const Domain domain = HandMadeDomain();
+  ShelfWorld world(domain, ShelfWorldOptions{});
+  const StepResult look = world.Step(Action::Look(0));
+  for (const FreeSpaceSighting& f : look.observation.free_space) {
+    for (const DomainObject& o : domain.objects) {
+      EXPECT_FALSE(f.box.Overlaps(o.box)) << "free space overlaps an object";
+    }
+    // Nothing behind the can (x in [0.02, 0.12)) may be reported free.
+    if (f.box.min[0] >= 0.02 && f.box.max[0] <= 0.12) {
+      EXPECT_LE(f.box.max[1], 0.02 + 1e-9);
+    }
+  }
+  // Columns with no object at all (x in [0.12, 0.20)) are free to the back wall.
+  bool back_wall = false;
+  for (const FreeSpaceSighting& f : look.observation.free_space) {
+    back_wall |= f.box.min[0] >= 0.12 && f.box.max[0] <= 0.20 && std::abs(f.box.max[1] - 0.30) < 1e-9;
+  }
+  EXPECT_TRUE(back_wall);
+  // Looking again reports nothing new.
+  const StepResult again = world.Step(Action::Look(0));
+  EXPECT_TRUE(again.observation.objects.empty());
+  EXPECT_TRUE(again.observation.free_space.empty());
+}
+
+TEST(ShelfWorldTest, RemovalPreconditionsAreErrorsNotCrashes) {
+  const Domain domain = HandMadeDomain();
+  ShelfWorld world(domain, ShelfWorldOptions{});
+  EXPECT_NE(world.Step(Action::Remove(1)).error.find("not been seen"), std::string::npos);
+  world.Step(Action::Look(0));
+  EXPECT_EQ(world.RemovableObjects(0), (std::vector<int>{0, 2}));
+  EXPECT_NE(world.Step(Action::Remove(7)).error.find("no such object"), std::string::npos);
+  EXPECT_NE(world.Step(Action::Remove(-1)).error.find("no such object"), std::string::npos);
+  EXPECT_NE(world.Step(Action::Look(3)).error.find("no such container"), std::string::npos);
+  ASSERT_TRUE(world.Step(Action::Remove(0)).ok);
+  const StepResult twice = world.Step(Action::Remove(0));
+  EXPECT_FALSE(twice.ok);
+  EXPECT_NE(twice.error.find("already removed"), std::string::npos);
+}
+
+TEST(ShelfWorldTest, AVisibleObjectWithAnotherInFrontCannotBeRemoved) {
+  Domain d = HandMadeDomain();
+  // A tall narrow box in front of the bowl's left edge: the bowl is still seen past it but cannot be pulled out.
+  d.objects.push_back({Type("detergent"), 0, Box3{{0.18, 0.0, 0.0}, {0.25, 0.10, 0.24}}});
+  ShelfWorld world(d, ShelfWorldOptions{});
+  world.Step(Action::Look(0));
+  ASSERT_TRUE(world.IsSeen(2));
+  const StepResult blocked = world.Step(Action::Remove(2));
+  EXPECT_FALSE(blocked.ok);
+  EXPECT_NE(blocked.error.find("in front"), std::string::npos);
+  ASSERT_TRUE(world.Step(Action::Remove(3)).ok);
+  EXPECT_TRUE(world.Step(Action::Remove(2)).ok);
+}
+
+TEST(ShelfWorldTest, VolumeCostModelChargesBigObjectsMore) {
+  const Domain domain = HandMadeDomain();
+  ShelfWorldOptions options;
+  options.cost_model = ShelfWorldOptions::CostModel::kVolume;
+  ShelfWorld world(domain, options);
+  world.Step(Action::Look(0));
+  EXPECT_LT(world.ActionCost(Action::Remove(0)), world.ActionCost(Action::Remove(2)));
+  EXPECT_DOUBLE_EQ(world.Step(Action::Remove(0)).cost, 0.5 + 50.0 * domain.objects[0].box.Volume());
+}
+
+TEST(KitchenDomainsTest, SameSeedSameDomainOtherSeedOtherDomain) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const int pot = Type("pot");
+  const auto a = generator.Generate(5, 17, pot).ToJson(KitchenCatalog());
+  const auto b = generator.Generate(5, 17, pot).ToJson(KitchenCatalog());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, generator.Generate(5, 18, pot).ToJson(KitchenCatalog()));
+  EXPECT_NE(a, generator.Generate(6, 17, pot).ToJson(KitchenCatalog()));
+}
+
+TEST(KitchenDomainsTest, EveryDomainIsValidWithAHiddenTarget) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  for (const char* target : {"cup", "pot"}) {
+    for (uint64_t i = 0; i < 60; ++i) {
+      const Domain domain = generator.Generate(2013, i, Type(target));
+      ASSERT_EQ(domain.containers.size(), 10u);
+      domain.Validate(KitchenCatalog(), "generated");  // throws on overlap, outside, floating, no target
+      ShelfWorld world(domain, ShelfWorldOptions{});
+      for (int c = 0; c < world.num_containers(); ++c) {
+        for (const ObjectSighting& s : world.Step(Action::Look(c)).observation.objects) {
+          ASSERT_NE(s.type, domain.target_type) << target << " visible at the start of domain " << i;
+        }
+      }
+      // And it round-trips through the domain file format.
+      const Domain again = Domain::FromJson(domain.ToJson(KitchenCatalog()), KitchenCatalog(), "json");
+      EXPECT_EQ(again.ToJson(KitchenCatalog()), domain.ToJson(KitchenCatalog()));
+    }
+  }
+}
+
+TEST(KitchenDomainsTest, TrainingContainersAreDeterministicAndNonEmpty) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const auto a = generator.TrainingContainers(3, 9), b = generator.TrainingContainers(3, 9);
+  ASSERT_EQ(a.size(), 9u);
+  EXPECT_EQ(a, b);
+  for (const auto& counts : a) EXPECT_FALSE(counts.empty());
+}
+
+TEST(DomainTest, BadDomainFilesNameTheField) {
+  const Catalog& catalog = KitchenCatalog();
+  const auto parse = [&](const char* text) { Domain::FromJson(nlohmann::json::parse(text), catalog, "d.json"); };
+  const char* containers = R"("containers": [{"name": "c", "interior": [0.4, 0.3, 0.3]}])";
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0.3, 0, 0, 0.45, 0.08, 0.1]}]})").c_str()); },
+      {"d.json", "objects[0].box", "sticks out"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}, {"type": "can", "container": 0, "box": [0.05, 0.05, 0, 0.12, 0.12, 0.11]}]})").c_str()); },
+      {"d.json", "objects[1].box", "overlaps objects[0]"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "unicorn", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      {"d.json", "objects[0].type", "unknown object type"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "pot", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      {"d.json", "target", "no object of the target type"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 4, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      {"d.json", "objects[0].container", "no such container"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0.05, 0.08, 0.08, 0.15]}]})").c_str()); },
+      {"d.json", "objects[0].box", "not on the floor"});
+}
+
+}  // namespace
+}  // namespace rummage
