@@ -17,7 +17,7 @@ PACKAGES=(
   # videos
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # plots
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-numpy
 )
 
 missing=()
@@ -33,7 +33,13 @@ if [ ${#missing[@]} -eq 0 ]; then
 fi
 
 SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+if [ "$(id -u)" -ne 0 ]; then
+  if ! command -v sudo >/dev/null 2>&1; then
+    echo "install-deps: missing packages (${missing[*]}); run as root to install them" >&2
+    exit 1
+  fi
+  SUDO="sudo"
+fi
 echo "install-deps: installing ${missing[*]}" >&2
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
