@@ -5,7 +5,6 @@ find_package(octomap 1.9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
-find_package(spdlog 1.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # OctoMap 1.9.7 exports plain variables, not targets: wrap them once so modules link a target.

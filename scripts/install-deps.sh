@@ -9,7 +9,7 @@ PACKAGES=(
   # inference core
   libeigen3-dev libceres-dev libgoogle-glog-dev libgflags-dev liboctomap-dev
   # command line, JSON, logging
-  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev
   # tests and micro-benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # MuJoCo world, headless EGL rendering (Mesa llvmpipe on CPU-only machines), robot models, planning
