@@ -90,6 +90,13 @@ KitchenDomainGenerator::KitchenDomainGenerator(const Catalog& catalog, const Kit
     }
   }
   for (int c = 0; c < options_.containers; ++c) {
+    // Lines of sight sit at cell centres: a partial last column would hold objects no line of sight can reach.
+    const double columns = kContainerSizes[static_cast<size_t>(c)][0] / options_.resolution;
+    if (std::abs(columns - std::round(columns)) > 1e-6) {
+      throw InputError(source, "generator.resolution",
+                       "must divide every container width (e.g. 0.01, 0.02); it does not divide " +
+                           std::to_string(kContainerSizes[static_cast<size_t>(c)][0]) + " m");
+    }
     containers_.push_back(ContainerGeometry{std::string("shelf-") + static_cast<char>('A' + c),
                                             kContainerSizes[static_cast<size_t>(c)], options_.resolution});
     const ContainerGeometry fine{containers_.back().name, containers_.back().interior, kFillResolution};

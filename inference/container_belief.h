@@ -41,7 +41,8 @@ class ContainerBelief {
 
   // Posterior samples for the current counts; the mode of the previous call warm-starts the optimiser.
   const PosteriorSamples& Posterior(Rng& rng);
-  // Algorithm 1 on the current posterior and map. Cached until the next observation changes either.
+  // Algorithm 1 on the current posterior and map. Cached until the next observation changes either; the
+  // reference is valid only until then.
   const ContentsEstimate& Estimate(Rng& rng, bool keep_configurations = false);
   const PackingSpace& Packing();
 

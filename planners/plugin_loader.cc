@@ -21,11 +21,14 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
   }
   const PluginInfo* info = reinterpret_cast<EntryPoint>(symbol)();
   if (info == nullptr || info->register_policies == nullptr) {
+    ::dlclose(handle);
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "plugin returned no registration function");
   }
   if (info->abi_version != RUMMAGE_PLUGIN_ABI_VERSION) {
+    const int abi = info->abi_version;
+    ::dlclose(handle);
     throw InputError(path, "abi_version",
-                     "plugin was built for plugin ABI " + std::to_string(info->abi_version) + ", this rummage has ABI " +
+                     "plugin was built for plugin ABI " + std::to_string(abi) + ", this rummage has ABI " +
                          std::to_string(RUMMAGE_PLUGIN_ABI_VERSION) + "; rebuild it against this version");
   }
   // Register into a scratch registry first so a duplicate name leaves the real one untouched.
@@ -36,7 +39,9 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
     info->register_policies(&staged);
   } catch (const InputError& e) {
     throw InputError(path, e.field(), "plugin '" + std::string(info->name ? info->name : "?") +
-                                          "' registers a duplicate or invalid policy");
+                                          "' registers a duplicate or invalid policy (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, std::string("plugin registration failed: ") + e.what());
   }
   for (size_t i = before; i < staged.policies().size(); ++i) registry.Register(staged.policies()[i], path);
 }

@@ -142,6 +142,10 @@ TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
        }(),
        "unknown field 'trails'"},
       {R"({"name": "x", "world": "shelf"})", "catalog: missing field"},
+      {SuiteText(1, 1, R"([{"name": "sim", "parmas": {"samples": 50}}])"), "policies[0]: unknown field 'parmas'"},
+      {SuiteText(1, 1, R"([{"name": "sim"}, {"name": "sim", "params": {"samples": 50}}])"), "share the label 'sim'"},
+      {SuiteText(1, 1, R"([{"name": "sim"}, {"name": "sim", "label": "Sim 50", "params": {"samples": 5}}])"),
+       "policies[1].params.samples"},
       {"{\"name\": ", "malformed JSON"},
   };
   for (size_t i = 0; i < cases.size(); ++i) {

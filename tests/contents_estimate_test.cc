@@ -132,7 +132,7 @@ TEST(ContainerBeliefTest, CachesUntilAnObservationChangesSomething) {
   const std::vector<double> first = belief.Estimate(rng).p_in;
   EXPECT_EQ(belief.Estimate(rng).p_in, first);  // cached: no resampling
   belief.MarkFree(Box3{{0.0, 0.0, 0.0}, {5 * kSlot, 2 * kSlot, 0.12}});
-  const ContentsEstimate& after = belief.Estimate(rng);
+  const ContentsEstimate after = belief.Estimate(rng);  // a copy: the next observation drops the cache
   EXPECT_DOUBLE_EQ(after.expected_hidden, 5.0);
   belief.AddObserved(0, 3);
   EXPECT_GT(belief.Estimate(rng).theta_mean[0], after.theta_mean[0]);

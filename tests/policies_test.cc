@@ -177,6 +177,55 @@ TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
   }
 }
 
+// A world that reports a high price for one object: cost-aware policies must plan with the world's real costs.
+class PricedWorld final : public World {
+ public:
+  PricedWorld(ShelfWorld& inner, int expensive, double price) : inner_(inner), expensive_(expensive), price_(price) {}
+  int num_containers() const override { return inner_.num_containers(); }
+  const ContainerGeometry& container(int c) const override { return inner_.container(c); }
+  double ActionCost(const Action& a) const override {
+    return a.kind == Action::Kind::kRemove && a.object == expensive_ ? price_ : inner_.ActionCost(a);
+  }
+  StepResult Step(const Action& a) override {
+    StepResult r = inner_.Step(a);
+    if (r.ok) r.cost = ActionCost(a);
+    return r;
+  }
+  std::vector<int> RemovableObjects(int c) const override { return inner_.RemovableObjects(c); }
+
+ private:
+  ShelfWorld& inner_;
+  int expensive_;
+  double price_;
+};
+
+TEST(ExpectedCostPolicyTest, UsesTheCostsTheWorldReports) {
+  // Two glasses in front of the same deep shadow; either may uncover the cup behind them.
+  Domain d;
+  d.containers = {ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02}};
+  d.objects.push_back({Type("glass"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.12}}});
+  d.objects.push_back({Type("glass"), 0, Box3{{0.07, 0.0, 0.0}, {0.14, 0.07, 0.12}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.20, 0.0}, {0.11, 0.28, 0.10}}});
+  d.target_type = Type("cup");
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  auto first_choice = [&](int expensive, double price) {
+    ShelfWorld shelf(d, ShelfWorldOptions{});
+    PricedWorld world(shelf, expensive, price);
+    const auto policy = registry.Create("expected-cost", registry.ValidateParams("expected-cost", nullptr, "t", "p"));
+    SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
+    Rng rng(5);
+    SearchContext context{world, belief, d.target_type, rng, nullptr, ""};
+    belief.Apply(world.Step(Action::Look(0)).observation);
+    policy->Reset(context);
+    return policy->Choose(context).object;
+  };
+  const int unit_choice = first_choice(-1, 1.0);
+  ASSERT_TRUE(unit_choice == 0 || unit_choice == 1);
+  // Price the preferred glass at 50 units: the other one, nearly as revealing, is now the better buy.
+  EXPECT_EQ(first_choice(unit_choice, 50.0), 1 - unit_choice);
+}
+
 TEST(PolicyRegistryTest, ParametersAreTypedAndRanged) {
   PolicyRegistry registry;
   RegisterBuiltinPolicies(registry);

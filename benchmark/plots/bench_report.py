@@ -33,6 +33,7 @@ PAPER_COLOURS = {"systematic": "red", "sim": "blue", "sim-geom": "black"}
 OTHER_COLOURS = ["tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:gray", "tab:olive",
                  "tab:cyan"]
 FOOTPRINT_POLICIES = ("systematic", "sim", "sim-geom")
+LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
 
 
 class ReportError(Exception):
@@ -68,7 +69,8 @@ def parse_trial(obj):
         warn(f"calibration p/in lengths differ ({len(p)} vs {len(hit)}); using the common prefix")
         n = min(len(p), len(hit))
         p, hit = p[:n], hit[:n]
-    return Trial(policy=str(obj["policy"]), target=str(obj["target"]), domain=int(obj["domain"]),
+    # Policies are told apart by their suite label (one registry name may appear with several parameter sets).
+    return Trial(policy=str(obj.get("policy_label", obj["policy"])), target=str(obj["target"]), domain=int(obj["domain"]),
                  found=bool(obj["found"]), items_moved=int(obj["items_moved"]), removals=removals,
                  calib_p=p, calib_in=hit)
 
@@ -103,7 +105,9 @@ def load_context(path):
             context = json.load(f)
         suite = context["suite"]
         targets = [(str(t["type"]), str(t["label"])) for t in suite["targets"]]
-        policies = [(str(p["name"]), str(p.get("label") or p["name"])) for p in suite["policies"]]
+        policies = [(str(p.get("label") or p["name"]), str(p.get("label") or p["name"])) for p in suite["policies"]]
+        # Trials are keyed by label; the paper's colours and Fig. 5's choice go by registry name.
+        LABEL_TO_NAME.update({str(p.get("label") or p["name"]): str(p["name"]) for p in suite["policies"]})
         containers = [str(c) for c in context.get("containers") or []]
     except OSError as e:
         raise ReportError(f"cannot read {path}: {e.strerror}") from e
@@ -128,7 +132,7 @@ def complete_policies(policies, trials):
 def policy_colours(policies):
     colours, others = {}, iter(OTHER_COLOURS * (1 + len(policies) // len(OTHER_COLOURS)))
     for name, _ in policies:
-        colours[name] = PAPER_COLOURS.get(name) or next(others)
+        colours[name] = PAPER_COLOURS.get(LABEL_TO_NAME.get(name, name)) or next(others)
     return colours
 
 
@@ -244,7 +248,10 @@ def first_trial_by_domain(trials, target_type):
 def shows_ordering(table, domain):
     """True when, on this domain, the paper's strategies present in the data all found the target and
     moved items in the order Sim+Geom <= Sim <= Systematic with at least one strict step (Fig. 5's story)."""
-    present = [p for p in reversed(FOOTPRINT_POLICIES) if p in table]  # sim-geom, sim, systematic
+    label_of = {}
+    for label in table:
+        label_of.setdefault(LABEL_TO_NAME.get(label, label), label)
+    present = [label_of[p] for p in reversed(FOOTPRINT_POLICIES) if p in label_of]  # sim-geom, sim, systematic
     runs = [table[p].get(domain) for p in present]
     if len(runs) < 2 or any(r is None or not r.found for r in runs):
         return False

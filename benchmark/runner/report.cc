@@ -28,6 +28,8 @@ double Percentile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return kNever;
   const double position = q / 100.0 * static_cast<double>(sorted.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(position)), hi = std::min(lo + 1, sorted.size() - 1);
+  const double fraction = position - static_cast<double>(lo);
+  if (fraction == 0.0) return sorted[lo];
   if (std::isinf(sorted[hi]) || std::isinf(sorted[lo])) return kNever;
   return sorted[lo] + (position - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
@@ -82,16 +84,24 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       if (in.peek() == EOF) break;  // a torn last line of a killed run
       throw InputError(trials_path, "line " + std::to_string(line_number), "malformed trial record");
     }
-    Group& g = groups[{record.at("target").get<std::string>(), record.at("policy").get<std::string>()}];
-    const bool found = record.at("found").get<bool>();
-    g.moved.push_back(found ? record.at("items_moved").get<double>() : kNever);
-    g.found += found ? 1 : 0;
-    g.containers += record.at("containers_visited").get<double>();
-    g.cost += record.at("cost").get<double>();
-    g.decisions += record.at("decisions").get<size_t>();
-    g.planning_ms += record.at("timing").at("planning_ms_total").get<double>();
-    for (double p : record.at("calibration").at("p")) g.p.push_back(p);
-    for (int y : record.at("calibration").at("in")) g.truth.push_back(y);
+    try {
+      Group& g = groups[{record.at("target").get<std::string>(),
+                         record.value("policy_label", record.at("policy").get<std::string>())}];
+      const bool found = record.at("found").get<bool>();
+      g.moved.push_back(found ? record.at("items_moved").get<double>() : kNever);
+      g.found += found ? 1 : 0;
+      g.containers += record.at("containers_visited").get<double>();
+      g.cost += record.at("cost").get<double>();
+      g.decisions += record.at("decisions").get<size_t>();
+      g.planning_ms += record.at("timing").at("planning_ms_total").get<double>();
+      const auto& p = record.at("calibration").at("p");
+      const auto& in_c = record.at("calibration").at("in");
+      if (p.size() != in_c.size()) throw InputError(trials_path, "line " + std::to_string(line_number), "calibration.p and calibration.in differ in length");
+      for (double v : p) g.p.push_back(v);
+      for (int y : in_c) g.truth.push_back(y);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(trials_path, "line " + std::to_string(line_number), std::string("bad trial record: ") + e.what());
+    }
     ++trials;
   }
   if (trials == 0) throw InputError(trials_path, "", "no trial records yet: run `rummage bench run` first");
@@ -103,7 +113,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   for (const auto& target : suite["targets"].value()) {
     for (const auto& policy : suite["policies"].value()) {
       const std::string target_name = target.at("type"), policy_name = policy.at("name");
-      const auto it = groups.find({target_name, policy_name});
+      const auto it = groups.find({target_name, policy.value("label", policy_name)});
       if (it == groups.end()) continue;
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());

@@ -1,6 +1,7 @@
 #include "benchmark/runner/results_store.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -63,8 +64,17 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
   }
   fd_ = ::open(trials_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(trials_path, "", std::string("cannot open for appending: ") + std::strerror(errno));
+  // One writer per results directory: a second run would append duplicates.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(trials_path, "", "another `rummage bench run` is writing these results");
+  }
   if (keep < text.size() && ::ftruncate(fd_, static_cast<off_t>(keep)) != 0) {
-    throw InputError(trials_path, "", std::string("cannot cut off the torn last line: ") + std::strerror(errno));
+    const std::string reason = std::strerror(errno);
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(trials_path, "", "cannot cut off the torn last line: " + reason);
   }
   last_sync_ = Now();
 }
@@ -79,11 +89,16 @@ ResultsStore::~ResultsStore() {
 void ResultsStore::Append(const nlohmann::json& record) {
   const std::string line = record.dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
+  const off_t before = ::lseek(fd_, 0, SEEK_END);
   size_t written = 0;
   while (written < line.size()) {
     const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw InputError(TrialsPath(dir_), "", std::string("cannot append: ") + std::strerror(errno));
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "no space written";
+      if (before >= 0) ::ftruncate(fd_, before);  // never leave half a record in the middle of the file
+      throw InputError(TrialsPath(dir_), "", "cannot append: " + reason);
+    }
     written += static_cast<size_t>(n);
   }
   completed_.insert(record.at("trial").get<size_t>());

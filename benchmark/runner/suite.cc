@@ -22,6 +22,21 @@ double OptionalNumber(const JsonField& parent, const char* key, double fallback)
   return parent.Has(key) ? parent[key].AsFiniteDouble() : fallback;
 }
 
+// Refuses keys outside `known`, so a misspelt option is an error instead of a silent default.
+void ExpectOnlyKeys(const JsonField& field, const std::vector<std::string>& known) {
+  field.ExpectObject();
+  for (const auto& [key, value] : field.value().items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) field.Fail("unknown field '" + key + "'");
+  }
+}
+
+// A bounded integer field.
+int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
+  const int64_t v = field.AsNonNegativeInt();
+  if (v < lo || v > hi) field.Fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
 std::string Suite::Hash() const {
@@ -33,13 +48,8 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   suite.path = path;
   suite.json = ReadJsonFile(path);
   const JsonField root(suite.json, path);
-  root.ExpectObject();
-  static const std::vector<std::string> kKnown = {"name", "version", "description", "world", "catalog", "generator",
-                                                  "prior_fit", "cost_model", "policies", "targets", "trials", "seed",
-                                                  "max_removals"};
-  for (const auto& [key, value] : suite.json.items()) {
-    if (std::find(kKnown.begin(), kKnown.end(), key) == kKnown.end()) root.Fail("unknown field '" + key + "'");
-  }
+  ExpectOnlyKeys(root, {"name", "version", "description", "world", "catalog", "generator", "prior_fit",
+                        "cost_model", "policies", "targets", "trials", "seed", "max_removals"});
   suite.name = root["name"].AsString();
   if (root.Has("world")) suite.world = root["world"].AsString();
   if (suite.world != "shelf") {
@@ -50,22 +60,24 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   suite.catalog = Catalog::Load(suite.catalog_path);
 
   const JsonField generator = root["generator"];
-  generator.ExpectObject();
+  ExpectOnlyKeys(generator, {"name", "containers", "training_containers", "resolution", "min_fill", "max_fill",
+                             "concentration"});
   const std::string generator_name = generator["name"].AsString();
   if (generator_name != "kitchen") generator["name"].Fail("unknown domain generator '" + generator_name + "' (known: kitchen)");
-  suite.generator.containers = static_cast<int>(generator.Has("containers") ? generator["containers"].AsNonNegativeInt() : 10);
+  if (generator.Has("containers")) suite.generator.containers = BoundedInt(generator["containers"], 1, 10);
   suite.generator.resolution = OptionalNumber(generator, "resolution", suite.generator.resolution);
   suite.generator.min_fill = OptionalNumber(generator, "min_fill", suite.generator.min_fill);
   suite.generator.max_fill = OptionalNumber(generator, "max_fill", suite.generator.max_fill);
   suite.generator.concentration = OptionalNumber(generator, "concentration", suite.generator.concentration);
-  suite.training_containers =
-      static_cast<int>(generator.Has("training_containers") ? generator["training_containers"].AsNonNegativeInt() : 9);
+  if (generator.Has("training_containers")) {
+    suite.training_containers = BoundedInt(generator["training_containers"], 2, 100000);
+  }
   std::string error;
   if (!suite.generator.IsValid(&error)) generator.Fail(error);
-  if (suite.training_containers < 2) generator["training_containers"].Fail("expected at least 2");
 
   if (root.Has("prior_fit")) {
     const JsonField fit = root["prior_fit"];
+    ExpectOnlyKeys(fit, {"pseudo_count", "shrinkage_strength", "shrinkage_variance"});
     suite.prior_fit.pseudo_count = OptionalNumber(fit, "pseudo_count", suite.prior_fit.pseudo_count);
     suite.prior_fit.shrinkage_strength = OptionalNumber(fit, "shrinkage_strength", suite.prior_fit.shrinkage_strength);
     suite.prior_fit.shrinkage_variance = OptionalNumber(fit, "shrinkage_variance", suite.prior_fit.shrinkage_variance);
@@ -87,6 +99,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   if (policies.Size() == 0) policies.Fail("expected at least one policy");
   for (size_t i = 0; i < policies.Size(); ++i) {
     const JsonField entry = policies[i];
+    ExpectOnlyKeys(entry, {"name", "label", "params"});
     SuitePolicy policy;
     policy.name = entry["name"].AsString();
     registry.Require(policy.name, path, entry["name"].path());
@@ -94,7 +107,9 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
     policy.params = entry.Has("params") ? entry["params"].value() : nlohmann::json();
     policy.values = registry.ValidateParams(policy.name, policy.params, path, entry.path() + ".params");
     for (const SuitePolicy& other : suite.policies) {
-      if (other.name == policy.name && other.params == policy.params) entry.Fail("the same policy is listed twice");
+      if (other.label == policy.label) {
+        entry.Fail("two policies share the label '" + policy.label + "'; give each entry its own \"label\"");
+      }
     }
     suite.policies.push_back(policy);
   }
@@ -104,21 +119,19 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   if (targets.Size() == 0) targets.Fail("expected at least one target");
   for (size_t i = 0; i < targets.Size(); ++i) {
     const JsonField entry = targets[i];
+    ExpectOnlyKeys(entry, {"type", "label"});
     SuiteTarget target;
     target.name = entry["type"].AsString();
     target.type = static_cast<int>(suite.catalog.IndexOf(target.name, path, entry["type"].path()));
     target.label = entry.Has("label") ? entry["label"].AsString() : target.name;
+    for (const SuiteTarget& other : suite.targets) {
+      if (other.type == target.type) entry["type"].Fail("target '" + target.name + "' is listed twice");
+    }
     suite.targets.push_back(target);
   }
-  const int64_t trials = root["trials"].AsNonNegativeInt();
-  if (trials < 1 || trials > 10000000) root["trials"].Fail("expected between 1 and 10000000 trials");
-  suite.trials = static_cast<int>(trials);
+  suite.trials = BoundedInt(root["trials"], 1, 10000000);
   suite.seed = static_cast<uint64_t>(root["seed"].AsNonNegativeInt());
-  if (root.Has("max_removals")) {
-    const int64_t max_removals = root["max_removals"].AsNonNegativeInt();
-    if (max_removals < 1) root["max_removals"].Fail("expected at least 1");
-    suite.max_removals = static_cast<int>(max_removals);
-  }
+  if (root.Has("max_removals")) suite.max_removals = BoundedInt(root["max_removals"], 1, 1000000);
   // A target that fits in no container can never be found: refuse the suite now, not in trial 1.
   const KitchenDomainGenerator check(suite.catalog, suite.generator, path);
   for (size_t i = 0; i < suite.targets.size(); ++i) {
@@ -128,6 +141,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
       throw InputError(path, "targets[" + std::to_string(i) + "].type",
                        "target '" + suite.targets[i].name + "' cannot fit in any container");
     }
+    check.Generate(suite.seed, 0, suite.targets[i].type);  // throws if it cannot even be hidden
   }
   return suite;
 }

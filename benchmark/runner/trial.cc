@@ -135,6 +135,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   }
   return {{"trial", key.Index(suite)},
           {"policy", policy_spec.name},
+          {"policy_label", policy_spec.label},
           {"target", target.name},
           {"domain", key.domain},
           {"seed", seed},

@@ -100,18 +100,28 @@ Observation ShelfWorld::View(int c) {
       observation.objects.push_back({id, o.type, c, o.box});
     }
   }
-  // New free space per line of sight: the column's full-height slab, merged over neighbouring columns alike.
+  // New free space per line of sight: the column's full-height slab, merged over neighbouring columns alike. A
+  // column is free only up to the nearest object overlapping any part of its width (the line of sight at its
+  // centre may slip past the edge of an object that still takes part of the column).
   std::vector<double>& reported = reported_depth_[static_cast<size_t>(c)];
   const double r = grid.resolution, height = geometry.interior[2];
+  std::vector<double> clear(static_cast<size_t>(grid.nx));
+  for (int i = 0; i < grid.nx; ++i) {
+    double depth = hits[static_cast<size_t>(i)].y;
+    for (size_t b = 0; b < boxes.size(); ++b) {
+      if (!ignore[b] && boxes[b].min[0] < (i + 1) * r && boxes[b].max[0] > i * r) depth = std::min(depth, boxes[b].min[1]);
+    }
+    clear[static_cast<size_t>(i)] = std::max(depth, reported[static_cast<size_t>(i)]);
+  }
   int i = 0;
   while (i < grid.nx) {
-    const double from = reported[static_cast<size_t>(i)], to = hits[static_cast<size_t>(i)].y;
+    const double from = reported[static_cast<size_t>(i)], to = clear[static_cast<size_t>(i)];
     if (to <= from + 1e-12) {
       ++i;
       continue;
     }
     int end = i + 1;
-    while (end < grid.nx && reported[static_cast<size_t>(end)] == from && hits[static_cast<size_t>(end)].y == to) ++end;
+    while (end < grid.nx && reported[static_cast<size_t>(end)] == from && clear[static_cast<size_t>(end)] == to) ++end;
     observation.free_space.push_back({c, Box3{{i * r, from, 0.0}, {end * r, to, height}}});
     for (int k = i; k < end; ++k) reported[static_cast<size_t>(k)] = to;
     i = end;

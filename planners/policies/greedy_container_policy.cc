@@ -13,6 +13,8 @@ class GreedyContainerPolicy final : public SamplingPolicy {
  public:
   GreedyContainerPolicy(const PolicyParams& params, bool geometric) : SamplingPolicy(params), geometric_(geometric) {}
 
+  // Sim takes the posterior theta of the target as its P(target in c) (paper Sec. IV), so that is what its
+  // calibration records.
   std::vector<double> Predictions(SearchContext& context) override {
     return geometric_ ? TargetProbability(context) : TargetTheta(context);
   }

@@ -2,7 +2,8 @@
 // visible when one line of sight to it is clear (core/front_view.h); clearing a line means removing every object
 // on it in front of the target, and removing an object first requires removing everything in front of it that
 // overlaps its x range. The oracle takes the smallest such set over all targets and lines of sight, so no policy
-// can find the target with fewer removals: the lower bound every table shows.
+// can find the target with fewer removals: the lower bound every table shows. It bounds items moved, not cost:
+// under the volume cost model two cheap removals can cost less than the oracle's one expensive one.
 #include <algorithm>
 #include <functional>
 #include <set>
@@ -24,8 +25,9 @@ class OraclePolicy final : public Policy {
     size_t best_size = SIZE_MAX;
     for (size_t t = 0; t < truth.objects.size(); ++t) {
       if (truth.objects[t].type != context.target_type) continue;
-      const std::vector<int> set = CheapestView(truth, static_cast<int>(t));
-      if (set.size() < best_size) {
+      bool reachable = false;
+      const std::vector<int> set = CheapestView(truth, static_cast<int>(t), &reachable);
+      if (reachable && set.size() < best_size) {
         best_size = set.size();
         plan_ = set;
       }
@@ -50,7 +52,8 @@ class OraclePolicy final : public Policy {
     return Action::Look(0);
   }
 
-  static std::vector<int> CheapestView(const Domain& truth, int target) {
+  // reachable: whether any line of sight meets the target at all.
+  static std::vector<int> CheapestView(const Domain& truth, int target, bool* reachable) {
     const DomainObject& goal = truth.objects[static_cast<size_t>(target)];
     const std::vector<int> ids = truth.ObjectsIn(goal.container);
     const ContainerGeometry& geometry = truth.containers[static_cast<size_t>(goal.container)];
@@ -71,6 +74,7 @@ class OraclePolicy final : public Policy {
     RaysThroughFace(grid, goal.box, &rays);
     std::vector<int> best;
     bool have = false;
+    *reachable = !rays.empty();
     for (int ray : rays) {
       const double x = (ray + 0.5) * grid.resolution;
       std::set<int> needed;

@@ -61,10 +61,11 @@ std::vector<double> TargetTheta(SearchContext& context) {
   return theta;
 }
 
-std::vector<double> TargetProbability(SearchContext& context) {
+std::vector<double> TargetProbability(SearchContext& context, bool keep_configurations) {
   std::vector<double> p;
   for (int c = 0; c < context.belief.num_containers(); ++c) {
-    p.push_back(context.belief.container(c).Estimate(context.rng).p_in[static_cast<size_t>(context.target_type)]);
+    const ContentsEstimate& estimate = context.belief.container(c).Estimate(context.rng, keep_configurations);
+    p.push_back(estimate.p_in[static_cast<size_t>(context.target_type)]);
   }
   return p;
 }

@@ -23,7 +23,9 @@ int ArgmaxWithRandomTies(const std::vector<double>& scores, Rng& rng);
 
 // Per container: posterior mean theta of the target type ("Sim") and Algorithm 1's P(target in c) ("Sim+Geom").
 std::vector<double> TargetTheta(SearchContext& context);
-std::vector<double> TargetProbability(SearchContext& context);
+// keep_configurations: also keep the packed configurations (PredictReveal needs them), so that probabilities and
+// reveal predictions come from the same Algorithm-1 draws.
+std::vector<double> TargetProbability(SearchContext& context, bool keep_configurations = false);
 
 // What taking object `object` out of its container would reveal, estimated over Algorithm 1's packed
 // configurations of that container (samples of the hidden contents with positions) and the occlusion model.

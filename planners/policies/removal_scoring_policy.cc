@@ -20,10 +20,10 @@ class RemovalScoringPolicy final : public SamplingPolicy {
   RemovalScoringPolicy(const PolicyParams& params, bool information_gain)
       : SamplingPolicy(params), information_gain_(information_gain) {}
 
-  std::vector<double> Predictions(SearchContext& context) override { return TargetProbability(context); }
+  std::vector<double> Predictions(SearchContext& context) override { return TargetProbability(context, true); }
 
   Action Choose(SearchContext& context) override {
-    const std::vector<double> presence = TargetProbability(context);
+    const std::vector<double> presence = TargetProbability(context, true);
     std::vector<int> objects;
     std::vector<double> scores, fallback;
     for (int c = 0; c < context.world.num_containers(); ++c) {
