@@ -22,3 +22,9 @@ if(RUMMAGE_BUILD_BENCHMARKS)
   find_package(benchmark 1.7 REQUIRED)
 endif()
 find_package(Python3 COMPONENTS Interpreter)
+
+# MuJoCo world: MuJoCo 2.2.2 and headless OpenGL through EGL.
+find_package(mujoco 2.2 REQUIRED)
+# Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (design notes §4).
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

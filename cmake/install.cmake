@@ -7,7 +7,7 @@ install(TARGETS rummage_core rummage_inference rummage_env rummage_planners
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS rummage_shelf_sim rummage_reports rummage_bench_runner
+install(TARGETS rummage_shelf_sim rummage_mujoco rummage_reports rummage_bench_runner
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(dir core inference env planners)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rummage/${dir}

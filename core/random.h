@@ -8,6 +8,14 @@
 
 namespace rummage {
 
+// Combines two seeds into one, so that derived streams (per domain, per trial) are unrelated to each other.
+inline uint64_t MixSeeds(uint64_t a, uint64_t b) {
+  uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 // xoshiro256++ (Blackman & Vigna), seeded through splitmix64 so that nearby seeds give unrelated streams.
 class Rng {
  public:

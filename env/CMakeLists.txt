@@ -9,3 +9,4 @@ rummage_set_warnings(rummage_env)
 
 # Backends, each its own target; policies never link them.
 add_subdirectory(shelf_sim)
+add_subdirectory(mujoco)

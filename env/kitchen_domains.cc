@@ -47,12 +47,6 @@ constexpr double kBackgroundWeight = 0.01;  // every type appears now and then a
 constexpr int kGapCells = 2;             // random depth gap 0..2 cm around each object when filling
 constexpr double kFillResolution = 0.01;
 
-uint64_t Mix(uint64_t a, uint64_t b) {
-  uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 }  // namespace
 
@@ -254,7 +248,7 @@ void KitchenDomainGenerator::HideTargets(std::vector<DomainObject>& objects, int
 }
 
 Domain KitchenDomainGenerator::Generate(uint64_t seed, uint64_t index, int target_type) const {
-  Rng rng(Mix(Mix(seed, index), static_cast<uint64_t>(target_type) + 1));
+  Rng rng(MixSeeds(MixSeeds(seed, index), static_cast<uint64_t>(target_type) + 1));
   Domain domain;
   domain.containers = containers_;
   domain.target_type = target_type;
@@ -312,7 +306,7 @@ Domain KitchenDomainGenerator::Generate(uint64_t seed, uint64_t index, int targe
 }
 
 std::vector<TypeCounts> KitchenDomainGenerator::TrainingContainers(uint64_t seed, int count) const {
-  Rng rng(Mix(seed, 0x7472616E));  // "tran"
+  Rng rng(MixSeeds(seed, 0x7472616E));  // "tran"
   std::vector<TypeCounts> training;
   while (static_cast<int>(training.size()) < count) {
     const int c = static_cast<int>(rng.Below(containers_.size()));

@@ -10,12 +10,6 @@
 namespace rummage {
 namespace {
 
-uint64_t Mix(uint64_t a, uint64_t b) {
-  uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 double Round(double value, double scale) { return std::round(value * scale) / scale; }
 
@@ -52,7 +46,7 @@ SuiteSetup::SuiteSetup(const Suite& s, const PolicyRegistry& r)
                      s.path + " (generated training containers)")) {}
 
 uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
-  return Mix(Mix(suite.seed, static_cast<uint64_t>(key.domain)),
+  return MixSeeds(MixSeeds(suite.seed, static_cast<uint64_t>(key.domain)),
              static_cast<uint64_t>(key.target) * 1000003ULL + static_cast<uint64_t>(key.policy));
 }
 

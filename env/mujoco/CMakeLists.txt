@@ -1,0 +1,10 @@
+# MuJoCo scenes from domains, headless EGL rendering and perception.
+add_library(rummage_mujoco
+  egl_context.cc
+  mjcf_model.cc
+  offscreen_renderer.cc
+  perception.cc
+  scene_mjcf.cc)
+add_library(rummage::mujoco ALIAS rummage_mujoco)
+target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt)
+rummage_set_warnings(rummage_mujoco)

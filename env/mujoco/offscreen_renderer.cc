@@ -1,0 +1,89 @@
+#include "env/mujoco/offscreen_renderer.h"
+
+#include "core/error.h"
+
+namespace rummage {
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height)
+    : model_(model), width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width > model->vis.global.offwidth || height > model->vis.global.offheight) {
+    throw InputError("mjcf", "visual.global",
+                     "offscreen buffer " + std::to_string(model->vis.global.offwidth) + "x" +
+                         std::to_string(model->vis.global.offheight) + " is smaller than the requested " +
+                         std::to_string(width) + "x" + std::to_string(height) + " frame");
+  }
+  // Metric depth from the buffer needs the clip planes MuJoCo uses (design notes §4).
+  znear_ = model->vis.map.znear * model->stat.extent;
+  zfar_ = model->vis.map.zfar * model->stat.extent;
+  mjv_defaultScene(&scene_);
+  mjv_defaultCamera(&camera_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(model, &scene_, 2000);
+  mjr_makeContext(model, &context_, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+    throw InputError("EGL", "offscreen", "the OpenGL context has no offscreen framebuffer");
+  }
+  raw_rgb_.resize(static_cast<size_t>(width) * height * 3);
+  raw_depth_.resize(static_cast<size_t>(width) * height);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation) {
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = camera;
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
+  scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_render(viewport, &scene_, &context_);
+}
+
+void OffscreenRenderer::RenderRaw(const mjData* data, int camera) {
+  Draw(data, camera, false);
+  mjr_readPixels(raw_rgb_.data(), raw_depth_.data(), mjrRect{0, 0, width_, height_}, &context_);
+}
+
+void OffscreenRenderer::Render(const mjData* data, int camera, Frame* frame, bool with_segmentation) {
+  const size_t pixels = static_cast<size_t>(width_) * height_;
+  frame->width = width_;
+  frame->height = height_;
+  frame->rgb.resize(pixels * 3);
+  frame->depth.resize(pixels);
+  frame->segmentation.assign(with_segmentation ? pixels : 0, -1);
+  // Colour and depth pass. mjr_readPixels' row 0 is the bottom row: flip to row 0 at the top.
+  RenderRaw(data, camera);
+  const double zn = znear_, zf = zfar_;
+  for (int row = 0; row < height_; ++row) {
+    const size_t src = static_cast<size_t>(height_ - 1 - row) * width_, dst = static_cast<size_t>(row) * width_;
+    std::copy(raw_rgb_.begin() + static_cast<long>(src * 3), raw_rgb_.begin() + static_cast<long>((src + width_) * 3),
+              frame->rgb.begin() + static_cast<long>(dst * 3));
+    for (int col = 0; col < width_; ++col) {
+      const double d = raw_depth_[src + static_cast<size_t>(col)];
+      frame->depth[dst + static_cast<size_t>(col)] = static_cast<float>(zn * zf / (zf - d * (zf - zn)));
+    }
+  }
+  if (!with_segmentation) return;
+  // Segmentation pass: each geom drawn in a flat colour v + 1 encoding its index in the scene's geom list.
+  Draw(data, camera, true);
+  mjr_readPixels(raw_rgb_.data(), nullptr, mjrRect{0, 0, width_, height_}, &context_);
+  for (int row = 0; row < height_; ++row) {
+    const size_t src = static_cast<size_t>(height_ - 1 - row) * width_, dst = static_cast<size_t>(row) * width_;
+    for (int col = 0; col < width_; ++col) {
+      const uint8_t* p = &raw_rgb_[(src + static_cast<size_t>(col)) * 3];
+      const int value = p[0] | (p[1] << 8) | (p[2] << 16);
+      if (value == 0 || value - 1 >= scene_.ngeom) continue;
+      const mjvGeom& geom = scene_.geoms[value - 1];
+      if (geom.objtype == mjOBJ_GEOM) frame->segmentation[dst + static_cast<size_t>(col)] = geom.objid;
+    }
+  }
+}
+
+}  // namespace rummage

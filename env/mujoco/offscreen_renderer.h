@@ -1,0 +1,49 @@
+// Renders a MuJoCo camera offscreen (an EglContext must be current): colour, metric depth and segmentation.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace rummage {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;          // row-major, row 0 at the top, 3 bytes per pixel
+  std::vector<float> depth;          // metres along the camera's optical axis; far plane where nothing was hit
+  std::vector<int32_t> segmentation; // MuJoCo geom id per pixel, -1 for background and non-geom elements
+};
+
+class OffscreenRenderer {
+ public:
+  // width x height must fit in the model's offscreen buffer (<visual><global offwidth offheight/>); throws
+  // InputError("mjcf", "visual.global", ...) otherwise.
+  OffscreenRenderer(const mjModel* model, int width, int height);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Renders camera `camera` (model camera id) for the state in data; fills frame (reusing its buffers).
+  void Render(const mjData* data, int camera, Frame* frame, bool with_segmentation = true);
+  // The same without conversions: what a bare mjr_render + mjr_readPixels loop costs (the benchmark baseline).
+  void RenderRaw(const mjData* data, int camera);
+
+  double znear() const { return znear_; }
+  double zfar() const { return zfar_; }
+
+ private:
+  void Draw(const mjData* data, int camera, bool segmentation);
+
+  const mjModel* model_;
+  int width_, height_;
+  double znear_, zfar_;
+  mjvScene scene_;
+  mjvCamera camera_;
+  mjvOption option_;
+  mjrContext context_;
+  std::vector<uint8_t> raw_rgb_;
+  std::vector<float> raw_depth_;
+};
+
+}  // namespace rummage
