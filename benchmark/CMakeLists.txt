@@ -27,7 +27,7 @@ add_library(rummage_bench_runner
   ${bench_report_plot})
 add_library(rummage::bench_runner ALIAS rummage_bench_runner)
 target_link_libraries(rummage_bench_runner
-  PUBLIC rummage::planners rummage::shelf_sim rummage::reports
+  PUBLIC rummage::planners rummage::shelf_sim rummage::mujoco rummage::reports
   PRIVATE fmt::fmt Ceres::ceres Threads::Threads)
 target_compile_definitions(rummage_bench_runner PRIVATE
   RUMMAGE_GIT_REVISION="${rummage_git_revision}" RUMMAGE_OCTOMAP_VERSION="${OCTOMAP_VERSION}")

@@ -17,7 +17,8 @@ add_executable(rummage_tests
   policies_test.cc
   bench_runner_test.cc
   paper_suite_test.cc
-  mujoco_render_test.cc)
+  mujoco_render_test.cc
+  mujoco_world_test.cc)
 target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE

@@ -49,11 +49,22 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   suite.json = ReadJsonFile(path);
   const JsonField root(suite.json, path);
   ExpectOnlyKeys(root, {"name", "version", "description", "world", "catalog", "generator", "prior_fit",
-                        "cost_model", "policies", "targets", "trials", "seed", "max_removals"});
+                        "cost_model", "policies", "targets", "trials", "seed", "max_removals", "mujoco"});
   suite.name = root["name"].AsString();
   if (root.Has("world")) suite.world = root["world"].AsString();
-  if (suite.world != "shelf") {
-    root["world"].Fail("unknown world '" + suite.world + "' (known: shelf)");
+  if (suite.world != "shelf" && suite.world != "mujoco") {
+    root["world"].Fail("unknown world '" + suite.world + "' (known: shelf, mujoco)");
+  }
+  if (root.Has("mujoco")) {
+    const JsonField mujoco = root["mujoco"];
+    ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds"});
+    if (mujoco.Has("width")) suite.mujoco.width = BoundedInt(mujoco["width"], 16, 1920);
+    if (mujoco.Has("height")) suite.mujoco.height = BoundedInt(mujoco["height"], 16, 1440);
+    if (mujoco.Has("min_pixels")) suite.mujoco.min_pixels = BoundedInt(mujoco["min_pixels"], 1, 1000000);
+    if (mujoco.Has("cloud_stride")) suite.mujoco.cloud_stride = BoundedInt(mujoco["cloud_stride"], 1, 64);
+    suite.mujoco.settle_seconds = OptionalNumber(mujoco, "settle_seconds", suite.mujoco.settle_seconds);
+    std::string mujoco_error;
+    if (!suite.mujoco.IsValid(&mujoco_error)) mujoco.Fail(mujoco_error);
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   suite.catalog_path = (base / root["catalog"].AsString()).lexically_normal().string();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "env/kitchen_domains.h"
+#include "env/mujoco/mujoco_world.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "inference/catalog.h"
 #include "inference/prior_fit.h"
@@ -39,6 +40,7 @@ struct Suite {
   int training_containers = 9;
   PriorFitOptions prior_fit;
   ShelfWorldOptions world_options;
+  MujocoWorldOptions mujoco;  // "world": "mujoco" only
   std::vector<SuitePolicy> policies;
   std::vector<SuiteTarget> targets;
   int trials = 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "env/mujoco/egl_context.h"
+#include "env/mujoco/mujoco_world.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/search_belief.h"
 
@@ -21,6 +23,16 @@ std::vector<std::string> TypeNames(const Catalog& catalog) {
 
 // Stop a trial whose policy keeps asking for refused actions.
 constexpr int kMaxRefusals = 20;
+
+// The suite's world for one domain. MuJoCo rendering needs an OpenGL context current on this thread: one per
+// worker thread, made on first use and kept for the thread's life.
+std::unique_ptr<World> MakeWorld(const Suite& suite, const Domain& domain) {
+  if (suite.world == "mujoco") {
+    thread_local std::unique_ptr<EglContext> egl = EglContext::Create();
+    return std::make_unique<MujocoWorld>(domain, suite.catalog, suite.mujoco);
+  }
+  return std::make_unique<ShelfWorld>(domain, suite.world_options);
+}
 
 }  // namespace
 
@@ -57,7 +69,8 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   const Domain domain = setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain), target.type);
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
 
-  ShelfWorld world(domain, suite.world_options);
+  const std::unique_ptr<World> world_ptr = MakeWorld(suite, domain);
+  World& world = *world_ptr;
   SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
   const uint64_t seed = setup.TrialSeed(key);
   Rng rng(seed);
@@ -92,7 +105,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
     for (size_t c = 0; c < predictions.size(); ++c) {
       bool hidden_target = false;
       for (int id : domain.ObjectsIn(static_cast<int>(c))) {
-        hidden_target |= domain.objects[static_cast<size_t>(id)].type == target.type && !world.IsSeen(id);
+        hidden_target |= domain.objects[static_cast<size_t>(id)].type == target.type && belief.Find(id) == nullptr;
       }
       calibration_p.push_back(Round(predictions[c], 1e4));
       calibration_in.push_back(hidden_target ? 1 : 0);

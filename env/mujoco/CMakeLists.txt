@@ -4,6 +4,7 @@ add_library(rummage_mujoco
   mjcf_model.cc
   offscreen_renderer.cc
   perception.cc
+  mujoco_world.cc
   scene_mjcf.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt)

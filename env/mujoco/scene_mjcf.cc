@@ -21,12 +21,14 @@ std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offsc
       "<mujoco model=\"rummage-domain\">\n"
       "  <compiler autolimits=\"true\"/>\n"
       "  <option timestep=\"0.002\"/>\n"
+      // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
+      "  <size njmax=\"{}\" nconmax=\"{}\"/>\n"
       "  <visual><global offwidth=\"{}\" offheight=\"{}\"/><map znear=\"0.01\" zfar=\"50\"/></visual>\n"
-      "  <default><geom friction=\"0.8 0.01 0.001\" condim=\"4\"/></default>\n"
+      "  <default><geom friction=\"0.8 0.01 0.001\" condim=\"4\" solref=\"0.005 1\"/></default>\n"
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-      offscreen_width, offscreen_height);
+      40 * (domain.objects.size() + 10), 10 * (domain.objects.size() + 10), offscreen_width, offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
     const auto& in = domain.containers[c].interior;
     const Eigen::Vector3d& o = layout.container_origins[c];
@@ -58,12 +60,14 @@ std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offsc
     const double half_height = 0.5 * (b.max[2] - b.min[2]);
     const double pz = o.z() + b.min[2] + half_height;
     const std::string rgba = fmt::format("{} {} {} 1", type.color[0], type.color[1], type.color[2]);
+    // Geoms are kClearance narrower than their boxes, so neighbours standing side by side do not start in
+    // contact (which would push them apart).
     std::string geom;
     if (type.shape == Shape::kCylinder) {
-      geom = fmt::format("type=\"cylinder\" size=\"{} {}\"", 0.5 * (b.max[0] - b.min[0]), half_height);
+      geom = fmt::format("type=\"cylinder\" size=\"{} {}\"", 0.5 * (b.max[0] - b.min[0] - kClearance), half_height);
     } else {
-      geom = fmt::format("type=\"box\" size=\"{} {} {}\"", 0.5 * (b.max[0] - b.min[0]), 0.5 * (b.max[1] - b.min[1]),
-                         half_height);
+      geom = fmt::format("type=\"box\" size=\"{} {} {}\"", 0.5 * (b.max[0] - b.min[0] - kClearance),
+                         0.5 * (b.max[1] - b.min[1] - kClearance), half_height);
     }
     xml += fmt::format(
         "    <body name=\"object_{0}\" pos=\"{1} {2} {3}\">\n"

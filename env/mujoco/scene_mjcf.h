@@ -18,6 +18,7 @@ namespace rummage {
 constexpr double kInteriorFloorHeight = 0.60;  // cupboards stand on a plinth
 constexpr double kWallThickness = 0.02;
 constexpr double kCupboardGap = 0.30;          // between neighbouring cupboards
+constexpr double kClearance = 0.001;           // objects' geoms are this much narrower than their domain boxes
 
 struct SceneLayout {
   std::vector<Eigen::Vector3d> container_origins;  // world position of each container's interior corner

@@ -1,0 +1,72 @@
+// The MuJoCo world: a domain instantiated as a MuJoCo scene (env/mujoco/scene_mjcf.h), perceived through rendered
+// cameras, so occlusion, viewpoint and clutter come from real rendering. Implements the same World interface as
+// the shelf simulator, so every policy runs unchanged.
+//
+// Look(c): renders cupboard c's camera; an object is detected when at least `min_pixels` of its pixels are
+// visible (segmentation gives its type: perfect recognition, as in the paper) and the depth image becomes a point
+// cloud in the container frame with the camera as ray origin. Remove(o): the object must have been detected and
+// have nothing in front of it (as in the shelf world); it is then moved out of the opening onto a side table (a
+// scripted motion of its free joint; the PR2's arm does it in a later issue) and the cupboard is looked at again,
+// so the rendering shows what the removal uncovered. The space the object took is reported free.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "env/domain.h"
+#include "env/mujoco/mjcf_model.h"
+#include "env/mujoco/offscreen_renderer.h"
+#include "env/mujoco/scene_mjcf.h"
+#include "env/world.h"
+#include "inference/catalog.h"
+
+namespace rummage {
+
+struct MujocoWorldOptions {
+  int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)
+  int min_pixels = 30;            // visible pixels for a detection
+  int cloud_stride = 2;           // every n-th pixel becomes a point
+  double max_range = 5.0;         // metres; farther returns mark free space only
+  double settle_seconds = 0.2;    // simulated after each removal
+  bool IsValid(std::string* error) const;
+};
+
+class MujocoWorld final : public World {
+ public:
+  // An EglContext must be current on the calling thread. Throws InputError on invalid options or MJCF.
+  MujocoWorld(const Domain& domain, const Catalog& catalog, const MujocoWorldOptions& options);
+
+  // Rebuilds the whole state (poses, velocities, what has been seen) deterministically.
+  void Reset(uint64_t seed);
+
+  int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
+  const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
+  StepResult Step(const Action& action) override;
+  double ActionCost(const Action& action) const override;
+  std::vector<int> RemovableObjects(int container) const override;
+
+  bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  // Advances the physics by n steps (for settling tests and benchmarks).
+  void Simulate(int steps);
+
+ private:
+  Observation Look(int container);
+  bool Blocked(int object) const;
+
+  const Domain& domain_;
+  MujocoWorldOptions options_;
+  SceneLayout layout_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  Frame frame_;
+  std::vector<int> object_of_geom_;  // geom id -> object id or -1
+  std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
+  std::vector<bool> seen_, removed_;
+  int removed_count_ = 0;
+};
+
+}  // namespace rummage

@@ -1,0 +1,131 @@
+// The MuJoCo world: scenes from domains settle, perception sees what rendering shows, removals physically take
+// objects out, and two instances with the same seed stay bitwise identical.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <filesystem>
+
+#include "env/kitchen_domains.h"
+#include "env/mujoco/egl_context.h"
+#include "env/mujoco/mujoco_world.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+const Catalog& KitchenCatalog() {
+  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
+  return catalog;
+}
+
+int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+
+// A cup right behind a wide bowl stack, a can beside it.
+Domain HiddenCupDomain() {
+  Domain d;
+  d.containers.push_back(ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02});
+  d.objects.push_back({Type("plate_stack"), 0, Box3{{0.0, 0.0, 0.0}, {0.24, 0.24, 0.10}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.08, 0.25, 0.0}, {0.16, 0.33, 0.10}}});
+  d.objects.push_back({Type("can"), 0, Box3{{0.30, 0.02, 0.0}, {0.37, 0.09, 0.11}}});
+  d.target_type = Type("cup");
+  return d;
+}
+
+class MujocoWorldTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { egl_ = EglContext::Create().release(); }
+  static void TearDownTestSuite() {
+    delete egl_;
+    egl_ = nullptr;
+  }
+  static EglContext* egl_;
+};
+
+EglContext* MujocoWorldTest::egl_ = nullptr;
+
+std::vector<int> SeenIds(const Observation& o) {
+  std::vector<int> ids;
+  for (const ObjectSighting& s : o.objects) ids.push_back(s.object);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(2013, 5, Type("pot"));
+  MujocoWorld world(domain, KitchenCatalog(), MujocoWorldOptions{});
+  const std::vector<double> start(world.data()->xpos, world.data()->xpos + 3 * world.model()->nbody);
+  world.Simulate(static_cast<int>(2.0 / world.model()->opt.timestep));
+  for (int b = 1; b < world.model()->nbody; ++b) {
+    double moved = 0.0;
+    for (int k = 0; k < 3; ++k) moved += std::pow(world.data()->xpos[3 * b + k] - start[static_cast<size_t>(3 * b + k)], 2);
+    EXPECT_LT(std::sqrt(moved), 1e-3) << mj_id2name(world.model(), mjOBJ_BODY, b);
+  }
+}
+
+TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
+  const Domain domain = HiddenCupDomain();
+  MujocoWorld world(domain, KitchenCatalog(), MujocoWorldOptions{});
+  const StepResult look = world.Step(Action::Look(0));
+  ASSERT_TRUE(look.ok);
+  EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
+  ASSERT_EQ(look.observation.clouds.size(), 1u);
+  EXPECT_GT(look.observation.clouds[0].points.size(), 1000u);
+  EXPECT_FALSE(world.Step(Action::Remove(1)).ok);  // not seen yet
+  const StepResult removal = world.Step(Action::Remove(0));
+  ASSERT_TRUE(removal.ok) << removal.error;
+  EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
+  // The plate stack physically left the cupboard, out of the opening (y < 0 in the world).
+  const int body = mj_name2id(world.model(), mjOBJ_BODY, "object_0");
+  EXPECT_LT(world.data()->xpos[3 * body + 1], 0.0);
+  const StepResult twice = world.Step(Action::Remove(0));
+  EXPECT_FALSE(twice.ok);
+  EXPECT_NE(twice.error.find("already removed"), std::string::npos);
+}
+
+TEST_F(MujocoWorldTest, SameSeedSameStateBitForBit) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(2013, 7, Type("cup"));
+  MujocoWorld a(domain, KitchenCatalog(), MujocoWorldOptions{}), b(domain, KitchenCatalog(), MujocoWorldOptions{});
+  a.Reset(11);
+  b.Reset(11);
+  for (MujocoWorld* w : {&a, &b}) {
+    for (int c = 0; c < w->num_containers(); ++c) w->Step(Action::Look(c));
+    for (int step = 0; step < 3; ++step) {
+      for (int c = 0; c < w->num_containers(); ++c) {
+        const std::vector<int> removable = w->RemovableObjects(c);
+        if (!removable.empty()) {
+          ASSERT_TRUE(w->Step(Action::Remove(removable.front())).ok);
+          break;
+        }
+      }
+    }
+    w->Simulate(200);
+  }
+  ASSERT_EQ(a.model()->nq, b.model()->nq);
+  EXPECT_EQ(std::memcmp(a.data()->qpos, b.data()->qpos, sizeof(mjtNum) * static_cast<size_t>(a.model()->nq)), 0);
+  EXPECT_EQ(std::memcmp(a.data()->qvel, b.data()->qvel, sizeof(mjtNum) * static_cast<size_t>(a.model()->nv)), 0);
+}
+
+TEST(MujocoSuiteTest, PoliciesRunClosedLoopInMujoco) {
+  const std::string suite = testing::WriteTempFile("suite.json", R"({"name": "mujoco-test", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 3}, "mujoco": {"width": 160, "height": 120, "min_pixels": 8},
+    "policies": [{"name": "sim-geom", "params": {"samples": 60}}, {"name": "oracle"}],
+    "targets": [{"type": "cup"}], "trials": 2, "seed": 5})");
+  const std::string dir = std::filesystem::path(suite).parent_path().string() + "/results";
+  std::filesystem::remove_all(dir);
+  const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(nlohmann::json::parse(result.out)["ran"].get<int>(), 4);
+  const auto bad = testing::RunRummage("bench run " + testing::WriteTempFile("bad.json", R"({"name": "x", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(", "generator": {"name": "kitchen"},
+    "mujoco": {"width": 4}, "policies": [{"name": "sim"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})") +
+                                       " -o " + dir + "-bad");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("mujoco.width"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace rummage
