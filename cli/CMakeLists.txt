@@ -5,7 +5,8 @@ add_executable(rummage
   command_posterior.cc
   command_query.cc
   command_demo.cc
-  command_bench.cc)
-target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner CLI11::CLI11 fmt::fmt)
+  command_bench.cc
+  command_urdf.cc)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::mujoco CLI11::CLI11 fmt::fmt)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION bin)

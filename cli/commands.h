@@ -11,5 +11,6 @@ void RegisterQueryCommand(CLI::App& app);      // rummage query
 void RegisterDemoCommand(CLI::App& app);       // rummage demo cups-cans
 void RegisterBenchCommand(CLI::App& app);      // rummage bench run / report
 void RegisterPoliciesCommand(CLI::App& app);   // rummage policies
+void RegisterUrdfCommand(CLI::App& app);       // rummage urdf2mjcf
 
 }  // namespace rummage::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   rummage::cli::RegisterDemoCommand(app);
   rummage::cli::RegisterBenchCommand(app);
   rummage::cli::RegisterPoliciesCommand(app);
+  rummage::cli::RegisterUrdfCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (app.get_subcommands().empty()) {
-    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo, bench, policies); see rummage --help\n";
+    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo, bench, policies, urdf2mjcf); see rummage --help\n";
     return 2;
   }
   return 0;

@@ -28,3 +28,4 @@ find_package(mujoco 2.2 REQUIRED)
 # Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (design notes §4).
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(urdfdom REQUIRED)

@@ -18,8 +18,9 @@ add_executable(rummage_tests
   bench_runner_test.cc
   paper_suite_test.cc
   mujoco_render_test.cc
-  mujoco_world_test.cc)
-target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco
+  mujoco_world_test.cc
+  urdf_to_mjcf_test.cc)
+target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco urdfdom::urdfdom_model
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_CLI_PATH="$<TARGET_FILE:rummage>"

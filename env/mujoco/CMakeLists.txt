@@ -5,7 +5,9 @@ add_library(rummage_mujoco
   offscreen_renderer.cc
   perception.cc
   mujoco_world.cc
-  scene_mjcf.cc)
+  scene_mjcf.cc
+  urdf_to_mjcf.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
-target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt)
+target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt urdfdom::urdfdom_model)
 rummage_set_warnings(rummage_mujoco)

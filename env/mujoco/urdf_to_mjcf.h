@@ -1,0 +1,14 @@
+// URDF -> MJCF for simulation: the robot is described once, as URDF (parsed with urdfdom); a small side file adds
+// what MJCF needs beyond it (planar base joints, position actuators, the head camera, the offscreen buffer), so a
+// user can bring another robot's URDF.
+#pragma once
+
+#include <string>
+
+namespace rummage {
+
+// urdf_path: the robot; extras_path: the side file (docs/formats.md). Returns the MJCF text. Throws InputError
+// naming the file and field on anything malformed (unparsable URDF, unknown joint type or link, bad extras).
+std::string UrdfToMjcf(const std::string& urdf_path, const std::string& extras_path);
+
+}  // namespace rummage
