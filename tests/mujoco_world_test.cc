@@ -84,6 +84,27 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   EXPECT_NE(twice.error.find("already removed"), std::string::npos);
 }
 
+TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
+  // Seen from the PR2's head (about 1.5 m up, looking down), a cup behind a plate stack of its own height would be
+  // visible over it; behind a tall cereal box it is not.
+  Domain domain = HiddenCupDomain();
+  domain.objects[0] = {Type("cereal_box"), 0, Box3{{0.0, 0.0, 0.0}, {0.19, 0.07, 0.27}}};
+  MujocoWorldOptions options;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  MujocoWorld world(domain, KitchenCatalog(), options);
+  const StepResult look = world.Step(Action::Look(0));
+  ASSERT_TRUE(look.ok);
+  EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
+  // The robot stands in front of the opening and its camera is above the interior floor, outside the cupboard.
+  const Eigen::Vector3d camera = look.observation.clouds.at(0).origin;
+  EXPECT_LT(camera.y(), 0.0);
+  EXPECT_GT(camera.z(), 0.0);
+  const StepResult removal = world.Step(Action::Remove(0));
+  ASSERT_TRUE(removal.ok) << removal.error;
+  EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
+}
+
 TEST_F(MujocoWorldTest, SameSeedSameStateBitForBit) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 7, Type("cup"));

@@ -57,7 +57,21 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   }
   if (root.Has("mujoco")) {
     const JsonField mujoco = root["mujoco"];
-    ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds"});
+    ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
+                            "robot_extras"});
+    // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
+    if (mujoco.Has("robot_urdf") != mujoco.Has("robot_extras")) {
+      mujoco.Fail("robot_urdf and robot_extras go together");
+    }
+    if (mujoco.Has("robot_urdf")) {
+      const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+      suite.mujoco.robot_urdf = (dir / mujoco["robot_urdf"].AsString()).lexically_normal().string();
+      suite.mujoco.robot_extras = (dir / mujoco["robot_extras"].AsString()).lexically_normal().string();
+      for (const auto& [field, file] : {std::pair{"robot_urdf", suite.mujoco.robot_urdf},
+                                        std::pair{"robot_extras", suite.mujoco.robot_extras}}) {
+        if (!std::filesystem::exists(file)) mujoco[field].Fail("no such file " + file);
+      }
+    }
     if (mujoco.Has("width")) suite.mujoco.width = BoundedInt(mujoco["width"], 16, 1920);
     if (mujoco.Has("height")) suite.mujoco.height = BoundedInt(mujoco["height"], 16, 1440);
     if (mujoco.Has("min_pixels")) suite.mujoco.min_pixels = BoundedInt(mujoco["min_pixels"], 1, 1000000);

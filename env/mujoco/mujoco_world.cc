@@ -1,9 +1,11 @@
 #include "env/mujoco/mujoco_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 #include "env/mujoco/perception.h"
+#include "env/mujoco/urdf_to_mjcf.h"
 
 namespace rummage {
 
@@ -28,7 +30,13 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Muj
     : domain_(domain), options_(options), layout_(LayoutScene(domain)) {
   std::string error;
   if (!options_.IsValid(&error)) throw InputError("mujoco world", "options", error);
-  model_ = LoadMjcfString(DomainToMjcf(domain, catalog, options_.width, options_.height), "domain scene");
+  const std::string robot =
+      options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
+  model_ = LoadMjcfString(DomainToMjcf(domain, catalog, options_.width, options_.height, 400.0, robot), "domain scene");
+  if (!robot.empty()) {
+    robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
+    if (robot_camera_ < 0) throw InputError(options_.robot_extras, "camera.name", "no camera '" + options_.robot_camera + "' on the robot");
+  }
   data_.reset(mj_makeData(model_.get()));
   renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height);
   object_of_geom_.assign(static_cast<size_t>(model_->ngeom), -1);
@@ -75,8 +83,70 @@ std::vector<int> MujocoWorld::RemovableObjects(int container) const {
   return ids;
 }
 
+void MujocoWorld::SetJoint(const char* name, double value) {
+  const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, name);
+  if (joint < 0) return;
+  data_->qpos[model_->jnt_qposadr[joint]] = value;
+  const int actuator = mj_name2id(model_.get(), mjOBJ_ACTUATOR, name);
+  if (actuator >= 0) data_->ctrl[actuator] = value;  // the position servo holds it there
+}
+
+int MujocoWorld::PoseRobotToLookAt(int c) {
+  if (robot_camera_ < 0) return c;
+  const auto& in = domain_.containers[static_cast<size_t>(c)].interior;
+  const Eigen::Vector3d target =
+      layout_.container_origins[static_cast<size_t>(c)] + Eigen::Vector3d(in[0] / 2, in[1] / 2, in[2] / 2);
+  // Base in front of the opening, facing it (the PR2's forward is +x; yaw pi/2 turns it to +y). Arms tucked.
+  SetJoint("base_x", target.x());
+  SetJoint("base_y", -options_.stand_off);
+  SetJoint("base_yaw", M_PI / 2);
+  SetJoint("torso_lift_joint", 0.0);
+  for (const char* side : {"l", "r"}) {
+    const double s = side[0] == 'l' ? 1.0 : -1.0;
+    SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), 1.8 * s);
+    SetJoint((std::string(side) + "_elbow_flex_joint").c_str(), -2.0);
+  }
+  // Head: Gauss-Newton on (pan, tilt) so that the target lies on the optical axis (zero x, y in camera frame).
+  double angles[2] = {0.0, 0.5};
+  const char* names[2] = {"head_pan_joint", "head_tilt_joint"};
+  auto error = [&](const double* a, double* e) {
+    SetJoint(names[0], a[0]);
+    SetJoint(names[1], a[1]);
+    mj_kinematics(model_.get(), data_.get());
+    mj_camlight(model_.get(), data_.get());
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(data_->cam_xmat + 9 * robot_camera_);
+    const Eigen::Vector3d d = (r.transpose() * (target - CameraPosition(data_.get(), robot_camera_))).normalized();
+    e[0] = d.x();
+    e[1] = d.y();
+  };
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    double e[2], j[2][2];
+    error(angles, e);
+    for (int k = 0; k < 2; ++k) {
+      double shifted[2] = {angles[0], angles[1]}, ek[2];
+      shifted[k] += 1e-5;
+      error(shifted, ek);
+      j[0][k] = (ek[0] - e[0]) / 1e-5;
+      j[1][k] = (ek[1] - e[1]) / 1e-5;
+    }
+    const double det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+    if (std::abs(det) < 1e-12) break;
+    angles[0] -= (j[1][1] * e[0] - j[0][1] * e[1]) / det;
+    angles[1] -= (-j[1][0] * e[0] + j[0][0] * e[1]) / det;
+    for (int k = 0; k < 2; ++k) {
+      const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, names[k]);
+      angles[k] = std::clamp(angles[k], model_->jnt_range[2 * joint], model_->jnt_range[2 * joint + 1]);
+    }
+  }
+  SetJoint(names[0], angles[0]);
+  SetJoint(names[1], angles[1]);
+  mj_forward(model_.get(), data_.get());
+  return robot_camera_;
+}
+
 Observation MujocoWorld::Look(int c) {
-  renderer_->Render(data_.get(), c, &frame_);
+  const int camera = PoseRobotToLookAt(c);
+  renderer_->Render(data_.get(), camera, &frame_);
   Observation observation;
   for (const GeomDetection& d : DetectGeoms(frame_, options_.min_pixels)) {
     const int object = object_of_geom_[static_cast<size_t>(d.geom)];
@@ -89,9 +159,9 @@ Observation MujocoWorld::Look(int c) {
   PointCloudSighting cloud;
   cloud.container = c;
   const Eigen::Vector3d& origin = layout_.container_origins[static_cast<size_t>(c)];
-  cloud.points = DepthToWorldPoints(frame_, model_.get(), data_.get(), c, options_.cloud_stride);
+  cloud.points = DepthToWorldPoints(frame_, model_.get(), data_.get(), camera, options_.cloud_stride);
   for (Eigen::Vector3d& p : cloud.points) p -= origin;
-  cloud.origin = CameraPosition(data_.get(), c) - origin;
+  cloud.origin = CameraPosition(data_.get(), camera) - origin;
   // Rays need to reach only the back of this cupboard: beyond it they would cost octree updates for nothing.
   const auto& in = domain_.containers[static_cast<size_t>(c)].interior;
   double reach = 0.0;

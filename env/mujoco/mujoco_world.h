@@ -2,7 +2,9 @@
 // cameras, so occlusion, viewpoint and clutter come from real rendering. Implements the same World interface as
 // the shelf simulator, so every policy runs unchanged.
 //
-// Look(c): renders cupboard c's camera; an object is detected when at least `min_pixels` of its pixels are
+// Look(c): with a robot, drives its base in front of cupboard c and turns its head (pan/tilt, solved so the
+// camera's optical axis meets the cupboard's interior centre), then renders its head camera; without one, renders
+// cupboard c's fixed camera. an object is detected when at least `min_pixels` of its pixels are
 // visible (segmentation gives its type: perfect recognition, as in the paper) and the depth image becomes a point
 // cloud in the container frame with the camera as ray origin. Remove(o): the object must have been detected and
 // have nothing in front of it (as in the shelf world); it is then moved out of the opening onto a side table (a
@@ -29,6 +31,11 @@ struct MujocoWorldOptions {
   int cloud_stride = 2;           // every n-th pixel becomes a point
   double max_range = 5.0;         // metres; farther returns mark free space only
   double settle_seconds = 0.2;    // simulated after each removal
+  // The robot whose head camera looks (URDF + side file, see rummage urdf2mjcf); empty = a fixed camera in front
+  // of each cupboard.
+  std::string robot_urdf, robot_extras;
+  std::string robot_camera = "head_camera";
+  double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
   bool IsValid(std::string* error) const;
 };
 
@@ -48,12 +55,15 @@ class MujocoWorld final : public World {
 
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   const mjModel* model() const { return model_.get(); }
+  const Frame& last_frame() const { return frame_; }  // what the last look rendered
   const mjData* data() const { return data_.get(); }
   // Advances the physics by n steps (for settling tests and benchmarks).
   void Simulate(int steps);
 
  private:
   Observation Look(int container);
+  int PoseRobotToLookAt(int container);  // returns the camera id to render
+  void SetJoint(const char* name, double value);
   bool Blocked(int object) const;
 
   const Domain& domain_;
@@ -66,6 +76,7 @@ class MujocoWorld final : public World {
   std::vector<int> object_of_geom_;  // geom id -> object id or -1
   std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
   std::vector<bool> seen_, removed_;
+  int robot_camera_ = -1;
   int removed_count_ = 0;
 };
 

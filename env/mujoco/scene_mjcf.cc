@@ -14,12 +14,31 @@ SceneLayout LayoutScene(const Domain& domain) {
   return layout;
 }
 
+namespace {
+
+// The text between <tag> and </tag> in an MJCF document, or "" if absent.
+std::string Section(const std::string& xml, const std::string& tag) {
+  const std::string open = "<" + tag + ">", close = "</" + tag + ">";
+  const size_t start = xml.find(open), end = xml.rfind(close);
+  if (start == std::string::npos || end == std::string::npos || end < start) return "";
+  return xml.substr(start + open.size(), end - start - open.size());
+}
+
+std::string NonColliding(std::string text) {
+  for (size_t at = text.find("<geom "); at != std::string::npos; at = text.find("<geom ", at + 1)) {
+    text.insert(at + 6, "contype=\"0\" conaffinity=\"0\" ");
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offscreen_width, int offscreen_height,
-                         double density) {
+                         double density, const std::string& robot_mjcf) {
   const SceneLayout layout = LayoutScene(domain);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
-      "  <compiler autolimits=\"true\"/>\n"
+      "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
       "  <option timestep=\"0.002\"/>\n"
       // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
       "  <size njmax=\"{}\" nconmax=\"{}\"/>\n"
@@ -76,7 +95,10 @@ std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offsc
         "    </body>\n",
         i, px, py, pz, geom, density, rgba);
   }
-  xml += "  </worldbody>\n</mujoco>\n";
+  if (!robot_mjcf.empty()) xml += NonColliding(Section(robot_mjcf, "worldbody"));
+  xml += "  </worldbody>\n";
+  if (!robot_mjcf.empty()) xml += "  <actuator>" + Section(robot_mjcf, "actuator") + "  </actuator>\n";
+  xml += "</mujoco>\n";
   return xml;
 }
 

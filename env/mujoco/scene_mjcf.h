@@ -15,7 +15,7 @@
 
 namespace rummage {
 
-constexpr double kInteriorFloorHeight = 0.60;  // cupboards stand on a plinth
+constexpr double kInteriorFloorHeight = 1.30;  // wall cupboards at about the PR2's eye level (1.46 m)
 constexpr double kWallThickness = 0.02;
 constexpr double kCupboardGap = 0.30;          // between neighbouring cupboards
 constexpr double kClearance = 0.001;           // objects' geoms are this much narrower than their domain boxes
@@ -26,8 +26,10 @@ struct SceneLayout {
 
 SceneLayout LayoutScene(const Domain& domain);
 
-// offscreen_width/height size the offscreen buffer; density in kg/m^3 gives plausible masses.
+// offscreen_width/height size the offscreen buffer; density in kg/m^3 gives plausible masses. robot_mjcf, if
+// given (UrdfToMjcf's output), adds the robot: its bodies and actuators, with its geoms kept out of collisions
+// (it is placed kinematically until the arm motion issue).
 std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offscreen_width = 640,
-                         int offscreen_height = 480, double density = 400.0);
+                         int offscreen_height = 480, double density = 400.0, const std::string& robot_mjcf = "");
 
 }  // namespace rummage

@@ -13,6 +13,9 @@
 namespace rummage {
 namespace {
 
+constexpr double kArmature = 0.1;  // kg m^2 (or kg for slides) added to every joint
+constexpr double kDamping = 20.0;
+
 std::string Vec(const urdf::Vector3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
 // MuJoCo quaternions are w x y z.
 std::string Quat(const urdf::Rotation& r) { return fmt::format("{} {} {} {}", r.w, r.x, r.y, r.z); }
@@ -72,14 +75,14 @@ class Writer {
     std::string base_joints;
     if (extras_.base_joints) {
       base_joints = fmt::format(
-          "      <joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\" range=\"{} {}\"/>\n"
-          "      <joint name=\"base_y\" type=\"slide\" axis=\"0 1 0\" range=\"{} {}\"/>\n",
-          extras_.base_x[0], extras_.base_x[1], extras_.base_y[0], extras_.base_y[1]);
+          "      <joint name=\"base_x\" type=\"slide\" axis=\"1 0 0\" range=\"{} {}\" damping=\"{}\"/>\n"
+          "      <joint name=\"base_y\" type=\"slide\" axis=\"0 1 0\" range=\"{} {}\" damping=\"{}\"/>\n",
+          extras_.base_x[0], extras_.base_x[1], 10 * kDamping, extras_.base_y[0], extras_.base_y[1], 10 * kDamping);
       actuators_ += fmt::format("    <position name=\"base_x\" joint=\"base_x\" kp=\"{0}\" ctrlrange=\"{1} {2}\"/>\n"
                                 "    <position name=\"base_y\" joint=\"base_y\" kp=\"{0}\" ctrlrange=\"{3} {4}\"/>\n",
                                 extras_.gain, extras_.base_x[0], extras_.base_x[1], extras_.base_y[0], extras_.base_y[1]);
       if (extras_.base_yaw) {
-        base_joints += "      <joint name=\"base_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n";
+        base_joints += fmt::format("      <joint name=\"base_yaw\" type=\"hinge\" axis=\"0 0 1\" damping=\"{}\"/>\n", 10 * kDamping);
         actuators_ += fmt::format("    <position name=\"base_yaw\" joint=\"base_yaw\" kp=\"{}\"/>\n", extras_.gain);
       }
     }
@@ -148,7 +151,9 @@ class Writer {
     }
     actuators_ += fmt::format("    <position name=\"{0}\" joint=\"{0}\" kp=\"{1}\"{2}/>\n", joint.name, extras_.gain,
                               range.empty() ? "" : " ctrl" + range.substr(1));
-    return fmt::format("{}<joint name=\"{}\" type=\"{}\" axis=\"{}\"{}/>\n", pad, joint.name, type, axis, range);
+    // Armature and damping keep stiff position servos on light links stable at MuJoCo's explicit time step.
+    return fmt::format("{}<joint name=\"{}\" type=\"{}\" axis=\"{}\"{} armature=\"{}\" damping=\"{}\"/>\n", pad,
+                       joint.name, type, axis, range, kArmature, kDamping);
   }
 
   void Geom(const urdf::Collision& c, const std::string& link, const std::string& pad, std::string* out) {
