@@ -11,6 +11,7 @@
 #include "env/mujoco/perception.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "inference/unobserved_space.h"
+#include "tests/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
@@ -33,17 +34,7 @@ constexpr char kOcclusionScene[] = R"(
   </worldbody>
 </mujoco>)";
 
-class MujocoRenderTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { egl_ = EglContext::Create().release(); }
-  static void TearDownTestSuite() {
-    delete egl_;
-    egl_ = nullptr;
-  }
-  static EglContext* egl_;
-};
-
-EglContext* MujocoRenderTest::egl_ = nullptr;
+using MujocoRenderTest = testing::EglTest;
 
 TEST_F(MujocoRenderTest, DepthMatchesMjRayAlongTheOpticalAxis) {
   const MjModelPtr model = LoadMjcfString(kOcclusionScene, "inline");

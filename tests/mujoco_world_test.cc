@@ -9,17 +9,15 @@
 #include "env/kitchen_domains.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mujoco_world.h"
+#include "tests/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
 namespace {
 
-const Catalog& KitchenCatalog() {
-  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
-  return catalog;
-}
-
-int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+using testing::KitchenCatalog;
+using testing::KitchenPrior;
+const auto Type = testing::KitchenType;
 
 // A cup right behind a wide bowl stack, a can beside it.
 Domain HiddenCupDomain() {
@@ -32,17 +30,7 @@ Domain HiddenCupDomain() {
   return d;
 }
 
-class MujocoWorldTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { egl_ = EglContext::Create().release(); }
-  static void TearDownTestSuite() {
-    delete egl_;
-    egl_ = nullptr;
-  }
-  static EglContext* egl_;
-};
-
-EglContext* MujocoWorldTest::egl_ = nullptr;
+using MujocoWorldTest = testing::EglTest;
 
 std::vector<int> SeenIds(const Observation& o) {
   std::vector<int> ids;

@@ -12,22 +12,9 @@
 namespace rummage {
 namespace {
 
-const Catalog& KitchenCatalog() {
-  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
-  return catalog;
-}
-
-const CompositionPrior& KitchenPrior() {
-  static const CompositionPrior prior = [] {
-    std::vector<std::string> types;
-    for (const ObjectType& t : KitchenCatalog().types()) types.push_back(t.name);
-    return FitPrior(types, LoadTrainingContainers(testing::SourcePath("models/training/kitchen-example.json")),
-                    PriorFitOptions{});
-  }();
-  return prior;
-}
-
-int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+using testing::KitchenCatalog;
+using testing::KitchenPrior;
+const auto Type = testing::KitchenType;
 
 // A row of objects of one type side by side along the front of container c, starting at x = 0, depth y0.
 void AddRow(Domain& d, int c, const char* type, int count, double y0 = 0.0) {

@@ -10,12 +10,9 @@
 namespace rummage {
 namespace {
 
-const Catalog& KitchenCatalog() {
-  static const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
-  return catalog;
-}
-
-int Type(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+using testing::KitchenCatalog;
+using testing::KitchenPrior;
+const auto Type = testing::KitchenType;
 
 // One 40 x 30 x 30 cm container: a can at the front left, a cup right behind it, a bowl at the back right.
 Domain HandMadeDomain() {

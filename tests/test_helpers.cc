@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "inference/prior_fit.h"
 
 namespace rummage::testing {
 
@@ -74,5 +75,21 @@ CommandResult RunRummage(const std::string& arguments) {
 }
 
 std::string SourcePath(const std::string& relative) { return std::string(RUMMAGE_SOURCE_DIR) + "/" + relative; }
+
+const Catalog& KitchenCatalog() {
+  static const Catalog catalog = Catalog::Load(SourcePath("models/objects/catalog.json"));
+  return catalog;
+}
+
+const CompositionPrior& KitchenPrior() {
+  static const CompositionPrior prior = [] {
+    std::vector<std::string> types;
+    for (const ObjectType& t : KitchenCatalog().types()) types.push_back(t.name);
+    return FitPrior(types, LoadTrainingContainers(SourcePath("models/training/kitchen-example.json")), PriorFitOptions{});
+  }();
+  return prior;
+}
+
+int KitchenType(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
 
 }  // namespace rummage::testing

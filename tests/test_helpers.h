@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/random.h"
+#include "inference/catalog.h"
 #include "inference/composition_prior.h"
 
 namespace rummage::testing {
@@ -29,5 +30,10 @@ struct CommandResult {
 CommandResult RunRummage(const std::string& arguments);
 
 std::string SourcePath(const std::string& relative);
+
+// The shipped kitchen catalog, the prior fitted to the shipped example containers, and a type index by name.
+const Catalog& KitchenCatalog();
+const CompositionPrior& KitchenPrior();
+int KitchenType(const char* name);
 
 }  // namespace rummage::testing
