@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "env/kitchen_domains.h"
 #include "env/mujoco/egl_context.h"
@@ -128,6 +129,10 @@ TEST(MujocoSuiteTest, PoliciesRunClosedLoopInMujoco) {
   const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress --json");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(nlohmann::json::parse(result.out)["ran"].get<int>(), 4);
+  // In the rendered world too, the target is never in view at the start: every search moves something.
+  std::ifstream trials(dir + "/trials.jsonl");
+  std::string line;
+  while (std::getline(trials, line)) EXPECT_GT(nlohmann::json::parse(line)["items_moved"].get<int>(), 0) << line;
   const auto bad = testing::RunRummage("bench run " + testing::WriteTempFile("bad.json", R"({"name": "x", "world": "mujoco",
     "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(", "generator": {"name": "kitchen"},
     "mujoco": {"width": 4}, "policies": [{"name": "sim"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})") +

@@ -7,6 +7,7 @@
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/shelf_sim/shelf_world.h"
+#include "core/error.h"
 #include "planners/search_belief.h"
 
 namespace rummage {
@@ -32,6 +33,28 @@ std::unique_ptr<World> MakeWorld(const Suite& suite, const Domain& domain) {
     return std::make_unique<MujocoWorld>(domain, suite.catalog, suite.mujoco);
   }
   return std::make_unique<ShelfWorld>(domain, suite.world_options);
+}
+
+// The generator hides targets under the shelf world's front-layer model. In the rendered world a target can still
+// be in view at the start (over shorter objects, from a raised viewpoint), which would make the search trivial:
+// there, domains are redrawn (from further, deterministic indices) until no target is detected by the first looks.
+constexpr uint64_t kMaxHiddenAttempts = 30;
+
+Domain GenerateDomain(const SuiteSetup& setup, const TrialKey& key, int target) {
+  const Suite& suite = setup.suite;
+  for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
+    Domain domain = setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target);
+    if (suite.world != "mujoco") return domain;
+    const std::unique_ptr<World> world = MakeWorld(suite, domain);
+    bool visible = false;
+    for (int c = 0; c < world->num_containers() && !visible; ++c) {
+      for (const ObjectSighting& s : world->Step(Action::Look(c)).observation.objects) visible |= s.type == target;
+    }
+    if (!visible) return domain;
+  }
+  throw InputError(suite.path, "targets",
+                   "no generated domain hides the target from the rendered view in " +
+                       std::to_string(kMaxHiddenAttempts) + " attempts (domain " + std::to_string(key.domain) + ")");
 }
 
 }  // namespace
@@ -66,7 +89,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
-  const Domain domain = setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain), target.type);
+  const Domain domain = GenerateDomain(setup, key, target.type);
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
 
   const std::unique_ptr<World> world_ptr = MakeWorld(suite, domain);
