@@ -34,6 +34,12 @@ RayHit CastOneRay(const FrontViewGrid& grid, int ray, const std::vector<Box3>& b
 std::vector<RayHit> CastFrontRays(const FrontViewGrid& grid, const std::vector<Box3>& boxes,
                                   const std::vector<bool>& ignore = {});
 
+// The removal rule of both worlds: objects leave through the opening, so `front` keeps `object` in place when it
+// stands closer to the opening and their x ranges overlap (touching does not count).
+inline bool BlocksRemoval(const Box3& front, const Box3& object) {
+  return front.min[1] < object.min[1] && front.min[0] < object.max[0] - 1e-9 && object.min[0] < front.max[0] - 1e-9;
+}
+
 // The lines of sight through one box's front face (the ones a removal of that box opens); rays is cleared first.
 void RaysThroughFace(const FrontViewGrid& grid, const Box3& box, std::vector<int>* rays);
 

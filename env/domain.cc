@@ -1,6 +1,7 @@
 #include "env/domain.h"
 
 #include "core/error.h"
+#include "core/front_view.h"
 #include "core/json_io.h"
 
 namespace rummage {
@@ -11,6 +12,17 @@ std::vector<int> Domain::ObjectsIn(int c) const {
     if (objects[i].container == c) ids.push_back(static_cast<int>(i));
   }
   return ids;
+}
+
+bool Domain::RemovalBlocked(int object, const std::vector<bool>& removed) const {
+  const DomainObject& o = objects[static_cast<size_t>(object)];
+  for (int other : ObjectsIn(o.container)) {
+    if (other != object && !removed[static_cast<size_t>(other)] &&
+        BlocksRemoval(objects[static_cast<size_t>(other)].box, o.box)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 nlohmann::json Domain::ToJson(const Catalog& catalog) const {

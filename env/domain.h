@@ -25,6 +25,8 @@ struct Domain {
 
   // Objects of container c, in id order.
   std::vector<int> ObjectsIn(int c) const;
+  // Whether an object not yet removed stands in the way of taking `object` out (core/front_view.h).
+  bool RemovalBlocked(int object, const std::vector<bool>& removed) const;
 
   nlohmann::json ToJson(const Catalog& catalog) const;
   // Validates type names, containers, and geometry: every object inside its container, on the floor, not

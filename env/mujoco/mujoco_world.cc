@@ -65,15 +65,7 @@ void MujocoWorld::Simulate(int steps) {
 
 double MujocoWorld::ActionCost(const Action& action) const { return action.kind == Action::Kind::kLook ? 0.0 : 1.0; }
 
-bool MujocoWorld::Blocked(int object) const {
-  const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
-  for (int other : domain_.ObjectsIn(o.container)) {
-    if (other == object || removed_[static_cast<size_t>(other)]) continue;
-    const Box3& b = domain_.objects[static_cast<size_t>(other)].box;
-    if (b.min[1] < o.box.min[1] && b.min[0] < o.box.max[0] - 1e-9 && o.box.min[0] < b.max[0] - 1e-9) return true;
-  }
-  return false;
-}
+bool MujocoWorld::Blocked(int object) const { return domain_.RemovalBlocked(object, removed_); }
 
 std::vector<int> MujocoWorld::RemovableObjects(int container) const {
   std::vector<int> ids;

@@ -32,17 +32,7 @@ double ShelfWorld::ActionCost(const Action& action) const {
   return 0.5 + 50.0 * domain_.objects[static_cast<size_t>(action.object)].box.Volume();
 }
 
-bool ShelfWorld::Blocked(int object) const {
-  const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
-  for (int other : domain_.ObjectsIn(o.container)) {
-    if (other == object || removed_[static_cast<size_t>(other)]) continue;
-    const Box3& b = domain_.objects[static_cast<size_t>(other)].box;
-    const bool in_front = b.min[1] < o.box.min[1];
-    const bool x_overlap = b.min[0] < o.box.max[0] - 1e-9 && o.box.min[0] < b.max[0] - 1e-9;
-    if (in_front && x_overlap) return true;
-  }
-  return false;
-}
+bool ShelfWorld::Blocked(int object) const { return domain_.RemovalBlocked(object, removed_); }
 
 std::string ShelfWorld::RemoveError(int object) const {
   if (object < 0 || object >= static_cast<int>(domain_.objects.size())) return "no such object";

@@ -65,7 +65,7 @@ class OraclePolicy final : public Policy {
       const Box3& box = truth.objects[static_cast<size_t>(o)].box;
       for (int other : ids) {
         const Box3& b = truth.objects[static_cast<size_t>(other)].box;
-        if (other != o && b.min[1] < box.min[1] && b.min[0] < box.max[0] - 1e-9 && box.min[0] < b.max[0] - 1e-9) {
+        if (other != o && BlocksRemoval(b, box)) {
           closure(other, out);
         }
       }
