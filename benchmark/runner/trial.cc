@@ -40,17 +40,29 @@ std::unique_ptr<World> MakeWorld(const Suite& suite, const Domain& domain) {
 // there, domains are redrawn (from further, deterministic indices) until no target is detected by the first looks.
 constexpr uint64_t kMaxHiddenAttempts = 30;
 
-Domain GenerateDomain(const SuiteSetup& setup, const TrialKey& key, int target) {
+// A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
+struct TrialWorld {
+  std::unique_ptr<Domain> domain;
+  std::unique_ptr<World> world;
+};
+
+TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target) {
   const Suite& suite = setup.suite;
   for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
-    Domain domain = setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target);
-    if (suite.world != "mujoco") return domain;
-    const std::unique_ptr<World> world = MakeWorld(suite, domain);
+    TrialWorld trial;
+    trial.domain = std::make_unique<Domain>(
+        setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target));
+    trial.world = MakeWorld(suite, *trial.domain);
+    if (suite.world != "mujoco") return trial;
+    auto& world = static_cast<MujocoWorld&>(*trial.world);
     bool visible = false;
-    for (int c = 0; c < world->num_containers() && !visible; ++c) {
-      for (const ObjectSighting& s : world->Step(Action::Look(c)).observation.objects) visible |= s.type == target;
+    for (int c = 0; c < world.num_containers() && !visible; ++c) {
+      for (const ObjectSighting& s : world.Step(Action::Look(c)).observation.objects) visible |= s.type == target;
     }
-    if (!visible) return domain;
+    if (!visible) {
+      world.Reset(0);  // the check's looks must not count: the trial starts from the scene as built
+      return trial;
+    }
   }
   throw InputError(suite.path, "targets",
                    "no generated domain hides the target from the rendered view in " +
@@ -89,11 +101,11 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
-  const Domain domain = GenerateDomain(setup, key, target.type);
+  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type);
+  const Domain& domain = *trial_world.domain;
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
 
-  const std::unique_ptr<World> world_ptr = MakeWorld(suite, domain);
-  World& world = *world_ptr;
+  World& world = *trial_world.world;
   SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
   const uint64_t seed = setup.TrialSeed(key);
   Rng rng(seed);
