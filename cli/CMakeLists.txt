@@ -6,7 +6,8 @@ add_executable(rummage
   command_query.cc
   command_demo.cc
   command_bench.cc
-  command_urdf.cc)
+  command_urdf.cc
+  command_scene.cc)
 target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::mujoco CLI11::CLI11 fmt::fmt)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION bin)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   rummage::cli::RegisterBenchCommand(app);
   rummage::cli::RegisterPoliciesCommand(app);
   rummage::cli::RegisterUrdfCommand(app);
+  rummage::cli::RegisterSceneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

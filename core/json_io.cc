@@ -6,13 +6,18 @@
 
 namespace rummage {
 
-nlohmann::json ReadJsonFile(const std::string& path) {
+std::string ReadTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file for reading");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  return buffer.str();
+}
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  const std::string text = ReadTextFile(path);
   try {
-    return nlohmann::json::parse(buffer.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow (1e400), bad UTF-8
     std::string what = e.what();
     const auto pos = what.find("parse error");

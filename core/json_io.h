@@ -10,6 +10,8 @@
 
 namespace rummage {
 
+// The whole file; throws InputError(path, "", "cannot open ...").
+std::string ReadTextFile(const std::string& path);
 // Parses a JSON file; throws InputError naming the file (missing, unreadable, malformed with line/column).
 nlohmann::json ReadJsonFile(const std::string& path);
 

@@ -1,9 +1,11 @@
 // The World interface every backend implements (the geometric shelf simulator now, the MuJoCo world later).
-// Conventions of the benchmark suites users know: Step(action) returns the observation, its cost and whether
-// it succeeded; a failed precondition is an error the policy sees, never a crash.
+// Conventions of the benchmark suites users know: Step(action) returns the observation, its cost, whether it
+// succeeded, whether the episode is done (the domain's target type has been reported) and a free-form info record;
+// a failed precondition is an error the policy sees, never a crash.
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,7 +16,7 @@ namespace rummage {
 
 struct ObjectSighting {
   int object = -1;     // world-wide object id
-  int type = -1;       // catalog index (recognition is perfect, as in the paper)
+  int type = -1;       // catalog index as reported (perfect recognition, as in the paper, unless a world adds noise)
   int container = -1;
   Box3 box;            // in the container frame
 };
@@ -51,6 +53,8 @@ struct StepResult {
   std::string error;  // why the action was refused (ok == false); the world is unchanged then
   Observation observation;
   double cost = 0.0;
+  bool done = false;     // this step reported an object of the domain's target type
+  nlohmann::json info = nlohmann::json::object();  // world-specific measurements (see each world's header)
 };
 
 class World {

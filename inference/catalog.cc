@@ -1,6 +1,7 @@
 #include "inference/catalog.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "core/json_io.h"
@@ -51,6 +52,11 @@ Catalog Catalog::FromJson(const nlohmann::json& json, const std::string& source)
     } else {
       entry["color"];  // throws "missing field"
     }
+    if (entry.Has("mjcf")) {
+      const std::filesystem::path asset = entry["mjcf"].AsString();
+      if (asset.empty()) entry["mjcf"].Fail("expected a file path");
+      type.mjcf = asset.is_absolute() ? asset.string() : (std::filesystem::path(source).parent_path() / asset).string();
+    }
     catalog.types_.push_back(type);
   }
   return catalog;
@@ -61,7 +67,9 @@ Catalog Catalog::Load(const std::string& path) { return FromJson(ReadJsonFile(pa
 nlohmann::json Catalog::ToJson() const {
   nlohmann::json list = nlohmann::json::array();
   for (const ObjectType& t : types_) {
-    list.push_back({{"name", t.name}, {"shape", ShapeName(t.shape)}, {"size", t.size}, {"color", t.color}});
+    nlohmann::json entry = {{"name", t.name}, {"shape", ShapeName(t.shape)}, {"size", t.size}, {"color", t.color}};
+    if (!t.mjcf.empty()) entry["mjcf"] = t.mjcf;  // already resolved, so it reads back the same
+    list.push_back(entry);
   }
   return {{"types", list}};
 }

@@ -21,13 +21,16 @@ struct ObjectType {
   // A cylinder's axis is vertical and its diameter is size[0] == size[1].
   std::array<double, 3> size = {0.0, 0.0, 0.0};
   std::array<double, 3> color = {0.5, 0.5, 0.5};  // RGB in [0, 1]
+  // The type's MJCF asset (env/mujoco/object_library.h), resolved against the catalog file's folder; empty if the
+  // catalog gives none (only the MuJoCo world needs one).
+  std::string mjcf;
 };
 
 class Catalog {
  public:
   Catalog() = default;
   // Validates every entry; throws InputError (source names the file) on unknown shape, non-positive size,
-  // bad colour or duplicate name.
+  // bad colour or duplicate name. Relative "mjcf" paths are resolved against the folder of `source`.
   static Catalog FromJson(const nlohmann::json& json, const std::string& source);
   static Catalog Load(const std::string& path);
 

@@ -19,6 +19,7 @@ add_executable(rummage_tests
   paper_suite_test.cc
   mujoco_render_test.cc
   mujoco_world_test.cc
+  object_library_test.cc
   urdf_to_mjcf_test.cc)
 target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco urdfdom::urdfdom_model
   GTest::gtest GTest::gmock GTest::gtest_main)

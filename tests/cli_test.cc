@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 #include "tests/test_helpers.h"
 
@@ -33,7 +34,8 @@ void ExpectCleanError(const testing::CommandResult& result, const std::vector<st
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "prior", "prior fit", "posterior", "query", "demo", "demo cups-cans"}) {
+  for (const char* sub : {"", "prior", "prior fit", "posterior", "query", "demo", "demo cups-cans", "scene",
+                          "urdf2mjcf", "bench run", "bench report", "policies"}) {
     const auto result = RunRummage(std::string(sub) + " --help");
     EXPECT_EQ(result.exit_code, 0) << sub;
     EXPECT_NE(result.out.find("Usage"), std::string::npos) << sub;
@@ -120,6 +122,35 @@ TEST(CliTest, BadInputsGiveOneLineErrorsAndExitTwo) {
                    {other_types, "types[0]", "not in the object catalog"});
   ExpectCleanError(RunRummage("posterior"), {"--prior"});
   ExpectCleanError(RunRummage("frobnicate"), {"frobnicate"});
+}
+
+// rummage scene writes the MJCF the MuJoCo world compiles, for a generated domain or a domain file.
+TEST(CliTest, SceneWritesTheDomainsMjcf) {
+  const std::string dir = std::filesystem::path(WriteTempFile("x", "")).parent_path().string();
+  const auto generated = RunRummage("scene --catalog " + kCatalog + " --generate 4 -o " + dir + "/scene.xml --json");
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const auto summary = nlohmann::json::parse(generated.out);
+  EXPECT_EQ(summary["containers"].get<int>(), 10);
+  EXPECT_GT(summary["objects"].get<int>(), 20);
+  // World, cupboards, side table, objects.
+  EXPECT_EQ(summary["bodies"].get<int>(), 12 + summary["objects"].get<int>());
+  std::ifstream in(dir + "/scene.xml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<body name=\"side_table\">"), std::string::npos);
+  const std::string domain = WriteTempFile("domain.json", R"({"containers": [{"name": "c", "interior": [0.4, 0.3, 0.3],
+      "resolution": 0.02}], "target": "cup",
+      "objects": [{"type": "cup", "container": 0, "box": [0.0, 0.0, 0.0, 0.08, 0.08, 0.1]}]})");
+  const auto from_file = RunRummage("scene --catalog " + kCatalog + " --domain " + domain + " --json");
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_EQ(nlohmann::json::parse(from_file.out)["bodies"].get<int>(), 4);
+  ExpectCleanError(RunRummage("scene --catalog " + kCatalog), {"--domain", "--generate"});
+  ExpectCleanError(RunRummage("scene --catalog " + kCatalog + " --generate 1 --target unicorn"),
+                   {"--target", "unknown object type"});
+  const std::string no_assets = WriteTempFile(
+      "no-assets.json", R"({"types":[{"name":"cup","shape":"cylinder","size":[0.08,0.08,0.1],"color":[0,1,0]}]})");
+  ExpectCleanError(RunRummage("scene --catalog " + no_assets + " --domain " + domain),
+                   {no_assets, "types[0].mjcf", "no MJCF asset"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/never.xml"));
 }
 
 TEST(CliTest, FailedFitLeavesNoOutputFile) {

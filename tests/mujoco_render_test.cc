@@ -109,8 +109,9 @@ TEST_F(MujocoRenderTest, EveryGeneratedDomainBecomesALoadableRenderableScene) {
   const Catalog catalog = Catalog::Load(testing::SourcePath("models/objects/catalog.json"));
   const KitchenDomainGenerator generator(catalog, KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 3, static_cast<int>(*catalog.Find("cup")));
-  const MjModelPtr model = LoadMjcfString(DomainToMjcf(domain, catalog), "domain 3");
-  EXPECT_EQ(model->nbody, 1 + static_cast<int>(domain.containers.size() + domain.objects.size()));
+  const MjModelPtr model = LoadMjcfString(DomainToMjcf(domain, testing::KitchenObjects()), "domain 3");
+  // The world, the cupboards, the side table and the objects.
+  EXPECT_EQ(model->nbody, 2 + static_cast<int>(domain.containers.size() + domain.objects.size()));
   EXPECT_EQ(model->ncam, static_cast<int>(domain.containers.size()));
   const MjDataPtr data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
@@ -121,7 +122,7 @@ TEST_F(MujocoRenderTest, EveryGeneratedDomainBecomesALoadableRenderableScene) {
     // Every object seen through cupboard c's camera stands in cupboard c, and it sees at least one.
     int seen = 0;
     for (const GeomDetection& d : DetectGeoms(frame, 30)) {
-      const std::string name = mj_id2name(model.get(), mjOBJ_GEOM, d.geom);
+      const std::string name = mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[d.geom]);
       if (name.rfind("object_", 0) != 0) continue;
       ++seen;
       EXPECT_EQ(domain.objects[std::stoul(name.substr(7))].container, c) << name;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@ namespace rummage {
 namespace {
 
 using testing::KitchenCatalog;
+using testing::KitchenObjects;
 using testing::KitchenPrior;
 const auto Type = testing::KitchenType;
 
@@ -43,7 +45,7 @@ std::vector<int> SeenIds(const Observation& o) {
 TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 5, Type("pot"));
-  MujocoWorld world(domain, KitchenCatalog(), MujocoWorldOptions{});
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
   const std::vector<double> start(world.data()->xpos, world.data()->xpos + 3 * world.model()->nbody);
   world.Simulate(static_cast<int>(2.0 / world.model()->opt.timestep));
   for (int b = 1; b < world.model()->nbody; ++b) {
@@ -55,7 +57,7 @@ TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
 
 TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   const Domain domain = HiddenCupDomain();
-  MujocoWorld world(domain, KitchenCatalog(), MujocoWorldOptions{});
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
   const StepResult look = world.Step(Action::Look(0));
   ASSERT_TRUE(look.ok);
   EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
@@ -65,9 +67,18 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   const StepResult removal = world.Step(Action::Remove(0));
   ASSERT_TRUE(removal.ok) << removal.error;
   EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
-  // The plate stack physically left the cupboard, out of the opening (y < 0 in the world).
+  EXPECT_TRUE(removal.done);  // the target, the cup, is in view now
+  EXPECT_FALSE(look.done);
+  // The plate stack physically left the cupboard and stands on the side table, and sliding it out barely moved
+  // its neighbours.
   const int body = mj_name2id(world.model(), mjOBJ_BODY, "object_0");
-  EXPECT_LT(world.data()->xpos[3 * body + 1], 0.0);
+  const Eigen::Vector3d slot = SideTableSlot(0);
+  EXPECT_NEAR(world.data()->xpos[3 * body + 0], slot.x(), 0.01);
+  EXPECT_NEAR(world.data()->xpos[3 * body + 1], slot.y(), 0.01);
+  EXPECT_NEAR(world.data()->xpos[3 * body + 2], kTableHeight + 0.05, 0.005);
+  EXPECT_LT(removal.info.at("disturbance_m").get<double>(), 0.002);
+  EXPECT_GT(removal.info.at("sim_time").get<double>(), look.info.at("sim_time").get<double>() + 0.5);
+  EXPECT_EQ(removal.info.at("visible_objects").get<int>(), 2);  // the cup and the can
   const StepResult twice = world.Step(Action::Remove(0));
   EXPECT_FALSE(twice.ok);
   EXPECT_NE(twice.error.find("already removed"), std::string::npos);
@@ -81,7 +92,7 @@ TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
   MujocoWorldOptions options;
   options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
   options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
-  MujocoWorld world(domain, KitchenCatalog(), options);
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const StepResult look = world.Step(Action::Look(0));
   ASSERT_TRUE(look.ok);
   EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
@@ -97,7 +108,7 @@ TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
 TEST_F(MujocoWorldTest, SameSeedSameStateBitForBit) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 7, Type("cup"));
-  MujocoWorld a(domain, KitchenCatalog(), MujocoWorldOptions{}), b(domain, KitchenCatalog(), MujocoWorldOptions{});
+  MujocoWorld a(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{}), b(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
   a.Reset(11);
   b.Reset(11);
   for (MujocoWorld* w : {&a, &b}) {
@@ -116,6 +127,61 @@ TEST_F(MujocoWorldTest, SameSeedSameStateBitForBit) {
   ASSERT_EQ(a.model()->nq, b.model()->nq);
   EXPECT_EQ(std::memcmp(a.data()->qpos, b.data()->qpos, sizeof(mjtNum) * static_cast<size_t>(a.model()->nq)), 0);
   EXPECT_EQ(std::memcmp(a.data()->qvel, b.data()->qvel, sizeof(mjtNum) * static_cast<size_t>(a.model()->nv)), 0);
+}
+
+// The noisy detector: misses at its rate, seeded by Reset, and confusions that report another type and keep it.
+TEST_F(MujocoWorldTest, NoisyDetectorMissesAndConfusesAsSeeded) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(2013, 7, Type("cup"));
+  MujocoWorldOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.min_pixels = 8;
+  options.miss_rate = 0.5;
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  const auto first_looks = [&](uint64_t seed, int* visible, int* missed) {
+    world.Reset(seed);
+    std::vector<int> ids;
+    *visible = *missed = 0;
+    for (int c = 0; c < world.num_containers(); ++c) {
+      const StepResult r = world.Step(Action::Look(c));
+      for (int id : SeenIds(r.observation)) ids.push_back(id);
+      *visible += r.info.at("visible_objects").get<int>();
+      *missed += r.info.at("missed_detections").get<int>();
+    }
+    return ids;
+  };
+  int visible = 0, missed = 0, total_visible = 0, total_missed = 0;
+  const std::vector<int> a = first_looks(3, &visible, &missed);
+  EXPECT_EQ(first_looks(3, &visible, &missed), a);  // same seed, same detections
+  bool differs = false;
+  for (uint64_t seed = 10; seed < 30; ++seed) {
+    differs |= first_looks(seed, &visible, &missed) != a;
+    total_visible += visible;
+    total_missed += missed;
+  }
+  EXPECT_TRUE(differs);
+  ASSERT_GT(total_visible, 200);
+  // Binomial(n, 1/2): 5 standard deviations.
+  EXPECT_NEAR(total_missed, total_visible / 2.0, 5 * std::sqrt(total_visible / 4.0));
+
+  options.miss_rate = 0.0;
+  options.confusion_rate = 1.0;
+  MujocoWorld confused(domain, KitchenCatalog(), KitchenObjects(), options);
+  confused.Reset(1);
+  int reports = 0;
+  for (int c = 0; c < confused.num_containers(); ++c) {
+    for (const ObjectSighting& s : confused.Step(Action::Look(c)).observation.objects) {
+      EXPECT_NE(s.type, domain.objects[static_cast<size_t>(s.object)].type);
+      EXPECT_GE(s.type, 0);
+      EXPECT_LT(s.type, static_cast<int>(KitchenCatalog().size()));
+      ++reports;
+    }
+  }
+  EXPECT_GT(reports, 10);
+  MujocoWorldOptions bad = options;
+  bad.miss_rate = 1.0;
+  testing::ExpectInputError([&] { MujocoWorld(domain, KitchenCatalog(), KitchenObjects(), bad); }, {"miss_rate"});
 }
 
 TEST(MujocoSuiteTest, PoliciesRunClosedLoopInMujoco) {
@@ -139,6 +205,30 @@ TEST(MujocoSuiteTest, PoliciesRunClosedLoopInMujoco) {
                                        " -o " + dir + "-bad");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("mujoco.width"), std::string::npos) << bad.err;
+}
+
+// A detector that always confuses types never truly finds the target: trials that stop on a reported target are
+// recorded as false detections, not as found.
+TEST(MujocoSuiteTest, FalseDetectionsAreNotCountedAsFound) {
+  const std::string suite = testing::WriteTempFile("confused.json", R"({"name": "mujoco-confused", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 2},
+    "mujoco": {"width": 160, "height": 120, "min_pixels": 8, "confusion_rate": 1.0},
+    "policies": [{"name": "systematic"}], "targets": [{"type": "glass"}], "trials": 2, "seed": 3, "max_removals": 30})");
+  const std::string dir = std::filesystem::path(suite).parent_path().string() + "/results-confused";
+  std::filesystem::remove_all(dir);
+  const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::ifstream trials(dir + "/trials.jsonl");
+  std::string line;
+  int records = 0;
+  while (std::getline(trials, line)) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    EXPECT_FALSE(record["found"].get<bool>()) << line;
+    EXPECT_NE(record["status"].get<std::string>(), "found") << line;
+    ++records;
+  }
+  EXPECT_EQ(records, 2);
 }
 
 }  // namespace

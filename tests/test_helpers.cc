@@ -92,4 +92,9 @@ const CompositionPrior& KitchenPrior() {
 
 int KitchenType(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
 
+const ObjectLibrary& KitchenObjects() {
+  static const ObjectLibrary objects = ObjectLibrary::Load(KitchenCatalog(), SourcePath("models/objects/catalog.json"));
+  return objects;
+}
+
 }  // namespace rummage::testing

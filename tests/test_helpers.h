@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/random.h"
+#include "env/mujoco/object_library.h"
 #include "inference/catalog.h"
 #include "inference/composition_prior.h"
 
@@ -35,5 +36,7 @@ std::string SourcePath(const std::string& relative);
 const Catalog& KitchenCatalog();
 const CompositionPrior& KitchenPrior();
 int KitchenType(const char* name);
+// The shipped catalog's MJCF object assets.
+const ObjectLibrary& KitchenObjects();
 
 }  // namespace rummage::testing

@@ -21,6 +21,11 @@ EglContext& Egl() {
   return *egl;
 }
 
+const ObjectLibrary& KitchenObjects() {
+  static const ObjectLibrary objects = ObjectLibrary::Load(KitchenCatalog(), "catalog.json");
+  return objects;
+}
+
 const Domain& BenchDomain() {
   static const Domain domain = [] {
     const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
@@ -32,7 +37,7 @@ const Domain& BenchDomain() {
 void BM_RenderBare(benchmark::State& state) {
   Egl();
   const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenCatalog(), width, height), "bench");
+  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects(), {width, height, ""}), "bench");
   const MjDataPtr data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
   OffscreenRenderer renderer(model.get(), width, height);
@@ -47,7 +52,7 @@ void BM_Observation(benchmark::State& state) {
   MujocoWorldOptions options;
   options.width = width;
   options.height = height;
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), options);
+  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
   size_t points = 0;
   for (auto _ : state) {
     world.Reset(0);
@@ -63,7 +68,7 @@ void BM_Observation(benchmark::State& state) {
 BENCHMARK(BM_Observation)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StepBare(benchmark::State& state) {
-  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenCatalog()), "bench");
+  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects()), "bench");
   const MjDataPtr data(mj_makeData(model.get()));
   for (auto _ : state) mj_step(model.get(), data.get());
   state.SetItemsProcessed(state.iterations());
@@ -72,7 +77,7 @@ BENCHMARK(BM_StepBare);
 
 void BM_StepWorld(benchmark::State& state) {
   Egl();
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), MujocoWorldOptions{});
+  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
   for (auto _ : state) world.Simulate(1);
   state.SetItemsProcessed(state.iterations());
 }

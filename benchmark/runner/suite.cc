@@ -40,7 +40,7 @@ int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
 }  // namespace
 
 std::string Suite::Hash() const {
-  return fmt::format("{:016x}", Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump())));
+  return fmt::format("{:016x}", Fnv1a(asset_texts, Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
 }
 
 Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
@@ -58,7 +58,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   if (root.Has("mujoco")) {
     const JsonField mujoco = root["mujoco"];
     ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
-                            "robot_extras"});
+                            "robot_extras", "miss_rate", "confusion_rate"});
     // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
     if (mujoco.Has("robot_urdf") != mujoco.Has("robot_extras")) {
       mujoco.Fail("robot_urdf and robot_extras go together");
@@ -77,12 +77,18 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
     if (mujoco.Has("min_pixels")) suite.mujoco.min_pixels = BoundedInt(mujoco["min_pixels"], 1, 1000000);
     if (mujoco.Has("cloud_stride")) suite.mujoco.cloud_stride = BoundedInt(mujoco["cloud_stride"], 1, 64);
     suite.mujoco.settle_seconds = OptionalNumber(mujoco, "settle_seconds", suite.mujoco.settle_seconds);
+    suite.mujoco.miss_rate = OptionalNumber(mujoco, "miss_rate", suite.mujoco.miss_rate);
+    suite.mujoco.confusion_rate = OptionalNumber(mujoco, "confusion_rate", suite.mujoco.confusion_rate);
     std::string mujoco_error;
     if (!suite.mujoco.IsValid(&mujoco_error)) mujoco.Fail(mujoco_error);
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   suite.catalog_path = (base / root["catalog"].AsString()).lexically_normal().string();
   suite.catalog = Catalog::Load(suite.catalog_path);
+  if (suite.world == "mujoco") {
+    suite.objects = ObjectLibrary::Load(suite.catalog, suite.catalog_path);
+    for (const ObjectType& type : suite.catalog.types()) suite.asset_texts += ReadTextFile(type.mjcf);
+  }
 
   const JsonField generator = root["generator"];
   ExpectOnlyKeys(generator, {"name", "containers", "training_containers", "resolution", "min_fill", "max_fill",

@@ -1,6 +1,7 @@
 #include "benchmark/runner/trial.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -30,14 +31,15 @@ constexpr int kMaxRefusals = 20;
 std::unique_ptr<World> MakeWorld(const Suite& suite, const Domain& domain) {
   if (suite.world == "mujoco") {
     thread_local std::unique_ptr<EglContext> egl = EglContext::Create();
-    return std::make_unique<MujocoWorld>(domain, suite.catalog, suite.mujoco);
+    return std::make_unique<MujocoWorld>(domain, suite.catalog, suite.objects, suite.mujoco);
   }
   return std::make_unique<ShelfWorld>(domain, suite.world_options);
 }
 
 // The generator hides targets under the shelf world's front-layer model. In the rendered world a target can still
 // be in view at the start (over shorter objects, from a raised viewpoint), which would make the search trivial:
-// there, domains are redrawn (from further, deterministic indices) until no target is detected by the first looks.
+// there, domains are redrawn (from further, deterministic indices) until no target is in view of the first looks
+// (judged on the truth, not through the noisy detector).
 constexpr uint64_t kMaxHiddenAttempts = 30;
 
 // A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
@@ -46,7 +48,7 @@ struct TrialWorld {
   std::unique_ptr<World> world;
 };
 
-TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target) {
+TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target, uint64_t seed) {
   const Suite& suite = setup.suite;
   for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
     TrialWorld trial;
@@ -57,10 +59,10 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
     auto& world = static_cast<MujocoWorld&>(*trial.world);
     bool visible = false;
     for (int c = 0; c < world.num_containers() && !visible; ++c) {
-      for (const ObjectSighting& s : world.Step(Action::Look(c)).observation.objects) visible |= s.type == target;
+      for (int id : world.VisibleObjects(c)) visible |= trial.domain->objects[static_cast<size_t>(id)].type == target;
     }
     if (!visible) {
-      world.Reset(0);  // the check's looks must not count: the trial starts from the scene as built
+      world.Reset(seed);  // the trial starts from the scene as built, with the detector seeded for this trial
       return trial;
     }
   }
@@ -101,21 +103,29 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
-  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type);
+  const uint64_t seed = setup.TrialSeed(key);
+  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type, seed);
   const Domain& domain = *trial_world.domain;
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
 
   World& world = *trial_world.world;
   SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
-  const uint64_t seed = setup.TrialSeed(key);
   Rng rng(seed);
   SearchContext context{world, belief, target.type, rng, policy->needs_ground_truth() ? &domain : nullptr, ""};
 
-  double cost = 0.0;
+  double cost = 0.0, disturbance = 0.0;
   int looks = 0;
+  bool target_reported_truly = false;  // a reported target is one (a noisy detector can report others as it)
+  const auto apply = [&](const StepResult& r) {
+    for (const ObjectSighting& s : r.observation.objects) {
+      target_reported_truly |= s.type == target.type && domain.objects[static_cast<size_t>(s.object)].type == target.type;
+    }
+    if (r.info.contains("disturbance_m")) disturbance = std::max(disturbance, r.info["disturbance_m"].get<double>());
+    belief.Apply(r.observation);
+  };
   for (int c = 0; c < world.num_containers(); ++c) {
     const StepResult r = world.Step(Action::Look(c));
-    belief.Apply(r.observation);
+    apply(r);
     cost += r.cost;
     ++looks;
   }
@@ -168,8 +178,9 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
       visited.insert(o.container);
       belief.MarkRemoved(action.object);
     }
-    belief.Apply(result.observation);
+    apply(result);
   }
+  if (status == "found" && !target_reported_truly) status = "false_detection";
   double total_ms = 0.0;
   for (double& ms : planning_ms) {
     total_ms += ms;
@@ -189,6 +200,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
           {"cost", Round(cost, 1e6)},
           {"decisions", planning_ms.size()},
           {"refusals", refusals},
+          {"max_disturbance_m", Round(disturbance, 1e6)},
           {"removals", removals},
           {"calibration", {{"p", calibration_p}, {"in", calibration_in}}},
           {"timing", {{"planning_ms", planning_ms}, {"planning_ms_total", Round(total_ms, 1e3)}}}};

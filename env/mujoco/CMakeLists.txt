@@ -5,6 +5,7 @@ add_library(rummage_mujoco
   offscreen_renderer.cc
   perception.cc
   mujoco_world.cc
+  object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)

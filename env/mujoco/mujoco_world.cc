@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "core/error.h"
 #include "env/mujoco/perception.h"
@@ -20,19 +21,26 @@ bool MujocoWorldOptions::IsValid(std::string* error) const {
     *error = "max_range must be positive";
   } else if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) {
     *error = "settle_seconds must be in [0, 10]";
+  } else if (!(miss_rate >= 0.0 && miss_rate < 1.0)) {
+    *error = "miss_rate must be in [0, 1)";
+  } else if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) {
+    *error = "confusion_rate must be in [0, 1]";
   } else {
     return true;
   }
   return false;
 }
 
-MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const MujocoWorldOptions& options)
-    : domain_(domain), options_(options), layout_(LayoutScene(domain)) {
+MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
+                         const MujocoWorldOptions& options)
+    : domain_(domain), options_(options), layout_(LayoutScene(domain)), num_types_(static_cast<int>(catalog.size())),
+      rng_(0) {
   std::string error;
   if (!options_.IsValid(&error)) throw InputError("mujoco world", "options", error);
   const std::string robot =
       options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
-  model_ = LoadMjcfString(DomainToMjcf(domain, catalog, options_.width, options_.height, 400.0, robot), "domain scene");
+  if (objects.size() != catalog.size()) throw InputError("mujoco world", "objects", "the object library does not match the catalog");
+  model_ = LoadMjcfString(DomainToMjcf(domain, objects, {options_.width, options_.height, robot}), "domain scene");
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
     if (robot_camera_ < 0) throw InputError(options_.robot_extras, "camera.name", "no camera '" + options_.robot_camera + "' on the robot");
@@ -40,23 +48,27 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Muj
   data_.reset(mj_makeData(model_.get()));
   renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height);
   object_of_geom_.assign(static_cast<size_t>(model_->ngeom), -1);
+  std::vector<int> object_of_body(static_cast<size_t>(model_->nbody), -1);
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
-    const std::string name = "object_" + std::to_string(i);
-    const int geom = mj_name2id(model_.get(), mjOBJ_GEOM, name.c_str());
-    const int body = mj_name2id(model_.get(), mjOBJ_BODY, name.c_str());
-    object_of_geom_[static_cast<size_t>(geom)] = static_cast<int>(i);
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
+    object_of_body[static_cast<size_t>(body)] = static_cast<int>(i);
     qpos_of_object_.push_back(model_->jnt_qposadr[model_->body_jntadr[body]]);
+    dof_of_object_.push_back(model_->jnt_dofadr[model_->body_jntadr[body]]);
+  }
+  for (int g = 0; g < model_->ngeom; ++g) {
+    object_of_geom_[static_cast<size_t>(g)] = object_of_body[static_cast<size_t>(model_->geom_bodyid[g])];
   }
   Reset(0);
 }
 
-void MujocoWorld::Reset(uint64_t /*seed*/) {
-  // Perception is noise-free, so the seed changes nothing yet; it is taken for the noisy detector to come.
+void MujocoWorld::Reset(uint64_t seed) {
   mj_resetData(model_.get(), data_.get());
   mj_forward(model_.get(), data_.get());
   seen_.assign(domain_.objects.size(), false);
   removed_.assign(domain_.objects.size(), false);
+  reported_type_.assign(domain_.objects.size(), -1);
   removed_count_ = 0;
+  rng_.Seed(seed);
 }
 
 void MujocoWorld::Simulate(int steps) {
@@ -136,18 +148,53 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   return robot_camera_;
 }
 
-Observation MujocoWorld::Look(int c) {
-  const int camera = PoseRobotToLookAt(c);
-  renderer_->Render(data_.get(), camera, &frame_);
-  Observation observation;
-  for (const GeomDetection& d : DetectGeoms(frame_, options_.min_pixels)) {
-    const int object = object_of_geom_[static_cast<size_t>(d.geom)];
-    if (object < 0 || seen_[static_cast<size_t>(object)] || removed_[static_cast<size_t>(object)]) continue;
-    const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
-    if (o.container != c) continue;  // seen through the opening of its own cupboard only
-    seen_[static_cast<size_t>(object)] = true;
-    observation.objects.push_back({object, o.type, o.container, o.box});
+int MujocoWorld::ReportedType(int object) {
+  int& reported = reported_type_[static_cast<size_t>(object)];
+  if (reported < 0) {
+    reported = domain_.objects[static_cast<size_t>(object)].type;
+    if (num_types_ > 1 && options_.confusion_rate > 0.0 && rng_.Uniform() < options_.confusion_rate) {
+      const int other = static_cast<int>(rng_.Below(static_cast<uint64_t>(num_types_ - 1)));
+      reported = other < reported ? other : other + 1;
+    }
   }
+  return reported;
+}
+
+std::vector<int> MujocoWorld::VisibleObjects(int c) {
+  camera_ = PoseRobotToLookAt(c);
+  renderer_->Render(data_.get(), camera_, &frame_);
+  std::vector<int> pixels(domain_.objects.size(), 0);  // over all of an object's geoms
+  for (const GeomDetection& d : DetectGeoms(frame_, 1)) {
+    const int object = object_of_geom_[static_cast<size_t>(d.geom)];
+    if (object >= 0) pixels[static_cast<size_t>(object)] += d.pixels;
+  }
+  std::vector<int> visible;
+  for (size_t object = 0; object < pixels.size(); ++object) {
+    // Seen through the opening of its own cupboard only.
+    if (pixels[object] >= options_.min_pixels && domain_.objects[object].container == c && !removed_[object]) {
+      visible.push_back(static_cast<int>(object));
+    }
+  }
+  return visible;
+}
+
+Observation MujocoWorld::Look(int c, nlohmann::json* info) {
+  const std::vector<int> visible = VisibleObjects(c);
+  const int camera = camera_;
+  Observation observation;
+  int missed = 0;
+  for (int object : visible) {  // in id order, so the detector's draws are deterministic
+    if (seen_[static_cast<size_t>(object)]) continue;
+    if (options_.miss_rate > 0.0 && rng_.Uniform() < options_.miss_rate) {
+      ++missed;
+      continue;
+    }
+    seen_[static_cast<size_t>(object)] = true;
+    const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
+    observation.objects.push_back({object, ReportedType(object), o.container, o.box});
+  }
+  (*info)["visible_objects"] = visible.size();
+  (*info)["missed_detections"] = missed;
   PointCloudSighting cloud;
   cloud.container = c;
   const Eigen::Vector3d& origin = layout_.container_origins[static_cast<size_t>(c)];
@@ -166,36 +213,72 @@ Observation MujocoWorld::Look(int c) {
   return observation;
 }
 
+double MujocoWorld::CarryOut(int o) {
+  const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
+  const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
+  std::vector<Eigen::Vector3d> start;
+  for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
+  // Waypoints of the object's centre: up 1 cm, then straight out (-y) until its back face is 3 cm in front of the
+  // opening. Joint velocities follow the path, so contacts see a moving body.
+  const Eigen::Vector3d p0(data_->qpos + q);
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, 0.01);
+  const double out = layout_.container_origins[static_cast<size_t>(object.container)].y() - 0.03 -
+                     0.5 * (object.box.max[1] - object.box.min[1]);
+  const Eigen::Vector3d p2(p1.x(), out, p1.z());
+  const double dt = model_->opt.timestep;
+  for (const auto& [from, to, speed] : {std::tuple{p0, p1, 0.1}, std::tuple{p1, p2, 0.3}}) {
+    const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / speed / dt)));
+    const Eigen::Vector3d velocity = (to - from) / (steps * dt);
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(k) / steps);
+      for (int a = 0; a < 3; ++a) {
+        data_->qpos[q + a] = p[a];
+        data_->qvel[dof + a] = velocity[a];
+      }
+      for (int a = 3; a < 6; ++a) data_->qvel[dof + a] = 0.0;
+      mj_step(model_.get(), data_.get());
+    }
+  }
+  // Put down on the side table, upright as it stood, at rest.
+  const Eigen::Vector3d slot = SideTableSlot(removed_count_);
+  data_->qpos[q + 0] = slot.x();
+  data_->qpos[q + 1] = slot.y();
+  data_->qpos[q + 2] = slot.z() + (p0.z() - layout_.container_origins[static_cast<size_t>(object.container)].z()) + 1e-4;
+  for (int k = 0; k < 6; ++k) data_->qvel[dof + k] = 0.0;
+  mj_forward(model_.get(), data_.get());
+  Simulate(static_cast<int>(options_.settle_seconds / dt));
+  double disturbance = 0.0;
+  for (size_t i = 0; i < domain_.objects.size(); ++i) {
+    if (removed_[i] || static_cast<int>(i) == o) continue;
+    disturbance = std::max(disturbance, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
+  }
+  return disturbance;
+}
+
 StepResult MujocoWorld::Step(const Action& action) {
+  StepResult result;
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
       return StepResult{false, "look: no such container", {}, 0.0};
     }
-    return StepResult{true, "", Look(action.container), ActionCost(action)};
+    result.observation = Look(action.container, &result.info);
+  } else {
+    const int o = action.object;
+    if (o < 0 || o >= static_cast<int>(domain_.objects.size())) return StepResult{false, "remove: no such object", {}, 0.0};
+    if (removed_[static_cast<size_t>(o)]) return StepResult{false, "remove: object was already removed", {}, 0.0};
+    if (!seen_[static_cast<size_t>(o)]) return StepResult{false, "remove: object has not been seen", {}, 0.0};
+    if (Blocked(o)) return StepResult{false, "remove: another object is in front of it", {}, 0.0};
+    const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
+    const double disturbance = CarryOut(o);
+    removed_[static_cast<size_t>(o)] = true;
+    ++removed_count_;
+    result.observation = Look(object.container, &result.info);
+    result.observation.free_space.push_back({object.container, object.box});
+    result.info["disturbance_m"] = disturbance;
   }
-  const int o = action.object;
-  if (o < 0 || o >= static_cast<int>(domain_.objects.size())) return StepResult{false, "remove: no such object", {}, 0.0};
-  if (removed_[static_cast<size_t>(o)]) return StepResult{false, "remove: object was already removed", {}, 0.0};
-  if (!seen_[static_cast<size_t>(o)]) return StepResult{false, "remove: object has not been seen", {}, 0.0};
-  if (Blocked(o)) return StepResult{false, "remove: another object is in front of it", {}, 0.0};
-  // Scripted removal: out of the opening onto the side table (a row of slots in front of the cupboards, on the
-  // floor), velocities zeroed, then a short settle.
-  const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
-  const int q = qpos_of_object_[static_cast<size_t>(o)];
-  data_->qpos[q + 0] = -1.0 - 0.35 * (removed_count_ % 10);
-  data_->qpos[q + 1] = -1.5 - 0.35 * (removed_count_ / 10);
-  data_->qpos[q + 2] = 0.5 * (object.box.max[2] - object.box.min[2]) + 1e-4;
-  data_->qpos[q + 3] = 1.0;
-  data_->qpos[q + 4] = data_->qpos[q + 5] = data_->qpos[q + 6] = 0.0;
-  const int dof = model_->jnt_dofadr[model_->body_jntadr[model_->geom_bodyid[mj_name2id(
-      model_.get(), mjOBJ_GEOM, ("object_" + std::to_string(o)).c_str())]]];
-  for (int k = 0; k < 6; ++k) data_->qvel[dof + k] = 0.0;
-  removed_[static_cast<size_t>(o)] = true;
-  ++removed_count_;
-  mj_forward(model_.get(), data_.get());
-  Simulate(static_cast<int>(options_.settle_seconds / model_->opt.timestep));
-  StepResult result{true, "", Look(object.container), ActionCost(action)};
-  result.observation.free_space.push_back({object.container, object.box});
+  result.cost = ActionCost(action);
+  result.info["sim_time"] = data_->time;
+  for (const ObjectSighting& s : result.observation.objects) result.done |= s.type == domain_.target_type;
   return result;
 }
 

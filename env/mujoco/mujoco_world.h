@@ -4,12 +4,18 @@
 //
 // Look(c): with a robot, drives its base in front of cupboard c and turns its head (pan/tilt, solved so the
 // camera's optical axis meets the cupboard's interior centre), then renders its head camera; without one, renders
-// cupboard c's fixed camera. an object is detected when at least `min_pixels` of its pixels are
-// visible (segmentation gives its type: perfect recognition, as in the paper) and the depth image becomes a point
-// cloud in the container frame with the camera as ray origin. Remove(o): the object must have been detected and
-// have nothing in front of it (as in the shelf world); it is then moved out of the opening onto a side table (a
-// scripted motion of its free joint; the PR2's arm does it in a later issue) and the cupboard is looked at again,
-// so the rendering shows what the removal uncovered. The space the object took is reported free.
+// cupboard c's fixed camera. An object is detected when at least `min_pixels` of its pixels (over all its geoms) are
+// visible; segmentation gives its type (perfect recognition, as in the paper, unless the noisy detector is on: each
+// look then misses a visible object with probability miss_rate, and an object's first detection reports a wrong
+// type, drawn uniformly, with probability confusion_rate, a mistake it keeps). The depth image becomes a point
+// cloud in the container frame with the camera as ray origin.
+//
+// Remove(o): the object must have been detected and have nothing in front of it (as in the shelf world). A scripted
+// motion of its free joint then lifts it 1 cm and slides it straight out of the opening with the physics running,
+// so anything it touches reacts; once clear of the cupboard it is put down on the side table (the carry through
+// free air is not simulated; the PR2's arm does the whole motion in a later issue), the scene settles, and the
+// cupboard is looked at again, so the rendering shows what the removal uncovered. The space the object took is
+// reported free.
 #pragma once
 
 #include <memory>
@@ -21,6 +27,7 @@
 #include "env/mujoco/offscreen_renderer.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "env/world.h"
+#include "core/random.h"
 #include "inference/catalog.h"
 
 namespace rummage {
@@ -36,15 +43,20 @@ struct MujocoWorldOptions {
   std::string robot_urdf, robot_extras;
   std::string robot_camera = "head_camera";
   double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
+  double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
+  double confusion_rate = 0.0;
   bool IsValid(std::string* error) const;
 };
 
 class MujocoWorld final : public World {
  public:
-  // An EglContext must be current on the calling thread. Throws InputError on invalid options or MJCF.
-  MujocoWorld(const Domain& domain, const Catalog& catalog, const MujocoWorldOptions& options);
+  // An EglContext must be current on the calling thread. Throws InputError on invalid options or MJCF. The domain
+  // and the library must outlive the world.
+  MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
+              const MujocoWorldOptions& options);
 
-  // Rebuilds the whole state (poses, velocities, what has been seen) deterministically.
+  // Rebuilds the whole state (poses, velocities, what has been seen, the detector's generator) deterministically
+  // from the seed.
   void Reset(uint64_t seed);
 
   int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
@@ -54,6 +66,10 @@ class MujocoWorld final : public World {
   std::vector<int> RemovableObjects(int container) const override;
 
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
+  // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
+  // nothing but the robot's pose and the last frame.
+  std::vector<int> VisibleObjects(int c);
+  int ObjectOfGeom(int geom) const { return object_of_geom_[static_cast<size_t>(geom)]; }
   const mjModel* model() const { return model_.get(); }
   const Frame& last_frame() const { return frame_; }  // what the last look rendered
   const mjData* data() const { return data_.get(); }
@@ -61,7 +77,11 @@ class MujocoWorld final : public World {
   void Simulate(int steps);
 
  private:
-  Observation Look(int container);
+  Observation Look(int container, nlohmann::json* info);
+  // Slides object o out of its cupboard's opening, then puts it down on the side table; returns how far any other
+  // object moved meanwhile (metres).
+  double CarryOut(int o);
+  int ReportedType(int object);
   int PoseRobotToLookAt(int container);  // returns the camera id to render
   void SetJoint(const char* name, double value);
   bool Blocked(int object) const;
@@ -75,8 +95,13 @@ class MujocoWorld final : public World {
   Frame frame_;
   std::vector<int> object_of_geom_;  // geom id -> object id or -1
   std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
+  std::vector<int> dof_of_object_;   // object id -> qvel address of its free joint
   std::vector<bool> seen_, removed_;
+  std::vector<int> reported_type_;   // object id -> the type its first detection reported, -1 before that
+  int num_types_ = 0;
+  Rng rng_;
   int robot_camera_ = -1;
+  int camera_ = -1;  // of the last render
   int removed_count_ = 0;
 };
 

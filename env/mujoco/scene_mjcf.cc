@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace rummage {
 
 SceneLayout LayoutScene(const Domain& domain) {
@@ -31,10 +34,79 @@ std::string NonColliding(std::string text) {
   return text;
 }
 
+// A cupboard: a plinth up to the interior floor, back wall, side walls and top, open at the front (-y); and a
+// camera in front of the opening looking straight in (+y), so camera x = world x and camera y = world z.
+std::string CupboardMjcf(int c, const std::array<double, 3>& in, const Eigen::Vector3d& o) {
+  const double t = kWallThickness, hw = in[0] / 2, hd = in[1] / 2, hh = in[2] / 2;
+  const double cx = o.x() + hw, cy = o.y() + hd, cz = o.z() + hh;
+  const auto panel = [&](const char* part, double x, double y, double z, double sx, double sy, double sz) {
+    return fmt::format("      <geom name=\"cupboard_{}_{}\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n",
+                       c, part, x, y, z, sx, sy, sz);
+  };
+  std::string xml = fmt::format("    <body name=\"cupboard_{}\">\n", c);
+  xml += panel("plinth", cx, cy + t / 2, o.z() / 2, hw + t, hd + t / 2, o.z() / 2);
+  xml += panel("back", cx, o.y() + in[1] + t / 2, cz, hw + t, t / 2, hh);
+  xml += panel("left", o.x() - t / 2, cy, cz, t / 2, hd, hh);
+  xml += panel("right", o.x() + in[0] + t / 2, cy, cz, t / 2, hd, hh);
+  xml += panel("top", cx, cy + t / 2, o.z() + in[2] + t / 2, hw + t, hd + t / 2, t / 2);
+  xml += "    </body>\n";
+  xml += fmt::format("    <camera name=\"look_{}\" pos=\"{} {} {}\" xyaxes=\"1 0 0 0 0 1\" fovy=\"45\"/>\n", c, cx,
+                     o.y() - 0.8, cz);
+  return xml;
+}
+
+// The side table removed objects are put down on, left of the cupboard row and clear of the robot's stand.
+std::string SideTableMjcf() {
+  const double x0 = kFirstSlotX + 0.5 * kSlotPitch, x1 = kFirstSlotX - (kTableColumns - 0.5) * kSlotPitch;
+  const double y0 = kFirstSlotY + 0.5 * kSlotPitch, y1 = kFirstSlotY - (kTableRows - 0.5) * kSlotPitch;
+  const double t = 0.03;
+  return fmt::format(
+      "    <body name=\"side_table\">\n"
+      "      <geom name=\"side_table_top\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n"
+      "      <geom name=\"side_table_base\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n"
+      "    </body>\n",
+      0.5 * (x0 + x1), 0.5 * (y0 + y1), kTableHeight - t / 2, 0.5 * (x0 - x1), 0.5 * (y0 - y1), t / 2,
+      0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (kTableHeight - t), 0.5 * (x0 - x1) - 0.1, 0.5 * (y0 - y1) - 0.1,
+      0.5 * (kTableHeight - t));
+}
+
+// One domain object from its asset (see DomainToMjcf's comment for the scaling and the turn).
+std::string ObjectMjcf(size_t id, const DomainObject& object, const ObjectAsset& asset, const Eigen::Vector3d& o) {
+  const Box3& b = object.box;
+  const double bx = b.max[0] - b.min[0], by = b.max[1] - b.min[1];
+  const bool turned = std::abs(bx - asset.extent.y()) + 1e-9 < std::abs(bx - asset.extent.x());
+  const double scale = std::min((bx - kClearance) / (turned ? asset.extent.y() : asset.extent.x()),
+                                (by - kClearance) / (turned ? asset.extent.x() : asset.extent.y()));
+  const Eigen::Vector3d centre(o.x() + 0.5 * (b.min[0] + b.max[0]), o.y() + 0.5 * (b.min[1] + b.max[1]),
+                               o.z() + b.min[2] + 0.5 * scale * asset.extent.z());
+  const auto v3 = [](const Eigen::Vector3d& v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); };
+  const auto v4 = [](const Eigen::Vector4d& v) { return fmt::format("{} {} {} {}", v[0], v[1], v[2], v[3]); };
+  std::string xml = fmt::format("    <body name=\"object_{}\" pos=\"{}\" quat=\"{}\">\n      <freejoint/>\n", id,
+                                v3(centre), turned ? "0.7071067811865476 0 0 0.7071067811865476" : "1 0 0 0");
+  xml += fmt::format("      <inertial pos=\"{}\" quat=\"{}\" mass=\"{}\" diaginertia=\"{}\"/>\n", v3(scale * asset.com),
+                     v4(asset.inertia_quat), asset.mass, v3(scale * scale * asset.inertia));
+  static const char* const kTypeNames[] = {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box"};
+  for (size_t k = 0; k < asset.geoms.size(); ++k) {
+    const AssetGeom& g = asset.geoms[k];
+    xml += fmt::format(
+        "      <geom name=\"object_{}_{}\" type=\"{}\" size=\"{} {} {}\" pos=\"{}\" quat=\"{}\" friction=\"{} {} {}\" "
+        "rgba=\"{} {} {} {}\"/>\n",
+        id, k, kTypeNames[g.type], scale * g.size[0], scale * g.size[1], scale * g.size[2], v3(scale * g.pos),
+        v4(g.quat), g.friction[0], g.friction[1], g.friction[2], g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]);
+  }
+  return xml + "    </body>\n";
+}
+
 }  // namespace
 
-std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offscreen_width, int offscreen_height,
-                         double density, const std::string& robot_mjcf) {
+Eigen::Vector3d SideTableSlot(int k) {
+  const int column = k % kTableColumns, row = k / kTableColumns;
+  // Past the table's last row, slots continue on the floor behind it.
+  const double y = kFirstSlotY - kSlotPitch * (row < kTableRows ? row : row + 1);
+  return {kFirstSlotX - kSlotPitch * column, y, row < kTableRows ? kTableHeight : 0.0};
+}
+
+std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
   const SceneLayout layout = LayoutScene(domain);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
@@ -43,61 +115,24 @@ std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offsc
       // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
       "  <size njmax=\"{}\" nconmax=\"{}\"/>\n"
       "  <visual><global offwidth=\"{}\" offheight=\"{}\"/><map znear=\"0.01\" zfar=\"50\"/></visual>\n"
+      "  <asset><material name=\"wood\" rgba=\"0.6 0.45 0.3 1\"/></asset>\n"
       "  <default><geom friction=\"0.8 0.01 0.001\" condim=\"4\" solref=\"0.005 1\"/></default>\n"
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-      40 * (domain.objects.size() + 10), 10 * (domain.objects.size() + 10), offscreen_width, offscreen_height);
+      40 * (domain.objects.size() + 10), 10 * (domain.objects.size() + 10), options.offscreen_width,
+      options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
-    const auto& in = domain.containers[c].interior;
-    const Eigen::Vector3d& o = layout.container_origins[c];
-    const double t = kWallThickness, hw = in[0] / 2, hd = in[1] / 2, hh = in[2] / 2;
-    const double cx = o.x() + hw, cy = o.y() + hd, cz = o.z() + hh;
-    xml += fmt::format("    <body name=\"cupboard_{}\">\n", c);
-    // Plinth up to the interior floor, back wall, side walls and top: open at the front (-y).
-    xml += fmt::format("      <geom name=\"cupboard_{}_plinth\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" rgba=\"0.55 0.4 0.25 1\"/>\n",
-                       c, cx, cy + t / 2, o.z() / 2, hw + t, hd + t / 2, o.z() / 2);
-    xml += fmt::format("      <geom name=\"cupboard_{}_back\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" rgba=\"0.6 0.45 0.3 1\"/>\n",
-                       c, cx, o.y() + in[1] + t / 2, cz, hw + t, t / 2, hh);
-    xml += fmt::format("      <geom name=\"cupboard_{}_left\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" rgba=\"0.6 0.45 0.3 1\"/>\n",
-                       c, o.x() - t / 2, cy, cz, t / 2, hd, hh);
-    xml += fmt::format("      <geom name=\"cupboard_{}_right\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" rgba=\"0.6 0.45 0.3 1\"/>\n",
-                       c, o.x() + in[0] + t / 2, cy, cz, t / 2, hd, hh);
-    xml += fmt::format("      <geom name=\"cupboard_{}_top\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" rgba=\"0.6 0.45 0.3 1\"/>\n",
-                       c, cx, cy + t / 2, o.z() + in[2] + t / 2, hw + t, hd + t / 2, t / 2);
-    xml += "    </body>\n";
-    // A camera in front of the opening, looking straight in (+y): camera x = world x, camera y = world z.
-    xml += fmt::format("    <camera name=\"look_{}\" pos=\"{} {} {}\" xyaxes=\"1 0 0 0 0 1\" fovy=\"45\"/>\n", c, cx,
-                       o.y() - 0.8, cz);
+    xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.container_origins[c]);
   }
+  xml += SideTableMjcf();
   for (size_t i = 0; i < domain.objects.size(); ++i) {
     const DomainObject& object = domain.objects[i];
-    const ObjectType& type = catalog.type(static_cast<size_t>(object.type));
-    const Eigen::Vector3d& o = layout.container_origins[static_cast<size_t>(object.container)];
-    const Box3& b = object.box;
-    const double px = o.x() + 0.5 * (b.min[0] + b.max[0]), py = o.y() + 0.5 * (b.min[1] + b.max[1]);
-    const double half_height = 0.5 * (b.max[2] - b.min[2]);
-    const double pz = o.z() + b.min[2] + half_height;
-    const std::string rgba = fmt::format("{} {} {} 1", type.color[0], type.color[1], type.color[2]);
-    // Geoms are kClearance narrower than their boxes, so neighbours standing side by side do not start in
-    // contact (which would push them apart).
-    std::string geom;
-    if (type.shape == Shape::kCylinder) {
-      geom = fmt::format("type=\"cylinder\" size=\"{} {}\"", 0.5 * (b.max[0] - b.min[0] - kClearance), half_height);
-    } else {
-      geom = fmt::format("type=\"box\" size=\"{} {} {}\"", 0.5 * (b.max[0] - b.min[0] - kClearance),
-                         0.5 * (b.max[1] - b.min[1] - kClearance), half_height);
-    }
-    xml += fmt::format(
-        "    <body name=\"object_{0}\" pos=\"{1} {2} {3}\">\n"
-        "      <freejoint/>\n"
-        "      <geom name=\"object_{0}\" {4} density=\"{5}\" rgba=\"{6}\"/>\n"
-        "    </body>\n",
-        i, px, py, pz, geom, density, rgba);
+    xml += ObjectMjcf(i, object, objects.asset(object.type), layout.container_origins[static_cast<size_t>(object.container)]);
   }
-  if (!robot_mjcf.empty()) xml += NonColliding(Section(robot_mjcf, "worldbody"));
+  if (!options.robot_mjcf.empty()) xml += NonColliding(Section(options.robot_mjcf, "worldbody"));
   xml += "  </worldbody>\n";
-  if (!robot_mjcf.empty()) xml += "  <actuator>" + Section(robot_mjcf, "actuator") + "  </actuator>\n";
+  if (!options.robot_mjcf.empty()) xml += "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
   xml += "</mujoco>\n";
   return xml;
 }

@@ -1,5 +1,6 @@
 // MJCF text for a domain (the same description the shelf world uses): cupboards with high sides and a front
-// opening, standing in a row, holding the domain's objects, with one camera looking into each cupboard.
+// opening, standing in a row, holding the domain's objects (each instantiated from its object-library asset), a side
+// table where removed objects are put down, and one camera looking into each cupboard.
 //
 // World frame: container c's interior starts at (x_c, 0, kInteriorFloorHeight) and extends along +x (width),
 // +y (depth, the opening at y = 0 faces -y) and +z, so container-frame coordinates are world coordinates minus
@@ -11,7 +12,7 @@
 #include <vector>
 
 #include "env/domain.h"
-#include "inference/catalog.h"
+#include "env/mujoco/object_library.h"
 
 namespace rummage {
 
@@ -19,6 +20,12 @@ constexpr double kInteriorFloorHeight = 1.30;  // wall cupboards at about the PR
 constexpr double kWallThickness = 0.02;
 constexpr double kCupboardGap = 0.30;          // between neighbouring cupboards
 constexpr double kClearance = 0.001;           // objects' geoms are this much narrower than their domain boxes
+// The side table: its top's height and the corner of its slot grid (slots kSlotPitch apart, kTableColumns across,
+// kTableRows deep; removals beyond that many go on the floor behind it).
+constexpr double kTableHeight = 0.75;
+constexpr double kSlotPitch = 0.35;
+constexpr int kTableColumns = 10, kTableRows = 6;
+constexpr double kFirstSlotX = -1.0, kFirstSlotY = -1.5;
 
 struct SceneLayout {
   std::vector<Eigen::Vector3d> container_origins;  // world position of each container's interior corner
@@ -26,10 +33,19 @@ struct SceneLayout {
 
 SceneLayout LayoutScene(const Domain& domain);
 
-// offscreen_width/height size the offscreen buffer; density in kg/m^3 gives plausible masses. robot_mjcf, if
-// given (UrdfToMjcf's output), adds the robot: its bodies and actuators, with its geoms kept out of collisions
-// (it is placed kinematically until the arm motion issue).
-std::string DomainToMjcf(const Domain& domain, const Catalog& catalog, int offscreen_width = 640,
-                         int offscreen_height = 480, double density = 400.0, const std::string& robot_mjcf = "");
+// Where the k-th removed object is put down (centre of its footprint, on the table top or the floor).
+Eigen::Vector3d SideTableSlot(int k);
+
+struct SceneOptions {
+  int offscreen_width = 640, offscreen_height = 480;  // sizes the offscreen buffer
+  // UrdfToMjcf's output, or empty: adds the robot's bodies and actuators, its geoms kept out of collisions (it is
+  // placed kinematically until the arm motion issue).
+  std::string robot_mjcf;
+};
+
+// Objects are their library assets scaled by a common factor so that their footprints are kClearance narrower than
+// their domain boxes (neighbours standing side by side then do not start in contact, which would push them
+// apart), turned by 90 degrees about z when the domain box is; mass and inertia are the asset's.
+std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options = {});
 
 }  // namespace rummage

@@ -192,11 +192,7 @@ class Writer {
 }  // namespace
 
 std::string UrdfToMjcf(const std::string& urdf_path, const std::string& extras_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw InputError(urdf_path, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(ReadTextFile(urdf_path));
   if (!model) throw InputError(urdf_path, "robot", "urdfdom cannot parse it (malformed URDF)");
   const Extras extras = ReadExtras(extras_path);
   return Writer(*model, extras, urdf_path).Write();

@@ -58,14 +58,16 @@ StepResult ShelfWorld::Step(const Action& action) {
     }
     result.observation = View(action.container);
     result.cost = options_.look_cost;
-    return result;
+  } else {
+    const std::string error = RemoveError(action.object);
+    if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
+    result.cost = ActionCost(action);
+    removed_[static_cast<size_t>(action.object)] = true;
+    // The robot watches the container while it takes the object out: what the removal uncovers is observed.
+    result.observation = View(domain_.objects[static_cast<size_t>(action.object)].container);
   }
-  const std::string error = RemoveError(action.object);
-  if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
-  result.cost = ActionCost(action);
-  removed_[static_cast<size_t>(action.object)] = true;
-  // The robot watches the container while it takes the object out: what the removal uncovers is observed.
-  result.observation = View(domain_.objects[static_cast<size_t>(action.object)].container);
+  for (const ObjectSighting& s : result.observation.objects) result.done |= s.type == domain_.target_type;
+  result.info["new_objects"] = result.observation.objects.size();
   return result;
 }
 

@@ -1,0 +1,105 @@
+#include "env/mujoco/object_library.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+
+#include "core/error.h"
+#include "env/mujoco/mjcf_model.h"
+
+namespace rummage {
+namespace {
+
+constexpr double kSizeTolerance = 0.001;  // metres
+
+// Half extents of a primitive geom along its own axes.
+Eigen::Vector3d HalfExtents(int type, const mjtNum* s, const std::string& file, int geom) {
+  switch (type) {
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID: return {s[0], s[1], s[2]};
+    case mjGEOM_CYLINDER: return {s[0], s[0], s[1]};
+    case mjGEOM_CAPSULE: return {s[0], s[0], s[1] + s[0]};
+    case mjGEOM_SPHERE: return {s[0], s[0], s[0]};
+    default:
+      throw InputError(file, fmt::format("geom {}", geom),
+                       "only box, cylinder, capsule, sphere and ellipsoid geoms are supported in object assets");
+  }
+}
+
+}  // namespace
+
+ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file, "", "cannot open the object asset");
+  char error[1024] = {};
+  MjModelPtr model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
+  if (!model) throw InputError(file, "mjcf", std::string("MuJoCo cannot compile it: ") + error);
+  const mjModel* m = model.get();
+  if (m->nbody != 2) throw InputError(file, "worldbody", fmt::format("expected exactly one body, found {}", m->nbody - 1));
+  if (m->body_jntnum[1] != 1 || m->jnt_type[m->body_jntadr[1]] != mjJNT_FREE) {
+    throw InputError(file, "body", "the body needs exactly one joint, a <freejoint/>");
+  }
+  ObjectAsset asset;
+  asset.file = file;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != 1) throw InputError(file, fmt::format("geom {}", g), "every geom must belong to the body");
+    AssetGeom geom;
+    geom.type = m->geom_type[g];
+    for (int k = 0; k < 3; ++k) geom.size[static_cast<size_t>(k)] = m->geom_size[3 * g + k];
+    geom.pos = Eigen::Vector3d(m->geom_pos + 3 * g);
+    geom.quat = Eigen::Vector4d(m->geom_quat + 4 * g);
+    for (int k = 0; k < 3; ++k) geom.friction[static_cast<size_t>(k)] = m->geom_friction[3 * g + k];
+    for (int k = 0; k < 4; ++k) geom.rgba[static_cast<size_t>(k)] = m->geom_rgba[4 * g + k];
+    if (!(geom.friction[0] >= 0.1 && geom.friction[0] <= 2.0)) {
+      throw InputError(file, fmt::format("geom {}.friction", g),
+                       fmt::format("sliding friction {} is implausible (expected 0.1 to 2)", geom.friction[0]));
+    }
+    const Eigen::Quaterniond q(geom.quat[0], geom.quat[1], geom.quat[2], geom.quat[3]);
+    const Eigen::Vector3d half = q.toRotationMatrix().cwiseAbs() * HalfExtents(geom.type, m->geom_size + 3 * g, file, g);
+    lo = lo.cwiseMin(geom.pos - half);
+    hi = hi.cwiseMax(geom.pos + half);
+    asset.geoms.push_back(geom);
+  }
+  if (asset.geoms.empty()) throw InputError(file, "body", "the body has no geom");
+  asset.extent = hi - lo;
+  const Eigen::Vector3d expected = type.shape == Shape::kCylinder
+                                       ? Eigen::Vector3d(type.size[0], type.size[0], type.size[2])
+                                       : Eigen::Vector3d(type.size[0], type.size[1], type.size[2]);
+  if ((asset.extent - expected).cwiseAbs().maxCoeff() > kSizeTolerance) {
+    throw InputError(file, "geom",
+                     fmt::format("bounding box {:.4f} x {:.4f} x {:.4f} m differs from catalog type '{}' ({} x {} x {} m)",
+                                 asset.extent.x(), asset.extent.y(), asset.extent.z(), type.name, expected.x(),
+                                 expected.y(), expected.z()));
+  }
+  if ((0.5 * (lo + hi)).cwiseAbs().maxCoeff() > kSizeTolerance) {
+    throw InputError(file, "geom", "the bounding box must be centred on the body origin");
+  }
+  asset.mass = m->body_mass[1];
+  const double density = asset.mass / asset.extent.prod();
+  if (!(asset.mass >= 0.01 && asset.mass <= 20.0 && density >= 20.0 && density <= 8000.0)) {
+    throw InputError(file, "mass",
+                     fmt::format("{:.3f} kg (mean density {:.0f} kg/m^3) is implausible for a kitchen object",
+                                 asset.mass, density));
+  }
+  asset.inertia = Eigen::Vector3d(m->body_inertia + 3);
+  asset.com = Eigen::Vector3d(m->body_ipos + 3);
+  asset.inertia_quat = Eigen::Vector4d(m->body_iquat + 4);
+  return asset;
+}
+
+ObjectLibrary ObjectLibrary::Load(const Catalog& catalog, const std::string& catalog_source) {
+  ObjectLibrary library;
+  for (size_t i = 0; i < catalog.size(); ++i) {
+    const ObjectType& type = catalog.type(i);
+    if (type.mjcf.empty()) {
+      throw InputError(catalog_source, fmt::format("types[{}].mjcf", i),
+                       "type '" + type.name + "' has no MJCF asset, which the MuJoCo world needs");
+    }
+    library.assets_.push_back(LoadObjectAsset(type.mjcf, type));
+  }
+  return library;
+}
+
+}  // namespace rummage
