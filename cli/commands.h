@@ -12,6 +12,6 @@ void RegisterDemoCommand(CLI::App& app);       // rummage demo cups-cans
 void RegisterBenchCommand(CLI::App& app);      // rummage bench run / report
 void RegisterPoliciesCommand(CLI::App& app);   // rummage policies
 void RegisterUrdfCommand(CLI::App& app);       // rummage urdf2mjcf
-void RegisterSceneCommand(CLI::App& app);      // rummage scene
+void RegisterSceneCommand(CLI::App& app);      // rummage scene / render
 
 }  // namespace rummage::cli

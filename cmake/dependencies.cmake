@@ -29,3 +29,6 @@ find_package(mujoco 2.2 REQUIRED)
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(urdfdom REQUIRED)
+# FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images now, videos later.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)

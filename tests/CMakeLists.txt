@@ -20,8 +20,9 @@ add_executable(rummage_tests
   mujoco_render_test.cc
   mujoco_world_test.cc
   object_library_test.cc
+  png_image_test.cc
   urdf_to_mjcf_test.cc)
-target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco urdfdom::urdfdom_model
+target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco urdfdom::urdfdom_model PkgConfig::FFMPEG
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_CLI_PATH="$<TARGET_FILE:rummage>"

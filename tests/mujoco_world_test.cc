@@ -207,6 +207,36 @@ TEST(MujocoSuiteTest, PoliciesRunClosedLoopInMujoco) {
   EXPECT_NE(bad.err.find("mujoco.width"), std::string::npos) << bad.err;
 }
 
+// rummage render writes a PNG of what the robot sees (colour | depth | segmentation) and lists the detections.
+TEST(MujocoCliTest, RenderWritesWhatTheRobotSees) {
+  const std::string dir = std::filesystem::path(testing::WriteTempFile("x", "")).parent_path().string();
+  const std::string catalog = testing::SourcePath("models/objects/catalog.json");
+  const auto result = testing::RunRummage("render --catalog " + catalog +
+                                          " --generate 3 --container 2 --width 160 --height 120 -o " + dir +
+                                          "/view.png --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json summary = nlohmann::json::parse(result.out);
+  EXPECT_GT(summary["detections"].size(), 0u);
+  EXPECT_LE(summary["detections"].size(), summary["objects_in_container"].get<size_t>());
+  std::ifstream png(dir + "/view.png", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  // The IHDR chunk: 3 panels of 160 x 120.
+  const auto be32 = [&](size_t at) {
+    return (static_cast<uint32_t>(static_cast<uint8_t>(bytes[at])) << 24) |
+           (static_cast<uint32_t>(static_cast<uint8_t>(bytes[at + 1])) << 16) |
+           (static_cast<uint32_t>(static_cast<uint8_t>(bytes[at + 2])) << 8) | static_cast<uint8_t>(bytes[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 480u);
+  EXPECT_EQ(be32(20), 120u);
+  const auto bad = testing::RunRummage("render --catalog " + catalog + " --generate 3 --container 99 -o " + dir +
+                                       "/bad.png");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--container"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.png"));
+}
+
 // A detector that always confuses types never truly finds the target: trials that stop on a reported target are
 // recorded as false detections, not as found.
 TEST(MujocoSuiteTest, FalseDetectionsAreNotCountedAsFound) {

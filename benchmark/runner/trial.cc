@@ -50,18 +50,28 @@ struct TrialWorld {
 
 TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target, uint64_t seed) {
   const Suite& suite = setup.suite;
-  for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
+  const auto build = [&](uint64_t attempt) {
     TrialWorld trial;
     trial.domain = std::make_unique<Domain>(
         setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target));
     trial.world = MakeWorld(suite, *trial.domain);
-    if (suite.world != "mujoco") return trial;
+    return trial;
+  };
+  if (suite.world != "mujoco") return build(0);
+  if (const std::optional<uint64_t> known = setup.HiddenAttempt(key.domain, key.target)) {
+    TrialWorld trial = build(*known);
+    static_cast<MujocoWorld&>(*trial.world).Reset(seed);
+    return trial;
+  }
+  for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
+    TrialWorld trial = build(attempt);
     auto& world = static_cast<MujocoWorld&>(*trial.world);
     bool visible = false;
     for (int c = 0; c < world.num_containers() && !visible; ++c) {
       for (int id : world.VisibleObjects(c)) visible |= trial.domain->objects[static_cast<size_t>(id)].type == target;
     }
     if (!visible) {
+      setup.RememberHiddenAttempt(key.domain, key.target, attempt);
       world.Reset(seed);  // the trial starts from the scene as built, with the detector seeded for this trial
       return trial;
     }
@@ -93,6 +103,18 @@ SuiteSetup::SuiteSetup(const Suite& s, const PolicyRegistry& r)
       generator(s.catalog, s.generator, s.path),
       prior(FitPrior(TypeNames(s.catalog), generator.TrainingContainers(s.seed, s.training_containers), s.prior_fit,
                      s.path + " (generated training containers)")) {}
+
+std::optional<uint64_t> SuiteSetup::HiddenAttempt(int domain, int target) const {
+  const std::lock_guard<std::mutex> lock(hidden_mutex_);
+  const auto it = hidden_attempts_.find({domain, target});
+  if (it == hidden_attempts_.end()) return std::nullopt;
+  return it->second;
+}
+
+void SuiteSetup::RememberHiddenAttempt(int domain, int target, uint64_t attempt) const {
+  const std::lock_guard<std::mutex> lock(hidden_mutex_);
+  hidden_attempts_[{domain, target}] = attempt;
+}
 
 uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
   return MixSeeds(MixSeeds(suite.seed, static_cast<uint64_t>(key.domain)),

@@ -3,6 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +37,15 @@ struct SuiteSetup {
 
   SuiteSetup(const Suite& suite, const PolicyRegistry& registry);
   uint64_t TrialSeed(const TrialKey& key) const;
+
+  // MuJoCo suites: which redraw of (domain, target) hides the target from the rendered view, found by the first
+  // policy's trial and reused by the others (trials of one domain run on several threads, hence the lock).
+  std::optional<uint64_t> HiddenAttempt(int domain, int target) const;
+  void RememberHiddenAttempt(int domain, int target, uint64_t attempt) const;
+
+ private:
+  mutable std::mutex hidden_mutex_;
+  mutable std::map<std::pair<int, int>, uint64_t> hidden_attempts_;
 };
 
 // Runs one trial; the JSON record holds everything but wall-clock times in deterministic fields and puts times

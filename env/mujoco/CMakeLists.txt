@@ -4,11 +4,12 @@ add_library(rummage_mujoco
   mjcf_model.cc
   offscreen_renderer.cc
   perception.cc
+  png_image.cc
   mujoco_world.cc
   object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco
-  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt urdfdom::urdfdom_model)
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt urdfdom::urdfdom_model PkgConfig::FFMPEG)
 rummage_set_warnings(rummage_mujoco)

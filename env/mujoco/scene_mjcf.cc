@@ -115,7 +115,8 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
       "  <size njmax=\"{}\" nconmax=\"{}\"/>\n"
       "  <visual><global offwidth=\"{}\" offheight=\"{}\"/><map znear=\"0.01\" zfar=\"50\"/></visual>\n"
-      "  <asset><material name=\"wood\" rgba=\"0.6 0.45 0.3 1\"/></asset>\n"
+      "  <asset><material name=\"wood\" rgba=\"0.6 0.45 0.3 1\"/>\n"
+      "    <texture type=\"skybox\" builtin=\"gradient\" rgb1=\"0.85 0.88 0.92\" rgb2=\"0.55 0.58 0.65\" width=\"32\" height=\"32\"/></asset>\n"
       "  <default><geom friction=\"0.8 0.01 0.001\" condim=\"4\" solref=\"0.005 1\"/></default>\n"
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
