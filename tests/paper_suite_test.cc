@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <unistd.h>
 
 #include "tests/test_helpers.h"
 
@@ -15,21 +16,31 @@ namespace {
 class PaperSuiteTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = (std::filesystem::temp_directory_path() / "rummage_tests" / "paper-fig4-ci").string();
+    // One run per test process: ctest runs these tests in parallel processes, which must not share a directory.
+    dir_ = (std::filesystem::temp_directory_path() / "rummage_tests" / ("paper-fig4-ci-" + std::to_string(getpid())))
+               .string();
     std::filesystem::remove_all(dir_);
     const auto run = testing::RunRummage("bench run " + testing::SourcePath("benchmark/suites/paper-fig4-ci.json") +
                                          " -o " + dir_ + " --no-progress");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
+    // No ASSERT here: a fatal failure in SetUpTestSuite makes googletest report the tests as skipped, which
+    // ctest counts as passing. SetUp turns the error into a failure of every test instead.
+    if (run.exit_code != 0) {
+      setup_error_ = "the suite run failed: " + run.err;
+      return;
+    }
     std::ifstream in(dir_ + "/trials.jsonl");
     std::string line;
     while (std::getline(in, line)) {
       const auto r = nlohmann::json::parse(line);
-      ASSERT_TRUE(r["found"].get<bool>()) << line;
+      if (!r["found"].get<bool>()) setup_error_ += "not found: " + line + "\n";
       moved_[{r["target"], r["policy"]}].push_back(r["items_moved"].get<int>());
       by_domain_[{r["target"], r["domain"].get<int>()}][r["policy"]] = r["items_moved"].get<int>();
     }
   }
-  void SetUp() override { ASSERT_FALSE(moved_.empty()) << "the suite run failed"; }
+  void SetUp() override {
+    ASSERT_TRUE(setup_error_.empty()) << setup_error_;
+    ASSERT_FALSE(moved_.empty()) << "the suite wrote no trials";
+  }
   static double Median(const std::string& target, const std::string& policy) {
     std::vector<int> v = moved_.at({target, policy});
     std::sort(v.begin(), v.end());
@@ -40,12 +51,12 @@ class PaperSuiteTest : public ::testing::Test {
     const auto& v = moved_.at({target, policy});
     return static_cast<double>(std::count_if(v.begin(), v.end(), [k](int m) { return m <= k; })) / v.size();
   }
-  static std::string dir_;
+  static std::string dir_, setup_error_;
   static std::map<std::pair<std::string, std::string>, std::vector<int>> moved_;
   static std::map<std::pair<std::string, int>, std::map<std::string, int>> by_domain_;
 };
 
-std::string PaperSuiteTest::dir_;
+std::string PaperSuiteTest::dir_, PaperSuiteTest::setup_error_;
 std::map<std::pair<std::string, std::string>, std::vector<int>> PaperSuiteTest::moved_;
 std::map<std::pair<std::string, int>, std::map<std::string, int>> PaperSuiteTest::by_domain_;
 

@@ -39,10 +39,13 @@ TEST(ShelfWorldTest, AnObjectDirectlyBehindAnotherIsNotSeenUntilTheFrontOneIsRem
   ASSERT_TRUE(look.ok);
   EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
   EXPECT_FALSE(world.IsSeen(1));
+  EXPECT_FALSE(look.done);
+  EXPECT_EQ(look.info.at("new_objects").get<int>(), 2);
   const StepResult removal = world.Step(Action::Remove(0));
   ASSERT_TRUE(removal.ok) << removal.error;
   EXPECT_EQ(removal.cost, 1.0);
   EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
+  EXPECT_TRUE(removal.done);  // the cup is the target
 }
 
 TEST(ShelfWorldTest, FreeSpaceStopsAtTheFirstObjectAndSpaceBehindStaysUnknown) {

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -40,10 +41,13 @@ void ExpectInputError(const std::function<void()>& fn, const std::vector<std::st
 }
 
 std::string WriteTempFile(const std::string& name, const std::string& text) {
-  // Per test, so parallel ctest runs do not share files; suite set-up code runs outside any test.
+  // Per test, so parallel ctest runs do not share files. Suite set-up code runs outside any test, once in each
+  // test's process (ctest runs every test in its own process, several at a time): per process there.
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string leaf = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name()
-                                           : std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + ".setup";
+  const std::string leaf =
+      info != nullptr ? std::string(info->test_suite_name()) + "." + info->name()
+                      : std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + ".setup-" +
+                            std::to_string(getpid());
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rummage_tests" / leaf;
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / name;
