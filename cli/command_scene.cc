@@ -27,6 +27,7 @@ struct SceneArgs {
   std::string catalog, domain, target = "cup", robot_urdf, robot_extras, output = "-";
   int64_t generate = -1;
   uint64_t seed = 2013;
+  int shelves_per_unit = 1;
   bool json = false;
 
   void AddTo(CLI::App* cmd) {
@@ -39,6 +40,9 @@ struct SceneArgs {
     auto* extras = cmd->add_option("--robot-extras", robot_extras, "The robot's side file");
     urdf->needs(extras);
     extras->needs(urdf);
+    cmd->add_option("--shelves-per-unit", shelves_per_unit, "1: a cupboard per container; 2-3: stacked shelf units")
+        ->check(CLI::Range(1, 3))
+        ->capture_default_str();
   }
 
   Domain LoadDomain(const Catalog& catalog_types) const {
@@ -61,6 +65,7 @@ void RegisterScene(CLI::App& app) {
     const ObjectLibrary objects = ObjectLibrary::Load(catalog, args->catalog);
     const Domain domain = args->LoadDomain(catalog);
     SceneOptions options;
+    options.shelves_per_unit = args->shelves_per_unit;
     if (!args->robot_urdf.empty()) options.robot_mjcf = UrdfToMjcf(args->robot_urdf, args->robot_extras);
     const std::string mjcf = DomainToMjcf(domain, objects, options);
     const MjModelPtr model = LoadMjcfString(mjcf, "the scene");  // it must compile
@@ -103,6 +108,7 @@ void RegisterRender(CLI::App& app) {
     options.height = args->height;
     options.robot_urdf = args->robot_urdf;
     options.robot_extras = args->robot_extras;
+    options.shelves_per_unit = args->shelves_per_unit;
     const std::unique_ptr<EglContext> egl = EglContext::Create();
     MujocoWorld world(domain, catalog, objects, options);
     const StepResult look = world.Step(Action::Look(args->container));

@@ -55,6 +55,44 @@ TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
   }
 }
 
+// Shelf units: containers stacked three high, each centred over the one below; objects on every shelf settle, and
+// the PR2 (raising its torso for the high shelves) sees into every shelf that holds something.
+TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(2013, 5, Type("cup"));
+  const SceneLayout layout = LayoutScene(domain, 3);
+  for (size_t c = 0; c < domain.containers.size(); ++c) {
+    const Eigen::Vector3d& o = layout.container_origins[c];
+    if (c % 3 == 0) {
+      EXPECT_EQ(o.z(), kShelfUnitFloorHeight);
+      EXPECT_EQ(layout.base_heights[c], 0.0);
+      continue;
+    }
+    const Eigen::Vector3d& below = layout.container_origins[c - 1];
+    EXPECT_NEAR(o.z(), below.z() + domain.containers[c - 1].interior[2] + 2 * kWallThickness, 1e-12);
+    EXPECT_NEAR(o.x() + domain.containers[c].interior[0] / 2, below.x() + domain.containers[c - 1].interior[0] / 2, 1e-12);
+  }
+  MujocoWorldOptions options;
+  options.shelves_per_unit = 3;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  const std::vector<double> start(world.data()->xpos, world.data()->xpos + 3 * world.model()->nbody);
+  world.Simulate(static_cast<int>(1.0 / world.model()->opt.timestep));
+  for (size_t i = 0; i < domain.objects.size(); ++i) {
+    const int b = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
+    double moved = 0.0;
+    for (int k = 0; k < 3; ++k) moved += std::pow(world.data()->xpos[3 * b + k] - start[static_cast<size_t>(3 * b + k)], 2);
+    EXPECT_LT(std::sqrt(moved), 1e-3) << "object " << i;
+  }
+  world.Reset(0);
+  for (int c = 0; c < world.num_containers(); ++c) {
+    const StepResult look = world.Step(Action::Look(c));
+    if (!domain.ObjectsIn(c).empty()) EXPECT_FALSE(look.observation.objects.empty()) << "shelf " << c;
+    for (const ObjectSighting& s : look.observation.objects) EXPECT_EQ(s.container, c);
+  }
+}
+
 TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   const Domain domain = HiddenCupDomain();
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});

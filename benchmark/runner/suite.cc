@@ -58,7 +58,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   if (root.Has("mujoco")) {
     const JsonField mujoco = root["mujoco"];
     ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
-                            "robot_extras", "miss_rate", "confusion_rate"});
+                            "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit"});
     // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
     if (mujoco.Has("robot_urdf") != mujoco.Has("robot_extras")) {
       mujoco.Fail("robot_urdf and robot_extras go together");
@@ -76,6 +76,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
     if (mujoco.Has("height")) suite.mujoco.height = BoundedInt(mujoco["height"], 16, 1440);
     if (mujoco.Has("min_pixels")) suite.mujoco.min_pixels = BoundedInt(mujoco["min_pixels"], 1, 1000000);
     if (mujoco.Has("cloud_stride")) suite.mujoco.cloud_stride = BoundedInt(mujoco["cloud_stride"], 1, 64);
+    if (mujoco.Has("shelves_per_unit")) suite.mujoco.shelves_per_unit = BoundedInt(mujoco["shelves_per_unit"], 1, 3);
     suite.mujoco.settle_seconds = OptionalNumber(mujoco, "settle_seconds", suite.mujoco.settle_seconds);
     suite.mujoco.miss_rate = OptionalNumber(mujoco, "miss_rate", suite.mujoco.miss_rate);
     suite.mujoco.confusion_rate = OptionalNumber(mujoco, "confusion_rate", suite.mujoco.confusion_rate);

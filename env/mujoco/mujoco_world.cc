@@ -21,6 +21,8 @@ bool MujocoWorldOptions::IsValid(std::string* error) const {
     *error = "max_range must be positive";
   } else if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) {
     *error = "settle_seconds must be in [0, 10]";
+  } else if (shelves_per_unit < 1 || shelves_per_unit > 3) {
+    *error = "shelves_per_unit must be 1, 2 or 3";
   } else if (!(miss_rate >= 0.0 && miss_rate < 1.0)) {
     *error = "miss_rate must be in [0, 1)";
   } else if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) {
@@ -33,14 +35,14 @@ bool MujocoWorldOptions::IsValid(std::string* error) const {
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
                          const MujocoWorldOptions& options)
-    : domain_(domain), options_(options), layout_(LayoutScene(domain)), num_types_(static_cast<int>(catalog.size())),
+    : domain_(domain), options_(options), layout_(LayoutScene(domain, options.shelves_per_unit)), num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
   std::string error;
   if (!options_.IsValid(&error)) throw InputError("mujoco world", "options", error);
   const std::string robot =
       options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
   if (objects.size() != catalog.size()) throw InputError("mujoco world", "objects", "the object library does not match the catalog");
-  model_ = LoadMjcfString(DomainToMjcf(domain, objects, {options_.width, options_.height, robot}), "domain scene");
+  model_ = LoadMjcfString(DomainToMjcf(domain, objects, {options_.width, options_.height, robot, options_.shelves_per_unit}), "domain scene");
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
     if (robot_camera_ < 0) throw InputError(options_.robot_extras, "camera.name", "no camera '" + options_.robot_camera + "' on the robot");
@@ -95,6 +97,9 @@ void MujocoWorld::SetJoint(const char* name, double value) {
   if (actuator >= 0) data_->ctrl[actuator] = value;  // the position servo holds it there
 }
 
+// Interior centres above this height (metres) make the robot raise its torso by the difference.
+constexpr double kHighShelf = 1.6;
+
 int MujocoWorld::PoseRobotToLookAt(int c) {
   if (robot_camera_ < 0) return c;
   const auto& in = domain_.containers[static_cast<size_t>(c)].interior;
@@ -104,7 +109,11 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   SetJoint("base_x", target.x());
   SetJoint("base_y", -options_.stand_off);
   SetJoint("base_yaw", M_PI / 2);
-  SetJoint("torso_lift_joint", 0.0);
+  // Torso down for cupboards at eye level; raised as far as needed (and allowed) to see into higher shelves.
+  const int torso = mj_name2id(model_.get(), mjOBJ_JOINT, "torso_lift_joint");
+  SetJoint("torso_lift_joint", torso < 0 ? 0.0
+                                         : std::clamp(target.z() - kHighShelf, model_->jnt_range[2 * torso],
+                                                      model_->jnt_range[2 * torso + 1]));
   for (const char* side : {"l", "r"}) {
     const double s = side[0] == 'l' ? 1.0 : -1.0;
     SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), 1.8 * s);

@@ -43,6 +43,7 @@ struct MujocoWorldOptions {
   std::string robot_urdf, robot_extras;
   std::string robot_camera = "head_camera";
   double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
+  int shelves_per_unit = 1;       // 1: a cupboard per container; 2-3: stacked into shelf units (LayoutScene)
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
   double confusion_rate = 0.0;
   bool IsValid(std::string* error) const;

@@ -7,12 +7,23 @@
 
 namespace rummage {
 
-SceneLayout LayoutScene(const Domain& domain) {
+SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit) {
   SceneLayout layout;
-  double x = 0.0;
-  for (const ContainerGeometry& c : domain.containers) {
-    layout.container_origins.emplace_back(x, 0.0, kInteriorFloorHeight);
-    x += c.interior[0] + 2 * kWallThickness + kCupboardGap;
+  const size_t n = domain.containers.size(), k = static_cast<size_t>(std::max(1, shelves_per_unit));
+  double x = 0.0;  // left edge of the next unit's widest interior
+  for (size_t first = 0; first < n; first += k) {
+    const size_t last = std::min(n, first + k);
+    double width = 0.0;
+    for (size_t c = first; c < last; ++c) width = std::max(width, domain.containers[c].interior[0]);
+    double base = 0.0, floor = k == 1 ? kInteriorFloorHeight : kShelfUnitFloorHeight;
+    for (size_t c = first; c < last; ++c) {
+      const auto& in = domain.containers[c].interior;
+      layout.container_origins.emplace_back(x + 0.5 * (width - in[0]), 0.0, floor);
+      layout.base_heights.push_back(base);
+      base = floor + in[2] + kWallThickness;  // the top of this shelf's top board
+      floor = base + kWallThickness;          // above the next shelf's own bottom board
+    }
+    x += width + 2 * kWallThickness + kCupboardGap;
   }
   return layout;
 }
@@ -34,9 +45,9 @@ std::string NonColliding(std::string text) {
   return text;
 }
 
-// A cupboard: a plinth up to the interior floor, back wall, side walls and top, open at the front (-y); and a
-// camera in front of the opening looking straight in (+y), so camera x = world x and camera y = world z.
-std::string CupboardMjcf(int c, const std::array<double, 3>& in, const Eigen::Vector3d& o) {
+// A cupboard: a plinth from `base` up to the interior floor, back wall, side walls and top, open at the front (-y);
+// and a camera in front of the opening looking straight in (+y), so camera x = world x and camera y = world z.
+std::string CupboardMjcf(int c, const std::array<double, 3>& in, const Eigen::Vector3d& o, double base) {
   const double t = kWallThickness, hw = in[0] / 2, hd = in[1] / 2, hh = in[2] / 2;
   const double cx = o.x() + hw, cy = o.y() + hd, cz = o.z() + hh;
   const auto panel = [&](const char* part, double x, double y, double z, double sx, double sy, double sz) {
@@ -44,7 +55,7 @@ std::string CupboardMjcf(int c, const std::array<double, 3>& in, const Eigen::Ve
                        c, part, x, y, z, sx, sy, sz);
   };
   std::string xml = fmt::format("    <body name=\"cupboard_{}\">\n", c);
-  xml += panel("plinth", cx, cy + t / 2, o.z() / 2, hw + t, hd + t / 2, o.z() / 2);
+  xml += panel("plinth", cx, cy + t / 2, 0.5 * (base + o.z()), hw + t, hd + t / 2, 0.5 * (o.z() - base));
   xml += panel("back", cx, o.y() + in[1] + t / 2, cz, hw + t, t / 2, hh);
   xml += panel("left", o.x() - t / 2, cy, cz, t / 2, hd, hh);
   xml += panel("right", o.x() + in[0] + t / 2, cy, cz, t / 2, hd, hh);
@@ -107,7 +118,7 @@ Eigen::Vector3d SideTableSlot(int k) {
 }
 
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
-  const SceneLayout layout = LayoutScene(domain);
+  const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
       "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
@@ -124,7 +135,8 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       40 * (domain.objects.size() + 10), 10 * (domain.objects.size() + 10), options.offscreen_width,
       options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
-    xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.container_origins[c]);
+    xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.container_origins[c],
+                        layout.base_heights[c]);
   }
   xml += SideTableMjcf();
   for (size_t i = 0; i < domain.objects.size(); ++i) {

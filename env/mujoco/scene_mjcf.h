@@ -2,9 +2,12 @@
 // opening, standing in a row, holding the domain's objects (each instantiated from its object-library asset), a side
 // table where removed objects are put down, and one camera looking into each cupboard.
 //
-// World frame: container c's interior starts at (x_c, 0, kInteriorFloorHeight) and extends along +x (width),
-// +y (depth, the opening at y = 0 faces -y) and +z, so container-frame coordinates are world coordinates minus
-// that origin. Bodies and geoms are named object_<id>, cupboards cupboard_<c>, cameras look_<c>.
+// World frame: container c's interior starts at its origin (x_c, 0, z_c) and extends along +x (width), +y (depth,
+// the opening at y = 0 faces -y) and +z, so container-frame coordinates are world coordinates minus that origin.
+// With one shelf per unit every container is a cupboard of its own, its interior floor at kInteriorFloorHeight;
+// with k > 1, consecutive containers are stacked k high into shelf units (the bottom shelf's floor at
+// kShelfUnitFloorHeight, each shelf centred over the one below), so the robot looks into some from above and into
+// others from below. Bodies and geoms are named object_<id>, cupboards cupboard_<c>, cameras look_<c>.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +20,7 @@
 namespace rummage {
 
 constexpr double kInteriorFloorHeight = 1.30;  // wall cupboards at about the PR2's eye level (1.46 m)
+constexpr double kShelfUnitFloorHeight = 0.70;
 constexpr double kWallThickness = 0.02;
 constexpr double kCupboardGap = 0.30;          // between neighbouring cupboards
 constexpr double kClearance = 0.001;           // objects' geoms are this much narrower than their domain boxes
@@ -29,9 +33,11 @@ constexpr double kFirstSlotX = -1.0, kFirstSlotY = -1.5;
 
 struct SceneLayout {
   std::vector<Eigen::Vector3d> container_origins;  // world position of each container's interior corner
+  std::vector<double> base_heights;  // where each cupboard's plinth starts: the floor, or the top of the shelf below
 };
 
-SceneLayout LayoutScene(const Domain& domain);
+// shelves_per_unit >= 1.
+SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit = 1);
 
 // Where the k-th removed object is put down (centre of its footprint, on the table top or the floor).
 Eigen::Vector3d SideTableSlot(int k);
@@ -41,6 +47,7 @@ struct SceneOptions {
   // UrdfToMjcf's output, or empty: adds the robot's bodies and actuators, its geoms kept out of collisions (it is
   // placed kinematically until the arm motion issue).
   std::string robot_mjcf;
+  int shelves_per_unit = 1;  // see LayoutScene
 };
 
 // Objects are their library assets scaled by a common factor so that their footprints are kClearance narrower than
