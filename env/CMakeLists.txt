@@ -4,7 +4,7 @@ add_library(rummage_env
   kitchen_domains.cc)
 add_library(rummage::env ALIAS rummage_env)
 set_target_properties(rummage_env PROPERTIES EXPORT_NAME env)
-target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core)
+target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core PRIVATE fmt::fmt)
 rummage_set_warnings(rummage_env)
 
 # Backends, each its own target; policies never link them.

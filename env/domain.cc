@@ -1,5 +1,7 @@
 #include "env/domain.h"
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "core/front_view.h"
 #include "core/json_io.h"
@@ -78,6 +80,16 @@ void Domain::Validate(const Catalog& catalog, const std::string& source) const {
       throw InputError(source, "objects[" + std::to_string(i) + "].type", "unknown object type");
     }
     if (o.box.IsEmpty()) throw InputError(source, field, "expected max > min on every axis");
+    // The box is the type's bounding box, upright, either as listed or turned by 90 degrees about z (1 mm slack).
+    const ObjectType& type = catalog.type(static_cast<size_t>(o.type));
+    const double w = o.box.max[0] - o.box.min[0], d = o.box.max[1] - o.box.min[1], h = o.box.max[2] - o.box.min[2];
+    const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-3; };
+    if (!near(h, type.size[2]) || !((near(w, type.size[0]) && near(d, type.size[1])) ||
+                                    (near(w, type.size[1]) && near(d, type.size[0])))) {
+      throw InputError(source, field,
+                       fmt::format("impossible geometry: a {:.3f} x {:.3f} x {:.3f} m box for a '{}', which is {} x {} x {} m",
+                                   w, d, h, type.name, type.size[0], type.size[1], type.size[2]));
+    }
     const ContainerGeometry& c = containers[static_cast<size_t>(o.container)];
     if (!c.InteriorBox().Contains(o.box, 1e-6)) {
       throw InputError(source, field, "impossible geometry: object sticks out of container '" + c.name + "'");

@@ -144,6 +144,15 @@ TEST(CliTest, SceneWritesTheDomainsMjcf) {
   ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
   EXPECT_EQ(nlohmann::json::parse(from_file.out)["bodies"].get<int>(), 4);
   ExpectCleanError(RunRummage("scene --catalog " + kCatalog), {"--domain", "--generate"});
+  const std::string outside = WriteTempFile("outside-domain.json", R"({"containers": [{"name": "c",
+      "interior": [0.4, 0.3, 0.3], "resolution": 0.02}], "target": "cup",
+      "objects": [{"type": "cup", "container": 0, "box": [0.35, 0.0, 0.0, 0.43, 0.08, 0.1]}]})");
+  ExpectCleanError(RunRummage("scene --catalog " + kCatalog + " --domain " + outside + " -o " + dir + "/never.xml"),
+                   {outside, "objects[0]"});
+  const std::string unknown = WriteTempFile("unknown-domain.json", R"({"containers": [{"name": "c",
+      "interior": [0.4, 0.3, 0.3], "resolution": 0.02}], "target": "cup",
+      "objects": [{"type": "unicorn", "container": 0, "box": [0.0, 0.0, 0.0, 0.08, 0.08, 0.1]}]})");
+  ExpectCleanError(RunRummage("scene --catalog " + kCatalog + " --domain " + unknown), {unknown, "objects[0].type", "unicorn"});
   ExpectCleanError(RunRummage("scene --catalog " + kCatalog + " --generate 1 --target unicorn"),
                    {"--target", "unknown object type"});
   const std::string no_assets = WriteTempFile(

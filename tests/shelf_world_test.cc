@@ -14,11 +14,12 @@ using testing::KitchenCatalog;
 using testing::KitchenPrior;
 const auto Type = testing::KitchenType;
 
-// One 40 x 30 x 30 cm container: a can at the front left, a cup right behind it, a bowl at the back right.
+// One 40 x 30 x 30 cm container: a detergent carton at the front left, a cup right behind it, a bowl at the back
+// right.
 Domain HandMadeDomain() {
   Domain d;
   d.containers.push_back(ContainerGeometry{"c", {0.40, 0.30, 0.30}, 0.02});
-  d.objects.push_back({Type("can"), 0, Box3{{0.02, 0.02, 0.0}, {0.12, 0.09, 0.11}}});   // 0: front
+  d.objects.push_back({Type("detergent"), 0, Box3{{0.02, 0.02, 0.0}, {0.12, 0.09, 0.24}}});  // 0: front
   d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.15, 0.0}, {0.11, 0.23, 0.10}}});   // 1: behind the can
   d.objects.push_back({Type("bowl"), 0, Box3{{0.20, 0.12, 0.0}, {0.36, 0.28, 0.08}}});  // 2: visible
   d.target_type = Type("cup");
@@ -56,7 +57,7 @@ TEST(ShelfWorldTest, FreeSpaceStopsAtTheFirstObjectAndSpaceBehindStaysUnknown) {
     for (const DomainObject& o : domain.objects) {
       EXPECT_FALSE(f.box.Overlaps(o.box)) << "free space overlaps an object";
     }
-    // Nothing behind the can (x in [0.02, 0.12)) may be reported free.
+    // Nothing behind the carton (x in [0.02, 0.12)) may be reported free.
     if (f.box.min[0] >= 0.02 && f.box.max[0] <= 0.12) {
       EXPECT_LE(f.box.max[1], 0.02 + 1e-9);
     }
@@ -155,8 +156,14 @@ TEST(DomainTest, BadDomainFilesNameTheField) {
   const auto parse = [&](const char* text) { Domain::FromJson(nlohmann::json::parse(text), catalog, "d.json"); };
   const char* containers = R"("containers": [{"name": "c", "interior": [0.4, 0.3, 0.3]}])";
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0.3, 0, 0, 0.45, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0.35, 0, 0, 0.43, 0.08, 0.1]}]})").c_str()); },
       {"d.json", "objects[0].box", "sticks out"});
+  testing::ExpectInputError(
+      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.15, 0.08, 0.1]}]})").c_str()); },
+      {"d.json", "objects[0].box", "a 0.150 x 0.080 x 0.100 m box for a 'cup'"});
+  // A turned box is fine: a cereal box with its width along the depth.
+  parse((std::string(R"({"target": "cereal_box", )") + containers +
+         R"(, "objects": [{"type": "cereal_box", "container": 0, "box": [0, 0, 0, 0.07, 0.19, 0.27]}]})").c_str());
   testing::ExpectInputError(
       [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}, {"type": "can", "container": 0, "box": [0.05, 0.05, 0, 0.12, 0.12, 0.11]}]})").c_str()); },
       {"d.json", "objects[1].box", "overlaps objects[0]"});

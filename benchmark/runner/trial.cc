@@ -46,6 +46,7 @@ constexpr uint64_t kMaxHiddenAttempts = 30;
 struct TrialWorld {
   std::unique_ptr<Domain> domain;
   std::unique_ptr<World> world;
+  uint64_t redraws = 0;  // how many generated domains were passed over because a target was in view
 };
 
 TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target, uint64_t seed) {
@@ -55,6 +56,7 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
     trial.domain = std::make_unique<Domain>(
         setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target));
     trial.world = MakeWorld(suite, *trial.domain);
+    trial.redraws = attempt;
     return trial;
   };
   if (suite.world != "mujoco") return build(0);
@@ -223,6 +225,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
           {"decisions", planning_ms.size()},
           {"refusals", refusals},
           {"max_disturbance_m", Round(disturbance, 1e6)},
+          {"domain_redraws", trial_world.redraws},
           {"removals", removals},
           {"calibration", {{"p", calibration_p}, {"in", calibration_in}}},
           {"timing", {{"planning_ms", planning_ms}, {"planning_ms_total", Round(total_ms, 1e3)}}}};

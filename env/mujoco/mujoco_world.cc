@@ -42,6 +42,9 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   const std::string robot =
       options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
   if (objects.size() != catalog.size()) throw InputError("mujoco world", "objects", "the object library does not match the catalog");
+  // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
+  // in interpenetration: refuse it here too, not only when a domain is read from a file.
+  domain.Validate(catalog, "mujoco world domain");
   model_ = LoadMjcfString(DomainToMjcf(domain, objects, {options_.width, options_.height, robot, options_.shelves_per_unit}), "domain scene");
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
