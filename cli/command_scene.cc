@@ -34,8 +34,8 @@ struct SceneArgs {
     cmd->add_option("--catalog", catalog, "Object catalog with an MJCF asset per type")->required();
     auto* file = cmd->add_option("--domain", domain, "Domain file (docs/formats.md)");
     cmd->add_option("--generate", generate, "Instead: generate kitchen domain number INDEX")->excludes(file);
-    cmd->add_option("--seed", seed, "Seed of the generated domain")->capture_default_str();
-    cmd->add_option("--target", target, "Target type of the generated domain")->capture_default_str();
+    cmd->add_option("--seed", seed, "Seed of the generated domain")->capture_default_str()->excludes(file);
+    cmd->add_option("--target", target, "Target type of the generated domain")->capture_default_str()->excludes(file);
     auto* urdf = cmd->add_option("--robot-urdf", robot_urdf, "Add this robot (e.g. models/robots/pr2/pr2.urdf)");
     auto* extras = cmd->add_option("--robot-extras", robot_extras, "The robot's side file");
     urdf->needs(extras);
@@ -59,7 +59,7 @@ void RegisterScene(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
   args->AddTo(cmd);
   cmd->add_option("-o,--output", args->output, "MJCF file to write ('-' prints it)");
-  cmd->add_flag("--json", args->json, "Print a JSON summary (bodies, geoms, cameras, objects)");
+  cmd->add_flag("--json", args->json, "Print a JSON summary (bodies, geoms, cameras, objects) instead of the MJCF");
   cmd->callback([args] {
     const Catalog catalog = Catalog::Load(args->catalog);
     const ObjectLibrary objects = ObjectLibrary::Load(catalog, args->catalog);
@@ -91,8 +91,8 @@ void RegisterRender(CLI::App& app) {
   auto args = std::make_shared<Args>();
   args->AddTo(cmd);
   cmd->add_option("--container", args->container, "Container to look into")->capture_default_str();
-  cmd->add_option("--width", args->width, "Camera width in pixels")->capture_default_str();
-  cmd->add_option("--height", args->height, "Camera height in pixels")->capture_default_str();
+  cmd->add_option("--width", args->width, "Camera width in pixels")->check(CLI::Range(16, 1920))->capture_default_str();
+  cmd->add_option("--height", args->height, "Camera height in pixels")->check(CLI::Range(16, 1440))->capture_default_str();
   cmd->add_option("-o,--output", args->output, "PNG file to write: colour | depth | segmentation")->required();
   cmd->add_flag("--json", args->json, "Print the detections as JSON");
   cmd->callback([args] {

@@ -54,8 +54,18 @@ struct StepResult {
   Observation observation;
   double cost = 0.0;
   bool done = false;     // this step reported an object of the domain's target type
-  nlohmann::json info = nlohmann::json::object();  // world-specific measurements (see each world's header)
+  // World-specific measurements: the shelf world gives new_objects; the MuJoCo world visible_objects,
+  // missed_detections, sim_time (s) and, for removals, disturbance_m (see mujoco_world.h).
+  nlohmann::json info = nlohmann::json::object();
 };
+
+// Whether an observation reports an object of the given type (what StepResult::done says for the target).
+inline bool ReportsType(const Observation& observation, int type) {
+  for (const ObjectSighting& s : observation.objects) {
+    if (s.type == type) return true;
+  }
+  return false;
+}
 
 class World {
  public:

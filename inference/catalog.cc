@@ -56,6 +56,7 @@ Catalog Catalog::FromJson(const nlohmann::json& json, const std::string& source)
       const std::filesystem::path asset = entry["mjcf"].AsString();
       if (asset.empty()) entry["mjcf"].Fail("expected a file path");
       type.mjcf = asset.is_absolute() ? asset.string() : (std::filesystem::path(source).parent_path() / asset).string();
+      type.mjcf_as_written = asset.string();
     }
     catalog.types_.push_back(type);
   }
@@ -68,7 +69,7 @@ nlohmann::json Catalog::ToJson() const {
   nlohmann::json list = nlohmann::json::array();
   for (const ObjectType& t : types_) {
     nlohmann::json entry = {{"name", t.name}, {"shape", ShapeName(t.shape)}, {"size", t.size}, {"color", t.color}};
-    if (!t.mjcf.empty()) entry["mjcf"] = t.mjcf;  // already resolved, so it reads back the same
+    if (!t.mjcf_as_written.empty()) entry["mjcf"] = t.mjcf_as_written;
     list.push_back(entry);
   }
   return {{"types", list}};

@@ -22,8 +22,9 @@ struct ObjectType {
   std::array<double, 3> size = {0.0, 0.0, 0.0};
   std::array<double, 3> color = {0.5, 0.5, 0.5};  // RGB in [0, 1]
   // The type's MJCF asset (env/mujoco/object_library.h), resolved against the catalog file's folder; empty if the
-  // catalog gives none (only the MuJoCo world needs one).
-  std::string mjcf;
+  // catalog gives none (only the MuJoCo world needs one). mjcf_as_written is the path as the catalog gives it, which
+  // ToJson writes back, so the catalog's JSON (and a suite's hash) does not depend on where it was read from.
+  std::string mjcf, mjcf_as_written;
 };
 
 class Catalog {

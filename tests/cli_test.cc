@@ -34,7 +34,7 @@ void ExpectCleanError(const testing::CommandResult& result, const std::vector<st
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "prior", "prior fit", "posterior", "query", "demo", "demo cups-cans", "scene",
+  for (const char* sub : {"", "prior", "prior fit", "posterior", "query", "demo", "demo cups-cans", "scene", "render",
                           "urdf2mjcf", "bench run", "bench report", "policies"}) {
     const auto result = RunRummage(std::string(sub) + " --help");
     EXPECT_EQ(result.exit_code, 0) << sub;

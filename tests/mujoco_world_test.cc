@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "env/kitchen_domains.h"
 #include "env/mujoco/egl_context.h"
@@ -91,6 +92,33 @@ TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
     if (!domain.ObjectsIn(c).empty()) EXPECT_FALSE(look.observation.objects.empty()) << "shelf " << c;
     for (const ObjectSighting& s : look.observation.objects) EXPECT_EQ(s.container, c);
   }
+}
+
+// A shelf above the camera: the PR2 raises its torso to look into it level; for a low one it keeps it down.
+TEST_F(MujocoWorldTest, ThePr2RaisesItsTorsoForHighShelves) {
+  Domain domain;
+  for (int c = 0; c < 3; ++c) {
+    domain.containers.push_back(ContainerGeometry{"tall" + std::to_string(c), {0.40, 0.34, 0.40}, 0.02});
+    domain.objects.push_back({Type("cup"), c, Box3{{0.1, 0.1, 0.0}, {0.18, 0.18, 0.10}}});
+  }
+  domain.target_type = Type("cup");
+  MujocoWorldOptions options;
+  options.shelves_per_unit = 3;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  const int torso = mj_name2id(world.model(), mjOBJ_JOINT, "torso_lift_joint");
+  ASSERT_GE(torso, 0);
+  const double* qpos = world.data()->qpos + world.model()->jnt_qposadr[torso];
+  const StepResult low = world.Step(Action::Look(0));
+  EXPECT_EQ(*qpos, 0.0);
+  EXPECT_EQ(low.observation.objects.size(), 1u);
+  const StepResult high = world.Step(Action::Look(2));
+  EXPECT_GT(*qpos, 0.05);
+  EXPECT_EQ(high.observation.objects.size(), 1u);
+  // Level with the top shelf's interior centre, up to the torso's range and the head tilt's small effect.
+  const double centre = LayoutScene(domain, 3).container_origins[2].z() + 0.20;
+  EXPECT_NEAR(high.observation.clouds.at(0).origin.z() + LayoutScene(domain, 3).container_origins[2].z(), centre, 0.05);
 }
 
 TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
@@ -275,6 +303,39 @@ TEST(MujocoCliTest, RenderWritesWhatTheRobotSees) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.png"));
 }
 
+// A MuJoCo suite gives the same records on one thread as on two (the redraw search is shared between the policies
+// of a domain, whichever thread gets there first), with the noisy detector on.
+TEST(MujocoSuiteTest, ResultsDoNotDependOnTheThreadCount) {
+  const std::string suite = testing::WriteTempFile("threads.json", R"({"name": "mujoco-threads", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 3},
+    "mujoco": {"width": 160, "height": 120, "min_pixels": 8, "miss_rate": 0.2},
+    "policies": [{"name": "systematic"}, {"name": "sim-geom", "params": {"samples": 60}}, {"name": "oracle"}],
+    "targets": [{"type": "cup"}], "trials": 2, "seed": 9})");
+  const std::string base = std::filesystem::path(suite).parent_path().string();
+  std::map<int, nlohmann::json> runs[2];
+  for (int threads : {1, 2}) {
+    const std::string dir = base + "/threads-" + std::to_string(threads);
+    std::filesystem::remove_all(dir);
+    const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress --threads " +
+                                            std::to_string(threads));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    std::ifstream trials(dir + "/trials.jsonl");
+    std::string line;
+    while (std::getline(trials, line)) {
+      nlohmann::json record = nlohmann::json::parse(line);
+      record.erase("timing");
+      runs[threads - 1][record["trial"].get<int>()] = record;
+    }
+  }
+  ASSERT_EQ(runs[0].size(), 6u);
+  EXPECT_EQ(runs[0], runs[1]);
+  // The policies of a domain met the same domain (same redraw).
+  for (int trial = 0; trial < 6; ++trial) {
+    EXPECT_EQ(runs[0][trial]["domain_redraws"], runs[0][trial - trial % 3]["domain_redraws"]);
+  }
+}
+
 // A detector that always confuses types never truly finds the target: trials that stop on a reported target are
 // recorded as false detections, not as found.
 TEST(MujocoSuiteTest, FalseDetectionsAreNotCountedAsFound) {
@@ -289,14 +350,16 @@ TEST(MujocoSuiteTest, FalseDetectionsAreNotCountedAsFound) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   std::ifstream trials(dir + "/trials.jsonl");
   std::string line;
-  int records = 0;
+  int records = 0, false_detections = 0;
   while (std::getline(trials, line)) {
     const nlohmann::json record = nlohmann::json::parse(line);
     EXPECT_FALSE(record["found"].get<bool>()) << line;
-    EXPECT_NE(record["status"].get<std::string>(), "found") << line;
+    false_detections += record["status"].get<std::string>() == "false_detection";
     ++records;
   }
   EXPECT_EQ(records, 2);
+  // With every type confused, some object is reported as a glass sooner or later: the search stops on it.
+  EXPECT_GT(false_detections, 0);
 }
 
 }  // namespace

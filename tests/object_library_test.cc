@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 
+#include "core/random.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/scene_mjcf.h"
@@ -56,11 +57,10 @@ TEST(ObjectLibraryTest, ScenesInstantiateTheAssetsInTheirDomainBoxes) {
       Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
       for (int g = 0; g < model->ngeom; ++g) {
         if (model->geom_bodyid[g] != body) continue;
-        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> r(data->geom_xmat + 9 * g);
-        const double* s = model->geom_size + 3 * g;
-        const Eigen::Vector3d half = model->geom_type[g] == mjGEOM_CYLINDER ? Eigen::Vector3d(s[0], s[0], s[1])
-                                                                           : Eigen::Vector3d(s[0], s[1], s[2]);
-        const Eigen::Vector3d centre(data->geom_xpos + 3 * g), extent = r.cwiseAbs() * half;
+        Eigen::Vector4d quat;
+        mju_mat2Quat(quat.data(), data->geom_xmat + 9 * g);
+        const Eigen::Vector3d centre(data->geom_xpos + 3 * g),
+            extent = GeomHalfExtents(model->geom_type[g], model->geom_size + 3 * g, quat, "scene", "geom");
         lo = lo.cwiseMin(centre - extent);
         hi = hi.cwiseMax(centre + extent);
       }
@@ -75,6 +75,74 @@ TEST(ObjectLibraryTest, ScenesInstantiateTheAssetsInTheirDomainBoxes) {
     }
   }
   EXPECT_GT(turned, 0) << "no turned box was exercised";
+}
+
+// The exact bounding box of a turned primitive against the extremes of many points on its surface.
+TEST(ObjectLibraryTest, GeomHalfExtentsAreExactForEveryPose) {
+  Rng rng(17);
+  const double size[3] = {0.03, 0.05, 0.02};
+  for (int type : {mjGEOM_BOX, mjGEOM_CYLINDER, mjGEOM_CAPSULE, mjGEOM_SPHERE, mjGEOM_ELLIPSOID}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::Vector4d q(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal());
+      q.normalize();
+      const Eigen::Matrix3d r = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+      const Eigen::Vector3d half = GeomHalfExtents(type, size, q, "test", "geom");
+      // Surface points, parametrised by two angles (and, for boxes, the 8 corners, where a box's extremes are).
+      Eigen::Vector3d reach = Eigen::Vector3d::Zero();
+      const auto visit = [&](const Eigen::Vector3d& local) { reach = reach.cwiseMax((r * local).cwiseAbs()); };
+      if (type == mjGEOM_BOX) {
+        for (int c = 0; c < 8; ++c) visit({(c & 1 ? 1 : -1) * size[0], (c & 2 ? 1 : -1) * size[1], (c & 4 ? 1 : -1) * size[2]});
+      }
+      for (int i = 0; i < 400; ++i) {
+        for (int j = 0; j <= 200; ++j) {
+          const double a = 2 * M_PI * i / 400, b = M_PI * j / 200 - M_PI / 2;
+          switch (type) {
+            case mjGEOM_CYLINDER:  // the two rims
+              visit({size[0] * std::cos(a), size[0] * std::sin(a), (j % 2 ? 1 : -1) * size[1]});
+              break;
+            case mjGEOM_CAPSULE:  // the two hemispheres
+              visit({size[0] * std::cos(b) * std::cos(a), size[0] * std::cos(b) * std::sin(a),
+                     size[0] * std::sin(b) + (b > 0 ? 1 : -1) * size[1]});
+              break;
+            case mjGEOM_SPHERE:
+              visit({size[0] * std::cos(b) * std::cos(a), size[0] * std::cos(b) * std::sin(a), size[0] * std::sin(b)});
+              break;
+            case mjGEOM_ELLIPSOID:
+              visit({size[0] * std::cos(b) * std::cos(a), size[1] * std::cos(b) * std::sin(a), size[2] * std::sin(b)});
+              break;
+            default: break;
+          }
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_LE(reach[k], half[k] + 1e-12) << "type " << type << " trial " << trial << " axis " << k;
+        EXPECT_GE(reach[k], half[k] - 2e-4) << "type " << type << " trial " << trial << " axis " << k;
+      }
+    }
+  }
+  testing::ExpectInputError([&] { GeomHalfExtents(mjGEOM_MESH, size, Eigen::Vector4d(1, 0, 0, 0), "a.xml", "geom 2"); },
+                            {"a.xml", "geom 2", "only box"});
+}
+
+// A turned asset (a capsule lying along x, written with fromto) gets its exact bounding box.
+TEST(ObjectLibraryTest, TurnedGeomsGetTheirExactBoundingBox) {
+  const std::string file = testing::WriteTempFile("lying.xml", R"(<mujoco><worldbody><body><freejoint/>
+      <geom type="capsule" fromto="-0.025 0 0 0.025 0 0" size="0.015" mass="0.25"/>
+      <geom type="box" size="0.04 0.015 0.02" pos="0 0 0.03" mass="0.05"/>
+      </body></worldbody></mujoco>)");
+  ObjectType type;
+  type.name = "lying";
+  type.shape = Shape::kBox;
+  type.size = {0.08, 0.03, 0.065};  // x: capsule tip to tip and the box; z: -0.015 .. 0.05, so off centre
+  testing::ExpectInputError([&] { LoadObjectAsset(file, type); }, {file, "centred"});
+  const std::string centred = testing::WriteTempFile("lying-centred.xml", R"(<mujoco><worldbody><body><freejoint/>
+      <geom type="capsule" fromto="-0.025 0 -0.0175 0.025 0 -0.0175" size="0.015" mass="0.25"/>
+      <geom type="box" size="0.04 0.015 0.02" pos="0 0 0.0125" mass="0.05"/>
+      </body></worldbody></mujoco>)");
+  const ObjectAsset asset = LoadObjectAsset(centred, type);
+  EXPECT_NEAR(asset.extent.x(), 0.08, 1e-9);
+  EXPECT_NEAR(asset.extent.y(), 0.03, 1e-9);
+  EXPECT_NEAR(asset.extent.z(), 0.065, 1e-9);
 }
 
 struct BadAsset {
@@ -111,8 +179,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadAsset{"HingeJoint", CUP_BODY("<joint type='hinge'/>", GOOD_GEOM), "body", "<freejoint/>"},
         BadAsset{"WrongSize", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.05 0.05' mass='0.3'/>"), "geom",
                  "differs from catalog type 'cup'"},
-        BadAsset{"OffCentre", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' pos='0 0 0.02' mass='0.3'/>"),
+        BadAsset{"OffCentre", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' pos='0 0 0.0005' mass='0.3'/>"),
                  "geom", "centred on the body origin"},
+        BadAsset{"VisualOnly", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='0.3' contype='0'/>"),
+                 "geom 0", "visual-only"},
         BadAsset{"Unsupported",
                  "<mujoco><asset><mesh name='m' vertex='0 0 0  0.08 0 0  0 0.08 0  0 0 0.1'/></asset><worldbody>"
                  "<body><freejoint/><geom type='mesh' mesh='m' mass='0.3'/></body></worldbody></mujoco>",
@@ -131,6 +201,12 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ObjectLibraryTest, MissingAssetsNameTheCatalogField) {
   testing::ExpectInputError([] { LoadObjectAsset("/nonexistent/cup.xml", KitchenCatalog().type(0)); },
                             {"/nonexistent/cup.xml", "cannot open"});
+  const Catalog missing = Catalog::FromJson(
+      nlohmann::json::parse(R"({"types": [{"name": "cup", "shape": "cylinder", "size": [0.08, 0.08, 0.1],
+                                           "color": [0, 1, 0], "mjcf": "/nonexistent/cup.xml"}]})"),
+      "inline.json");
+  testing::ExpectInputError([&] { ObjectLibrary::Load(missing, "inline.json"); },
+                            {"inline.json", "types[0].mjcf", "no such file /nonexistent/cup.xml"});
   const Catalog no_assets = Catalog::FromJson(
       nlohmann::json::parse(R"({"types": [{"name": "cup", "shape": "cylinder", "size": [0.08, 0.08, 0.1],
                                            "color": [0, 1, 0]}]})"),
@@ -144,7 +220,10 @@ TEST(ObjectLibraryTest, CatalogResolvesAssetPathsAgainstItsFolder) {
       "size": [0.08, 0.08, 0.1], "color": [0, 1, 0], "mjcf": "assets/cup.xml"}]})");
   const Catalog catalog = Catalog::Load(path);
   EXPECT_EQ(catalog.type(0).mjcf, (std::filesystem::path(path).parent_path() / "assets/cup.xml").string());
-  EXPECT_EQ(Catalog::FromJson(catalog.ToJson(), "<again>").type(0).mjcf, catalog.type(0).mjcf);
+  // The JSON keeps the path as written, so it does not depend on where the catalog was read from, and a copy of
+  // it in another folder resolves against that folder.
+  EXPECT_EQ(catalog.ToJson()["types"][0]["mjcf"], "assets/cup.xml");
+  EXPECT_EQ(Catalog::FromJson(catalog.ToJson(), "/elsewhere/catalog.json").type(0).mjcf, "/elsewhere/assets/cup.xml");
 }
 
 }  // namespace

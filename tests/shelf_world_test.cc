@@ -20,7 +20,7 @@ Domain HandMadeDomain() {
   Domain d;
   d.containers.push_back(ContainerGeometry{"c", {0.40, 0.30, 0.30}, 0.02});
   d.objects.push_back({Type("detergent"), 0, Box3{{0.02, 0.02, 0.0}, {0.12, 0.09, 0.24}}});  // 0: front
-  d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.15, 0.0}, {0.11, 0.23, 0.10}}});   // 1: behind the can
+  d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.15, 0.0}, {0.11, 0.23, 0.10}}});   // 1: behind the carton
   d.objects.push_back({Type("bowl"), 0, Box3{{0.20, 0.12, 0.0}, {0.36, 0.28, 0.08}}});  // 2: visible
   d.target_type = Type("cup");
   return d;

@@ -88,7 +88,13 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   suite.catalog = Catalog::Load(suite.catalog_path);
   if (suite.world == "mujoco") {
     suite.objects = ObjectLibrary::Load(suite.catalog, suite.catalog_path);
-    for (const ObjectType& type : suite.catalog.types()) suite.asset_texts += ReadTextFile(type.mjcf);
+    // Length-prefixed, so moving text from one file to the next changes the hash.
+    const auto add = [&](const std::string& text) { suite.asset_texts += std::to_string(text.size()) + ":" + text; };
+    for (size_t i = 0; i < suite.catalog.size(); ++i) add(suite.objects.asset(static_cast<int>(i)).text);
+    if (!suite.mujoco.robot_urdf.empty()) {
+      add(ReadTextFile(suite.mujoco.robot_urdf));
+      add(ReadTextFile(suite.mujoco.robot_extras));
+    }
   }
 
   const JsonField generator = root["generator"];

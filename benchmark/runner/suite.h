@@ -42,7 +42,7 @@ struct Suite {
   ShelfWorldOptions world_options;
   MujocoWorldOptions mujoco;  // "world": "mujoco" only
   ObjectLibrary objects;      // "world": "mujoco" only: the catalog types' MJCF assets
-  std::string asset_texts;    // their files' text, which the results also depend on
+  std::string asset_texts;    // their files' text and the robot's, which the results also depend on
   std::vector<SuitePolicy> policies;
   std::vector<SuiteTarget> targets;
   int trials = 0;
@@ -50,7 +50,7 @@ struct Suite {
   int max_removals = 200;
 
   // Identifies what the results depend on: the suite text, the catalog contents and, for MuJoCo suites, the object
-  // assets' text (FNV-1a, hex).
+  // assets' and the robot files' text (FNV-1a, hex).
   std::string Hash() const;
   size_t num_trials() const { return static_cast<size_t>(trials) * targets.size() * policies.size(); }
 };

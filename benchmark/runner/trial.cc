@@ -23,8 +23,8 @@ std::vector<std::string> TypeNames(const Catalog& catalog) {
   return names;
 }
 
-// Stop a trial whose policy keeps asking for refused actions.
-constexpr int kMaxRefusals = 20;
+// Stop a trial whose policy keeps asking for refused actions, or keeps looking without seeing anything new.
+constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
 
 // The suite's world for one domain. MuJoCo rendering needs an OpenGL context current on this thread: one per
 // worker thread, made on first use and kept for the thread's life.
@@ -60,27 +60,33 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
     return trial;
   };
   if (suite.world != "mujoco") return build(0);
-  if (const std::optional<uint64_t> known = setup.HiddenAttempt(key.domain, key.target)) {
-    TrialWorld trial = build(*known);
+  const SuiteSetup::HiddenAttemptSlot slot = setup.ClaimHiddenAttempt(key.domain, key.target);
+  if (!slot.search) {
+    TrialWorld trial = build(slot.answer.get());  // rethrows if the search failed
     static_cast<MujocoWorld&>(*trial.world).Reset(seed);
     return trial;
   }
-  for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
-    TrialWorld trial = build(attempt);
-    auto& world = static_cast<MujocoWorld&>(*trial.world);
-    bool visible = false;
-    for (int c = 0; c < world.num_containers() && !visible; ++c) {
-      for (int id : world.VisibleObjects(c)) visible |= trial.domain->objects[static_cast<size_t>(id)].type == target;
+  try {
+    for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
+      TrialWorld trial = build(attempt);
+      auto& world = static_cast<MujocoWorld&>(*trial.world);
+      bool visible = false;
+      for (int c = 0; c < world.num_containers() && !visible; ++c) {
+        for (int id : world.VisibleObjects(c)) visible |= trial.domain->objects[static_cast<size_t>(id)].type == target;
+      }
+      if (!visible) {
+        world.Reset(seed);  // the trial starts from the scene as built, with the detector seeded for this domain
+        slot.search->set_value(attempt);
+        return trial;
+      }
     }
-    if (!visible) {
-      setup.RememberHiddenAttempt(key.domain, key.target, attempt);
-      world.Reset(seed);  // the trial starts from the scene as built, with the detector seeded for this trial
-      return trial;
-    }
+    throw InputError(suite.path, "targets",
+                     "no generated domain hides the target from the rendered view in " +
+                         std::to_string(kMaxHiddenAttempts) + " attempts (domain " + std::to_string(key.domain) + ")");
+  } catch (...) {
+    slot.search->set_exception(std::current_exception());  // the waiting trials fail the same way
+    throw;
   }
-  throw InputError(suite.path, "targets",
-                   "no generated domain hides the target from the rendered view in " +
-                       std::to_string(kMaxHiddenAttempts) + " attempts (domain " + std::to_string(key.domain) + ")");
 }
 
 }  // namespace
@@ -106,16 +112,23 @@ SuiteSetup::SuiteSetup(const Suite& s, const PolicyRegistry& r)
       prior(FitPrior(TypeNames(s.catalog), generator.TrainingContainers(s.seed, s.training_containers), s.prior_fit,
                      s.path + " (generated training containers)")) {}
 
-std::optional<uint64_t> SuiteSetup::HiddenAttempt(int domain, int target) const {
+SuiteSetup::HiddenAttemptSlot SuiteSetup::ClaimHiddenAttempt(int domain, int target) const {
   const std::lock_guard<std::mutex> lock(hidden_mutex_);
+  HiddenAttemptSlot slot;
   const auto it = hidden_attempts_.find({domain, target});
-  if (it == hidden_attempts_.end()) return std::nullopt;
-  return it->second;
+  if (it != hidden_attempts_.end()) {
+    slot.answer = it->second;
+  } else {
+    slot.search = std::make_shared<std::promise<uint64_t>>();
+    slot.answer = slot.search->get_future().share();
+    hidden_attempts_.emplace(std::make_pair(domain, target), slot.answer);
+  }
+  return slot;
 }
 
-void SuiteSetup::RememberHiddenAttempt(int domain, int target, uint64_t attempt) const {
-  const std::lock_guard<std::mutex> lock(hidden_mutex_);
-  hidden_attempts_[{domain, target}] = attempt;
+uint64_t SuiteSetup::WorldSeed(const TrialKey& key) const {
+  return MixSeeds(MixSeeds(suite.seed ^ 0x5EED0F3A7C0DE5ULL, static_cast<uint64_t>(key.domain)),
+                  static_cast<uint64_t>(key.target));
 }
 
 uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
@@ -128,7 +141,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
   const uint64_t seed = setup.TrialSeed(key);
-  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type, seed);
+  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type, setup.WorldSeed(key));
   const Domain& domain = *trial_world.domain;
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
 
@@ -159,7 +172,7 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
   std::vector<double> planning_ms, calibration_p;
   std::vector<int> calibration_in;
   std::set<int> visited;
-  int refusals = 0;
+  int refusals = 0, empty_looks = 0;
   std::string status = "found";
   while (!belief.TypeSeen(target.type)) {
     if (static_cast<int>(removals.size()) >= suite.max_removals) {
@@ -192,8 +205,12 @@ nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key) {
     cost += result.cost;
     if (action.kind == Action::Kind::kLook) {
       ++looks;
-      if (result.observation.objects.empty() && result.observation.free_space.empty()) {
-        status = "gave_up";  // the policy looked again and nothing changed: it has nothing left to try
+      // The policy looked again and nothing changed: it has nothing left to try. Unless a noisy detector missed
+      // something in view, which another look may catch (up to kMaxEmptyLooks in a row).
+      const bool nothing_new = result.observation.objects.empty() && result.observation.free_space.empty();
+      empty_looks = nothing_new ? empty_looks + 1 : 0;
+      if (nothing_new && (result.info.value("missed_detections", 0) == 0 || empty_looks >= kMaxEmptyLooks)) {
+        status = "gave_up";
         break;
       }
     } else {

@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
-#include <optional>
+#include <future>
+#include <memory>
 #include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -37,15 +38,23 @@ struct SuiteSetup {
 
   SuiteSetup(const Suite& suite, const PolicyRegistry& registry);
   uint64_t TrialSeed(const TrialKey& key) const;
+  // The world's own seed (its noisy detector): the same for every policy of a (domain, target), so policies meet
+  // the same detector noise, and a stream apart from the policy's.
+  uint64_t WorldSeed(const TrialKey& key) const;
 
-  // MuJoCo suites: which redraw of (domain, target) hides the target from the rendered view, found by the first
-  // policy's trial and reused by the others (trials of one domain run on several threads, hence the lock).
-  std::optional<uint64_t> HiddenAttempt(int domain, int target) const;
-  void RememberHiddenAttempt(int domain, int target, uint64_t attempt) const;
+  // MuJoCo suites: which redraw of (domain, target) hides the target from the rendered view. The first trial of
+  // a (domain, target) to ask gets `search` set and must fulfil it (a value, or the exception that ended the
+  // search); every trial, that one included, reads the answer from `answer`, so trials of the other policies,
+  // running on other threads at the same time, wait for the one search instead of repeating it.
+  struct HiddenAttemptSlot {
+    std::shared_ptr<std::promise<uint64_t>> search;  // non-null for the one trial that searches
+    std::shared_future<uint64_t> answer;
+  };
+  HiddenAttemptSlot ClaimHiddenAttempt(int domain, int target) const;
 
  private:
   mutable std::mutex hidden_mutex_;
-  mutable std::map<std::pair<int, int>, uint64_t> hidden_attempts_;
+  mutable std::map<std::pair<int, int>, std::shared_future<uint64_t>> hidden_attempts_;
 };
 
 // Runs one trial; the JSON record holds everything but wall-clock times in deterministic fields and puts times

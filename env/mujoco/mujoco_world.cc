@@ -100,8 +100,8 @@ void MujocoWorld::SetJoint(const char* name, double value) {
   if (actuator >= 0) data_->ctrl[actuator] = value;  // the position servo holds it there
 }
 
-// Interior centres above this height (metres) make the robot raise its torso by the difference.
-constexpr double kHighShelf = 1.6;
+// The scripted removal's speeds, metres per second.
+constexpr double kLiftSpeed = 0.1, kSlideSpeed = 0.5;
 
 int MujocoWorld::PoseRobotToLookAt(int c) {
   if (robot_camera_ < 0) return c;
@@ -112,15 +112,20 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   SetJoint("base_x", target.x());
   SetJoint("base_y", -options_.stand_off);
   SetJoint("base_yaw", M_PI / 2);
-  // Torso down for cupboards at eye level; raised as far as needed (and allowed) to see into higher shelves.
-  const int torso = mj_name2id(model_.get(), mjOBJ_JOINT, "torso_lift_joint");
-  SetJoint("torso_lift_joint", torso < 0 ? 0.0
-                                         : std::clamp(target.z() - kHighShelf, model_->jnt_range[2 * torso],
-                                                      model_->jnt_range[2 * torso + 1]));
   for (const char* side : {"l", "r"}) {
     const double s = side[0] == 'l' ? 1.0 : -1.0;
     SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), 1.8 * s);
     SetJoint((std::string(side) + "_elbow_flex_joint").c_str(), -2.0);
+  }
+  // Torso down, unless the interior's centre is above the camera: then it rises by the difference (as far as its
+  // range allows), so the robot looks into high shelves level rather than from below.
+  SetJoint("torso_lift_joint", 0.0);
+  const int torso = mj_name2id(model_.get(), mjOBJ_JOINT, "torso_lift_joint");
+  if (torso >= 0) {
+    mj_kinematics(model_.get(), data_.get());
+    mj_camlight(model_.get(), data_.get());
+    const double rise = target.z() - CameraPosition(data_.get(), robot_camera_).z();
+    SetJoint("torso_lift_joint", std::clamp(rise, model_->jnt_range[2 * torso], model_->jnt_range[2 * torso + 1]));
   }
   // Head: Gauss-Newton on (pan, tilt) so that the target lies on the optical axis (zero x, y in camera frame).
   double angles[2] = {0.0, 0.5};
@@ -230,33 +235,38 @@ double MujocoWorld::CarryOut(int o) {
   const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
   std::vector<Eigen::Vector3d> start;
   for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
-  // Waypoints of the object's centre: up 1 cm, then straight out (-y) until its back face is 3 cm in front of the
-  // opening. Joint velocities follow the path, so contacts see a moving body.
+  // Waypoints of the object's centre: up by at most 1 cm (less if the top board is nearer), then straight out (-y)
+  // until its back face is 3 cm in front of the opening. Joint velocities follow the path, so contacts see a
+  // moving body; the orientation is held as it stood.
+  const Eigen::Vector3d origin = layout_.container_origins[static_cast<size_t>(object.container)];
   const Eigen::Vector3d p0(data_->qpos + q);
-  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, 0.01);
-  const double out = layout_.container_origins[static_cast<size_t>(object.container)].y() - 0.03 -
-                     0.5 * (object.box.max[1] - object.box.min[1]);
-  const Eigen::Vector3d p2(p1.x(), out, p1.z());
+  const Eigen::Vector4d quat(data_->qpos + q + 3);
+  const double top = p0.z() + 0.5 * (object.box.max[2] - object.box.min[2]);  // at most the scaled body's top
+  const double headroom = origin.z() + domain_.containers[static_cast<size_t>(object.container)].interior[2] - top;
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
+  const Eigen::Vector3d p2(p1.x(), origin.y() - 0.03 - 0.5 * (object.box.max[1] - object.box.min[1]), p1.z());
   const double dt = model_->opt.timestep;
-  for (const auto& [from, to, speed] : {std::tuple{p0, p1, 0.1}, std::tuple{p1, p2, 0.3}}) {
+  const auto hold = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& velocity) {
+    for (int a = 0; a < 3; ++a) {
+      data_->qpos[q + a] = p[a];
+      data_->qpos[q + 3 + a] = quat[a];
+      data_->qvel[dof + a] = velocity[a];
+      data_->qvel[dof + 3 + a] = 0.0;
+    }
+    data_->qpos[q + 6] = quat[3];
+  };
+  for (const auto& [from, to, speed] : {std::tuple{p0, p1, kLiftSpeed}, std::tuple{p1, p2, kSlideSpeed}}) {
     const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / speed / dt)));
     const Eigen::Vector3d velocity = (to - from) / (steps * dt);
     for (int k = 1; k <= steps; ++k) {
-      const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(k) / steps);
-      for (int a = 0; a < 3; ++a) {
-        data_->qpos[q + a] = p[a];
-        data_->qvel[dof + a] = velocity[a];
-      }
-      for (int a = 3; a < 6; ++a) data_->qvel[dof + a] = 0.0;
+      hold(from + (to - from) * (static_cast<double>(k) / steps), velocity);
       mj_step(model_.get(), data_.get());
     }
   }
-  // Put down on the side table, upright as it stood, at rest.
+  // Put down on the side table, upright as it stood (its centre as high above the table top as it stood above the
+  // cupboard floor), at rest.
   const Eigen::Vector3d slot = SideTableSlot(removed_count_);
-  data_->qpos[q + 0] = slot.x();
-  data_->qpos[q + 1] = slot.y();
-  data_->qpos[q + 2] = slot.z() + (p0.z() - layout_.container_origins[static_cast<size_t>(object.container)].z()) + 1e-4;
-  for (int k = 0; k < 6; ++k) data_->qvel[dof + k] = 0.0;
+  hold(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - origin.z()) + 1e-4), Eigen::Vector3d::Zero());
   mj_forward(model_.get(), data_.get());
   Simulate(static_cast<int>(options_.settle_seconds / dt));
   double disturbance = 0.0;
@@ -290,7 +300,7 @@ StepResult MujocoWorld::Step(const Action& action) {
   }
   result.cost = ActionCost(action);
   result.info["sim_time"] = data_->time;
-  for (const ObjectSighting& s : result.observation.objects) result.done |= s.type == domain_.target_type;
+  result.done = ReportsType(result.observation, domain_.target_type);
   return result;
 }
 

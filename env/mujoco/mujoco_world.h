@@ -16,6 +16,11 @@
 // free air is not simulated; the PR2's arm does the whole motion in a later issue), the scene settles, and the
 // cupboard is looked at again, so the rendering shows what the removal uncovered. The space the object took is
 // reported free.
+//
+// Step's info: visible_objects (in view of the look, detected or not), missed_detections (visible, not yet seen,
+// missed by the noisy detector this time), sim_time (s) and, for a removal, disturbance_m (the largest
+// displacement of any object left in the cupboards). A missed object still blocks removals behind it (the truth
+// decides what can be pulled out); looking again may detect it.
 #pragma once
 
 #include <memory>

@@ -7,31 +7,44 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/json_io.h"
 #include "env/mujoco/mjcf_model.h"
 
 namespace rummage {
 namespace {
 
-constexpr double kSizeTolerance = 0.001;  // metres
-
-// Half extents of a primitive geom along its own axes.
-Eigen::Vector3d HalfExtents(int type, const mjtNum* s, const std::string& file, int geom) {
-  switch (type) {
-    case mjGEOM_BOX:
-    case mjGEOM_ELLIPSOID: return {s[0], s[1], s[2]};
-    case mjGEOM_CYLINDER: return {s[0], s[0], s[1]};
-    case mjGEOM_CAPSULE: return {s[0], s[0], s[1] + s[0]};
-    case mjGEOM_SPHERE: return {s[0], s[0], s[0]};
-    default:
-      throw InputError(file, fmt::format("geom {}", geom),
-                       "only box, cylinder, capsule, sphere and ellipsoid geoms are supported in object assets");
-  }
-}
+constexpr double kSizeTolerance = 0.001;    // metres, against the catalog
+constexpr double kCentreTolerance = 1e-6;   // metres, of the bounding box's centre from the body origin
 
 }  // namespace
 
+Eigen::Vector3d GeomHalfExtents(int type, const double* s, const Eigen::Vector4d& quat, const std::string& source,
+                                const std::string& field) {
+  const Eigen::Matrix3d r = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  const Eigen::Vector3d axis = r.col(2);  // a cylinder's or capsule's axis in the parent frame
+  switch (type) {
+    case mjGEOM_BOX: return r.cwiseAbs() * Eigen::Vector3d(s[0], s[1], s[2]);
+    case mjGEOM_SPHERE: return Eigen::Vector3d::Constant(s[0]);
+    case mjGEOM_CAPSULE: return s[1] * axis.cwiseAbs() + Eigen::Vector3d::Constant(s[0]);
+    case mjGEOM_CYLINDER: {
+      // The end discs: radius r in the plane normal to the axis spans r * sqrt(1 - a_i^2) along axis i.
+      const Eigen::Vector3d disc = (Eigen::Vector3d::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+      return s[1] * axis.cwiseAbs() + s[0] * disc;
+    }
+    case mjGEOM_ELLIPSOID: {
+      const Eigen::Matrix3d scaled = r * Eigen::Vector3d(s[0], s[1], s[2]).asDiagonal();
+      return scaled.rowwise().norm();
+    }
+    default:
+      throw InputError(source, field, "only box, cylinder, capsule, sphere and ellipsoid geoms are supported in object assets");
+  }
+}
+
+
 ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file, "", "cannot open the object asset");
+  ObjectAsset asset;
+  asset.file = file;
+  asset.text = ReadTextFile(file);  // also the clear error for a missing file
   char error[1024] = {};
   MjModelPtr model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
   if (!model) throw InputError(file, "mjcf", std::string("MuJoCo cannot compile it: ") + error);
@@ -40,8 +53,6 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
   if (m->body_jntnum[1] != 1 || m->jnt_type[m->body_jntadr[1]] != mjJNT_FREE) {
     throw InputError(file, "body", "the body needs exactly one joint, a <freejoint/>");
   }
-  ObjectAsset asset;
-  asset.file = file;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != 1) throw InputError(file, fmt::format("geom {}", g), "every geom must belong to the body");
@@ -51,13 +62,18 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
     geom.pos = Eigen::Vector3d(m->geom_pos + 3 * g);
     geom.quat = Eigen::Vector4d(m->geom_quat + 4 * g);
     for (int k = 0; k < 3; ++k) geom.friction[static_cast<size_t>(k)] = m->geom_friction[3 * g + k];
-    for (int k = 0; k < 4; ++k) geom.rgba[static_cast<size_t>(k)] = m->geom_rgba[4 * g + k];
+    const int material = m->geom_matid[g];
+    for (int k = 0; k < 4; ++k) {
+      geom.rgba[static_cast<size_t>(k)] = material >= 0 ? m->mat_rgba[4 * material + k] : m->geom_rgba[4 * g + k];
+    }
+    if (m->geom_contype[g] == 0 || m->geom_conaffinity[g] == 0) {
+      throw InputError(file, fmt::format("geom {}", g), "visual-only geoms (contype or conaffinity 0) are not supported");
+    }
     if (!(geom.friction[0] >= 0.1 && geom.friction[0] <= 2.0)) {
       throw InputError(file, fmt::format("geom {}.friction", g),
                        fmt::format("sliding friction {} is implausible (expected 0.1 to 2)", geom.friction[0]));
     }
-    const Eigen::Quaterniond q(geom.quat[0], geom.quat[1], geom.quat[2], geom.quat[3]);
-    const Eigen::Vector3d half = q.toRotationMatrix().cwiseAbs() * HalfExtents(geom.type, m->geom_size + 3 * g, file, g);
+    const Eigen::Vector3d half = GeomHalfExtents(geom.type, m->geom_size + 3 * g, geom.quat, file, fmt::format("geom {}", g));
     lo = lo.cwiseMin(geom.pos - half);
     hi = hi.cwiseMax(geom.pos + half);
     asset.geoms.push_back(geom);
@@ -73,7 +89,7 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
                                  asset.extent.x(), asset.extent.y(), asset.extent.z(), type.name, expected.x(),
                                  expected.y(), expected.z()));
   }
-  if ((0.5 * (lo + hi)).cwiseAbs().maxCoeff() > kSizeTolerance) {
+  if ((0.5 * (lo + hi)).cwiseAbs().maxCoeff() > kCentreTolerance) {
     throw InputError(file, "geom", "the bounding box must be centred on the body origin");
   }
   asset.mass = m->body_mass[1];
@@ -96,6 +112,9 @@ ObjectLibrary ObjectLibrary::Load(const Catalog& catalog, const std::string& cat
     if (type.mjcf.empty()) {
       throw InputError(catalog_source, fmt::format("types[{}].mjcf", i),
                        "type '" + type.name + "' has no MJCF asset, which the MuJoCo world needs");
+    }
+    if (!std::filesystem::is_regular_file(type.mjcf)) {
+      throw InputError(catalog_source, fmt::format("types[{}].mjcf", i), "no such file " + type.mjcf);
     }
     library.assets_.push_back(LoadObjectAsset(type.mjcf, type));
   }

@@ -17,11 +17,12 @@ struct RgbImage {
   std::vector<uint8_t> rgb;  // row-major, top row first
 };
 
-// PNG file bytes; throws std::runtime_error if FFmpeg lacks its PNG encoder.
+// PNG file bytes; throws std::runtime_error (with FFmpeg's reason) if the image's pixels do not match its size or
+// the encoder fails.
 std::string EncodePng(const RgbImage& image);
 
-// A frame's three layers side by side: colour; depth (white at the nearest hit, darkening to grey 1 m further, nothing
-// hit dark blue); segmentation (one colour per body, background black).
+// A frame's three layers side by side: colour; depth (white at the nearest hit, darkening linearly to near-black 1 m
+// further and beyond, nothing hit dark blue); segmentation (one colour per body, background black).
 RgbImage FramePanels(const Frame& frame, const mjModel* model);
 
 }  // namespace rummage

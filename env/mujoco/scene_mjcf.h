@@ -52,7 +52,8 @@ struct SceneOptions {
 
 // Objects are their library assets scaled by a common factor so that their footprints are kClearance narrower than
 // their domain boxes (neighbours standing side by side then do not start in contact, which would push them
-// apart), turned by 90 degrees about z when the domain box is; mass and inertia are the asset's.
+// apart), turned by 90 degrees about z when the domain box is; the mass is the asset's and the inertia the asset's
+// scaled with the size (by the factor squared).
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options = {});
 
 }  // namespace rummage

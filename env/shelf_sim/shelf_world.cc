@@ -66,7 +66,7 @@ StepResult ShelfWorld::Step(const Action& action) {
     // The robot watches the container while it takes the object out: what the removal uncovers is observed.
     result.observation = View(domain_.objects[static_cast<size_t>(action.object)].container);
   }
-  for (const ObjectSighting& s : result.observation.objects) result.done |= s.type == domain_.target_type;
+  result.done = ReportsType(result.observation, domain_.target_type);
   result.info["new_objects"] = result.observation.objects.size();
   return result;
 }
