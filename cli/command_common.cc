@@ -40,6 +40,14 @@ void WriteJson(const nlohmann::json& json, const std::string& path) {
   }
 }
 
+void WriteOutput(const std::string& text, const std::string& path, bool json_summary) {
+  if (path != "-") {
+    WriteFileAtomically(path, text);
+  } else if (!json_summary) {
+    std::cout << text;
+  }
+}
+
 PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin) {
   PosteriorOptions options;
   options.num_samples = samples;

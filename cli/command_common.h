@@ -18,6 +18,10 @@ Eigen::VectorXd ParseObservedCounts(const std::string& text, const CompositionPr
 // Writes JSON (pretty, newline-terminated) atomically to path, or prints it when path is "-".
 void WriteJson(const nlohmann::json& json, const std::string& path);
 
+// A command's main output (e.g. MJCF text): written atomically to path, or printed when path is "-" unless a JSON
+// summary takes stdout instead (json_summary).
+void WriteOutput(const std::string& text, const std::string& path, bool json_summary);
+
 // Posterior options from the common flags, validated (throws InputError naming the flag).
 PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin);
 

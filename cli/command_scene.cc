@@ -69,11 +69,7 @@ void RegisterScene(CLI::App& app) {
     if (!args->robot_urdf.empty()) options.robot_mjcf = UrdfToMjcf(args->robot_urdf, args->robot_extras);
     const std::string mjcf = DomainToMjcf(domain, objects, options);
     const MjModelPtr model = LoadMjcfString(mjcf, "the scene");  // it must compile
-    if (args->output == "-" && !args->json) {
-      std::cout << mjcf;
-    } else if (args->output != "-") {
-      WriteFileAtomically(args->output, mjcf);
-    }
+    WriteOutput(mjcf, args->output, args->json);
     if (args->json) {
       WriteJson({{"output", args->output}, {"bodies", model->nbody}, {"geoms", model->ngeom},
                  {"cameras", model->ncam}, {"containers", domain.containers.size()},

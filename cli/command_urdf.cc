@@ -23,11 +23,7 @@ void RegisterUrdfCommand(CLI::App& app) {
   cmd->callback([args] {
     const std::string mjcf = UrdfToMjcf(args->urdf, args->extras);
     const MjModelPtr model = LoadMjcfString(mjcf, args->urdf + " (converted)");  // it must compile
-    if (args->output == "-" && !args->json) {
-      std::cout << mjcf;
-    } else if (args->output != "-") {
-      WriteFileAtomically(args->output, mjcf);
-    }
+    WriteOutput(mjcf, args->output, args->json);
     if (args->json) {
       WriteJson({{"output", args->output}, {"bodies", model->nbody}, {"joints", model->njnt},
                  {"actuators", model->nu}, {"cameras", model->ncam}},

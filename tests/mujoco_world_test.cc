@@ -116,9 +116,32 @@ TEST_F(MujocoWorldTest, ThePr2RaisesItsTorsoForHighShelves) {
   const StepResult high = world.Step(Action::Look(2));
   EXPECT_GT(*qpos, 0.05);
   EXPECT_EQ(high.observation.objects.size(), 1u);
+  EXPECT_EQ(world.data()->qpos[world.model()->jnt_qposadr[mj_name2id(world.model(), mjOBJ_JOINT, "base_y")]],
+            -options.stand_off);  // tall shelves: no need to step back
   // Level with the top shelf's interior centre, up to the torso's range and the head tilt's small effect.
   const double centre = LayoutScene(domain, 3).container_origins[2].z() + 0.20;
   EXPECT_NEAR(high.observation.clouds.at(0).origin.z() + LayoutScene(domain, 3).container_origins[2].z(), centre, 0.05);
+}
+
+// A low, short shelf seen from above: the board over its opening would hide its back, so the PR2 steps back until
+// it sees the cup standing against the back wall.
+TEST_F(MujocoWorldTest, ThePr2StepsBackToSeeTheBackOfALowShelf) {
+  Domain domain;
+  for (int c = 0; c < 2; ++c) {
+    domain.containers.push_back(ContainerGeometry{"short" + std::to_string(c), {0.40, 0.34, 0.14}, 0.02});
+  }
+  domain.objects.push_back({Type("cup"), 0, Box3{{0.16, 0.26, 0.0}, {0.24, 0.34, 0.10}}});
+  domain.target_type = Type("cup");
+  MujocoWorldOptions options;
+  options.shelves_per_unit = 2;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  const StepResult look = world.Step(Action::Look(0));
+  EXPECT_LT(world.data()->qpos[world.model()->jnt_qposadr[mj_name2id(world.model(), mjOBJ_JOINT, "base_y")]],
+            -options.stand_off - 0.1);
+  EXPECT_EQ(look.observation.objects.size(), 1u) << "the cup at the back of the low shelf is not in view";
+  EXPECT_TRUE(look.done);
 }
 
 TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {

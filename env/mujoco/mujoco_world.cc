@@ -102,6 +102,8 @@ void MujocoWorld::SetJoint(const char* name, double value) {
 
 // The scripted removal's speeds, metres per second.
 constexpr double kLiftSpeed = 0.1, kSlideSpeed = 0.5;
+// Looking into a low shelf: how much farther back than strictly needed the robot stands, and how far it may go.
+constexpr double kViewMargin = 0.05, kMaxStandOff = 3.0;
 
 int MujocoWorld::PoseRobotToLookAt(int c) {
   if (robot_camera_ < 0) return c;
@@ -121,11 +123,24 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   // range allows), so the robot looks into high shelves level rather than from below.
   SetJoint("torso_lift_joint", 0.0);
   const int torso = mj_name2id(model_.get(), mjOBJ_JOINT, "torso_lift_joint");
-  if (torso >= 0) {
+  const auto camera = [&] {
     mj_kinematics(model_.get(), data_.get());
     mj_camlight(model_.get(), data_.get());
-    const double rise = target.z() - CameraPosition(data_.get(), robot_camera_).z();
+    return CameraPosition(data_.get(), robot_camera_);
+  };
+  if (torso >= 0) {
+    const double rise = target.z() - camera().z();
     SetJoint("torso_lift_joint", std::clamp(rise, model_->jnt_range[2 * torso], model_->jnt_range[2 * torso + 1]));
+  }
+  // Looking down into a shelf, the board above the opening hides the back of the floor unless the camera stands
+  // far enough back: the line from the camera over the opening's top edge must reach the back wall at floor level,
+  // i.e. a distance of at least depth * (camera height above the floor) / (opening height) - depth from the opening.
+  const Eigen::Vector3d eye = camera();
+  const double floor = layout_.container_origins[static_cast<size_t>(c)].z();
+  if (eye.z() > floor + in[2]) {
+    const double needed = in[1] * (eye.z() - floor) / in[2] - in[1] + kViewMargin;
+    const double back = std::clamp(needed - (-eye.y()), 0.0, kMaxStandOff - options_.stand_off);
+    SetJoint("base_y", -options_.stand_off - back);
   }
   // Head: Gauss-Newton on (pan, tilt) so that the target lies on the optical axis (zero x, y in camera frame).
   double angles[2] = {0.0, 0.5};

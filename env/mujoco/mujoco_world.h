@@ -11,8 +11,9 @@
 // cloud in the container frame with the camera as ray origin.
 //
 // Remove(o): the object must have been detected and have nothing in front of it (as in the shelf world). A scripted
-// motion of its free joint then lifts it 1 cm and slides it straight out of the opening with the physics running,
-// so anything it touches reacts; once clear of the cupboard it is put down on the side table (the carry through
+// motion of its free joint then lifts it up to 1 cm (within the headroom) and slides it straight out of the opening,
+// upright, at 0.5 m/s, with the physics running, so anything it touches reacts; once clear of the cupboard it is
+// put down on the side table (the carry through
 // free air is not simulated; the PR2's arm does the whole motion in a later issue), the scene settles, and the
 // cupboard is looked at again, so the rendering shows what the removal uncovered. The space the object took is
 // reported free.
