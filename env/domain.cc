@@ -79,6 +79,9 @@ void Domain::Validate(const Catalog& catalog, const std::string& source) const {
     if (o.type < 0 || o.type >= static_cast<int>(catalog.size())) {
       throw InputError(source, "objects[" + std::to_string(i) + "].type", "unknown object type");
     }
+    if (o.container < 0 || o.container >= static_cast<int>(containers.size())) {
+      throw InputError(source, "objects[" + std::to_string(i) + "].container", "no such container");
+    }
     if (o.box.IsEmpty()) throw InputError(source, field, "expected max > min on every axis");
     // The box is the type's bounding box, upright, either as listed or turned by 90 degrees about z (1 mm slack).
     const ObjectType& type = catalog.type(static_cast<size_t>(o.type));

@@ -57,7 +57,7 @@ TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
 }
 
 // Shelf units: containers stacked three high, each centred over the one below; objects on every shelf settle, and
-// the PR2 (raising its torso for the high shelves) sees into every shelf that holds something.
+// the PR2 sees into every shelf that holds something.
 TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 5, Type("cup"));
@@ -79,7 +79,7 @@ TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
   options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const std::vector<double> start(world.data()->xpos, world.data()->xpos + 3 * world.model()->nbody);
-  world.Simulate(static_cast<int>(1.0 / world.model()->opt.timestep));
+  world.Simulate(static_cast<int>(2.0 / world.model()->opt.timestep));
   for (size_t i = 0; i < domain.objects.size(); ++i) {
     const int b = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
     double moved = 0.0;

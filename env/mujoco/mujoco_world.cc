@@ -35,20 +35,28 @@ bool MujocoWorldOptions::IsValid(std::string* error) const {
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
                          const MujocoWorldOptions& options)
-    : domain_(domain), options_(options), layout_(LayoutScene(domain, options.shelves_per_unit)), num_types_(static_cast<int>(catalog.size())),
+    : domain_(domain),
+      options_(options),
+      layout_(LayoutScene(domain, options.shelves_per_unit)),
+      num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
   std::string error;
   if (!options_.IsValid(&error)) throw InputError("mujoco world", "options", error);
   const std::string robot =
       options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
-  if (objects.size() != catalog.size()) throw InputError("mujoco world", "objects", "the object library does not match the catalog");
+  if (objects.size() != catalog.size()) {
+    throw InputError("mujoco world", "objects", "the object library does not match the catalog");
+  }
   // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
   // in interpenetration: refuse it here too, not only when a domain is read from a file.
   domain.Validate(catalog, "mujoco world domain");
-  model_ = LoadMjcfString(DomainToMjcf(domain, objects, {options_.width, options_.height, robot, options_.shelves_per_unit}), "domain scene");
+  const SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit};
+  model_ = LoadMjcfString(DomainToMjcf(domain, objects, scene), "domain scene");
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
-    if (robot_camera_ < 0) throw InputError(options_.robot_extras, "camera.name", "no camera '" + options_.robot_camera + "' on the robot");
+    if (robot_camera_ < 0) {
+      throw InputError(options_.robot_extras, "camera.name", "no camera '" + options_.robot_camera + "' on the robot");
+    }
   }
   data_.reset(mj_makeData(model_.get()));
   renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height);
