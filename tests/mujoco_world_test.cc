@@ -36,6 +36,15 @@ Domain HiddenCupDomain() {
 
 using MujocoWorldTest = testing::EglTest;
 
+// The shipped PR2 looking through its head camera, with containers stacked `shelves` high.
+MujocoWorldOptions Pr2Options(int shelves) {
+  MujocoWorldOptions options;
+  options.shelves_per_unit = shelves;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  return options;
+}
+
 std::vector<int> SeenIds(const Observation& o) {
   std::vector<int> ids;
   for (const ObjectSighting& s : o.objects) ids.push_back(s.object);
@@ -73,10 +82,7 @@ TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
     EXPECT_NEAR(o.z(), below.z() + domain.containers[c - 1].interior[2] + 2 * kWallThickness, 1e-12);
     EXPECT_NEAR(o.x() + domain.containers[c].interior[0] / 2, below.x() + domain.containers[c - 1].interior[0] / 2, 1e-12);
   }
-  MujocoWorldOptions options;
-  options.shelves_per_unit = 3;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  const MujocoWorldOptions options = Pr2Options(3);
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const std::vector<double> start(world.data()->xpos, world.data()->xpos + 3 * world.model()->nbody);
   world.Simulate(static_cast<int>(2.0 / world.model()->opt.timestep));
@@ -102,10 +108,7 @@ TEST_F(MujocoWorldTest, ThePr2RaisesItsTorsoForHighShelves) {
     domain.objects.push_back({Type("cup"), c, Box3{{0.1, 0.1, 0.0}, {0.18, 0.18, 0.10}}});
   }
   domain.target_type = Type("cup");
-  MujocoWorldOptions options;
-  options.shelves_per_unit = 3;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  const MujocoWorldOptions options = Pr2Options(3);
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const int torso = mj_name2id(world.model(), mjOBJ_JOINT, "torso_lift_joint");
   ASSERT_GE(torso, 0);
@@ -132,10 +135,7 @@ TEST_F(MujocoWorldTest, ThePr2StepsBackToSeeTheBackOfALowShelf) {
   }
   domain.objects.push_back({Type("cup"), 0, Box3{{0.16, 0.26, 0.0}, {0.24, 0.34, 0.10}}});
   domain.target_type = Type("cup");
-  MujocoWorldOptions options;
-  options.shelves_per_unit = 2;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  const MujocoWorldOptions options = Pr2Options(2);
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const StepResult look = world.Step(Action::Look(0));
   EXPECT_LT(world.data()->qpos[world.model()->jnt_qposadr[mj_name2id(world.model(), mjOBJ_JOINT, "base_y")]],
@@ -178,9 +178,7 @@ TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
   // visible over it; behind a tall cereal box it is not.
   Domain domain = HiddenCupDomain();
   domain.objects[0] = {Type("cereal_box"), 0, Box3{{0.0, 0.0, 0.0}, {0.19, 0.07, 0.27}}};
-  MujocoWorldOptions options;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  const MujocoWorldOptions options = Pr2Options(1);
   MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
   const StepResult look = world.Step(Action::Look(0));
   ASSERT_TRUE(look.ok);
