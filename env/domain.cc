@@ -27,6 +27,22 @@ bool Domain::RemovalBlocked(int object, const std::vector<bool>& removed) const 
   return false;
 }
 
+std::string Domain::RemovalError(int object, const std::vector<bool>& seen, const std::vector<bool>& removed) const {
+  if (object < 0 || object >= static_cast<int>(objects.size())) return "no such object";
+  if (removed[static_cast<size_t>(object)]) return "object was already removed";
+  if (!seen[static_cast<size_t>(object)]) return "object has not been seen";
+  if (RemovalBlocked(object, removed)) return "another object is in front of it";
+  return "";
+}
+
+std::vector<int> Domain::RemovableObjects(int c, const std::vector<bool>& seen, const std::vector<bool>& removed) const {
+  std::vector<int> ids;
+  for (int id : ObjectsIn(c)) {
+    if (RemovalError(id, seen, removed).empty()) ids.push_back(id);
+  }
+  return ids;
+}
+
 nlohmann::json Domain::ToJson(const Catalog& catalog) const {
   nlohmann::json containers_json = nlohmann::json::array(), objects_json = nlohmann::json::array();
   for (const ContainerGeometry& c : containers) {

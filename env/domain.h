@@ -27,6 +27,11 @@ struct Domain {
   std::vector<int> ObjectsIn(int c) const;
   // Whether an object not yet removed stands in the way of taking `object` out (core/front_view.h).
   bool RemovalBlocked(int object, const std::vector<bool>& removed) const;
+  // Why `object` cannot be taken out now ("" if it can): no such object, already removed, not yet seen, or
+  // blocked. Both worlds apply this rule, with their own seen/removed flags per object id.
+  std::string RemovalError(int object, const std::vector<bool>& seen, const std::vector<bool>& removed) const;
+  // The objects of container c that RemovalError allows, in id order.
+  std::vector<int> RemovableObjects(int c, const std::vector<bool>& seen, const std::vector<bool>& removed) const;
 
   nlohmann::json ToJson(const Catalog& catalog) const;
   // Validates type names, containers, and geometry: every object inside its container, on the floor, not

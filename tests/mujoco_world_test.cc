@@ -18,6 +18,8 @@
 namespace rummage {
 namespace {
 
+using testing::SeenIds;
+
 using testing::KitchenCatalog;
 using testing::KitchenObjects;
 using testing::KitchenPrior;
@@ -43,13 +45,6 @@ MujocoWorldOptions Pr2Options(int shelves) {
   options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
   options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
   return options;
-}
-
-std::vector<int> SeenIds(const Observation& o) {
-  std::vector<int> ids;
-  for (const ObjectSighting& s : o.objects) ids.push_back(s.object);
-  std::sort(ids.begin(), ids.end());
-  return ids;
 }
 
 TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {

@@ -10,6 +10,8 @@
 namespace rummage {
 namespace {
 
+using testing::SeenIds;
+
 using testing::KitchenCatalog;
 using testing::KitchenPrior;
 const auto Type = testing::KitchenType;
@@ -24,13 +26,6 @@ Domain HandMadeDomain() {
   d.objects.push_back({Type("bowl"), 0, Box3{{0.20, 0.12, 0.0}, {0.36, 0.28, 0.08}}});  // 2: visible
   d.target_type = Type("cup");
   return d;
-}
-
-std::vector<int> SeenIds(const Observation& o) {
-  std::vector<int> ids;
-  for (const ObjectSighting& s : o.objects) ids.push_back(s.object);
-  std::sort(ids.begin(), ids.end());
-  return ids;
 }
 
 TEST(ShelfWorldTest, AnObjectDirectlyBehindAnotherIsNotSeenUntilTheFrontOneIsRemoved) {
@@ -153,31 +148,34 @@ TEST(KitchenDomainsTest, TrainingContainersAreDeterministicAndNonEmpty) {
 
 TEST(DomainTest, BadDomainFilesNameTheField) {
   const Catalog& catalog = KitchenCatalog();
-  const auto parse = [&](const char* text) { Domain::FromJson(nlohmann::json::parse(text), catalog, "d.json"); };
+  const auto parse = [&](const std::string& text) { Domain::FromJson(nlohmann::json::parse(text), catalog, "d.json"); };
   const char* containers = R"("containers": [{"name": "c", "interior": [0.4, 0.3, 0.3]}])";
+  // A domain text with this target and these objects (a JSON array's inside) in the one container above.
+  const auto domain = [&](const char* target, const std::string& objects) {
+    return std::string(R"({"target": ")") + target + "\", " + containers + R"(, "objects": [)" + objects + "]}";
+  };
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0.35, 0, 0, 0.43, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "cup", "container": 0, "box": [0.35, 0, 0, 0.43, 0.08, 0.1]})")); },
       {"d.json", "objects[0].box", "sticks out"});
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.15, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "cup", "container": 0, "box": [0, 0, 0, 0.15, 0.08, 0.1]})")); },
       {"d.json", "objects[0].box", "a 0.150 x 0.080 x 0.100 m box for a 'cup'"});
   // A turned box is fine: a cereal box with its width along the depth.
-  parse((std::string(R"({"target": "cereal_box", )") + containers +
-         R"(, "objects": [{"type": "cereal_box", "container": 0, "box": [0, 0, 0, 0.07, 0.19, 0.27]}]})").c_str());
+  parse(domain("cereal_box", R"({"type": "cereal_box", "container": 0, "box": [0, 0, 0, 0.07, 0.19, 0.27]})"));
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}, {"type": "can", "container": 0, "box": [0.05, 0.05, 0, 0.12, 0.12, 0.11]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}, {"type": "can", "container": 0, "box": [0.05, 0.05, 0, 0.12, 0.12, 0.11]})")); },
       {"d.json", "objects[1].box", "overlaps objects[0]"});
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "unicorn", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "unicorn", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]})")); },
       {"d.json", "objects[0].type", "unknown object type"});
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "pot", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse(domain("pot", R"({"type": "cup", "container": 0, "box": [0, 0, 0, 0.08, 0.08, 0.1]})")); },
       {"d.json", "target", "no object of the target type"});
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 4, "box": [0, 0, 0, 0.08, 0.08, 0.1]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "cup", "container": 4, "box": [0, 0, 0, 0.08, 0.08, 0.1]})")); },
       {"d.json", "objects[0].container", "no such container"});
   testing::ExpectInputError(
-      [&] { parse((std::string(R"({"target": "cup", )") + containers + R"(, "objects": [{"type": "cup", "container": 0, "box": [0, 0, 0.05, 0.08, 0.08, 0.15]}]})").c_str()); },
+      [&] { parse(domain("cup", R"({"type": "cup", "container": 0, "box": [0, 0, 0.05, 0.08, 0.08, 0.15]})")); },
       {"d.json", "objects[0].box", "not on the floor"});
 }
 

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -95,6 +96,13 @@ const CompositionPrior& KitchenPrior() {
 }
 
 int KitchenType(const char* name) { return static_cast<int>(*KitchenCatalog().Find(name)); }
+
+std::vector<int> SeenIds(const Observation& observation) {
+  std::vector<int> ids;
+  for (const ObjectSighting& s : observation.objects) ids.push_back(s.object);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 const ObjectLibrary& KitchenObjects() {
   static const ObjectLibrary objects = ObjectLibrary::Load(KitchenCatalog(), SourcePath("models/objects/catalog.json"));

@@ -9,6 +9,7 @@
 
 #include "core/random.h"
 #include "env/mujoco/object_library.h"
+#include "env/world.h"
 #include "inference/catalog.h"
 #include "inference/composition_prior.h"
 
@@ -36,6 +37,9 @@ std::string SourcePath(const std::string& relative);
 const Catalog& KitchenCatalog();
 const CompositionPrior& KitchenPrior();
 int KitchenType(const char* name);
+// The ids of the objects an observation reports, sorted.
+std::vector<int> SeenIds(const Observation& observation);
+
 // The shipped catalog's MJCF object assets.
 const ObjectLibrary& KitchenObjects();
 

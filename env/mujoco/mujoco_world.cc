@@ -90,14 +90,8 @@ void MujocoWorld::Simulate(int steps) {
 
 double MujocoWorld::ActionCost(const Action& action) const { return action.kind == Action::Kind::kLook ? 0.0 : 1.0; }
 
-bool MujocoWorld::Blocked(int object) const { return domain_.RemovalBlocked(object, removed_); }
-
 std::vector<int> MujocoWorld::RemovableObjects(int container) const {
-  std::vector<int> ids;
-  for (int id : domain_.ObjectsIn(container)) {
-    if (seen_[static_cast<size_t>(id)] && !removed_[static_cast<size_t>(id)] && !Blocked(id)) ids.push_back(id);
-  }
-  return ids;
+  return domain_.RemovableObjects(container, seen_, removed_);
 }
 
 void MujocoWorld::SetJoint(const char* name, double value) {
@@ -309,10 +303,8 @@ StepResult MujocoWorld::Step(const Action& action) {
     result.observation = Look(action.container, &result.info);
   } else {
     const int o = action.object;
-    if (o < 0 || o >= static_cast<int>(domain_.objects.size())) return StepResult{false, "remove: no such object", {}, 0.0};
-    if (removed_[static_cast<size_t>(o)]) return StepResult{false, "remove: object was already removed", {}, 0.0};
-    if (!seen_[static_cast<size_t>(o)]) return StepResult{false, "remove: object has not been seen", {}, 0.0};
-    if (Blocked(o)) return StepResult{false, "remove: another object is in front of it", {}, 0.0};
+    const std::string error = domain_.RemovalError(o, seen_, removed_);
+    if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
     const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
     const double disturbance = CarryOut(o);
     removed_[static_cast<size_t>(o)] = true;

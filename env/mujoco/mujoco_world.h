@@ -91,7 +91,6 @@ class MujocoWorld final : public World {
   int ReportedType(int object);
   int PoseRobotToLookAt(int container);  // returns the camera id to render
   void SetJoint(const char* name, double value);
-  bool Blocked(int object) const;
 
   const Domain& domain_;
   MujocoWorldOptions options_;

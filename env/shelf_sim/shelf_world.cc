@@ -32,22 +32,8 @@ double ShelfWorld::ActionCost(const Action& action) const {
   return 0.5 + 50.0 * domain_.objects[static_cast<size_t>(action.object)].box.Volume();
 }
 
-bool ShelfWorld::Blocked(int object) const { return domain_.RemovalBlocked(object, removed_); }
-
-std::string ShelfWorld::RemoveError(int object) const {
-  if (object < 0 || object >= static_cast<int>(domain_.objects.size())) return "no such object";
-  if (removed_[static_cast<size_t>(object)]) return "object was already removed";
-  if (!seen_[static_cast<size_t>(object)]) return "object has not been seen";
-  if (Blocked(object)) return "another object is in front of it";
-  return "";
-}
-
 std::vector<int> ShelfWorld::RemovableObjects(int container) const {
-  std::vector<int> ids;
-  for (int id : domain_.ObjectsIn(container)) {
-    if (RemoveError(id).empty()) ids.push_back(id);
-  }
-  return ids;
+  return domain_.RemovableObjects(container, seen_, removed_);
 }
 
 StepResult ShelfWorld::Step(const Action& action) {
@@ -59,7 +45,7 @@ StepResult ShelfWorld::Step(const Action& action) {
     result.observation = View(action.container);
     result.cost = options_.look_cost;
   } else {
-    const std::string error = RemoveError(action.object);
+    const std::string error = domain_.RemovalError(action.object, seen_, removed_);
     if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
     result.cost = ActionCost(action);
     removed_[static_cast<size_t>(action.object)] = true;

@@ -34,8 +34,6 @@ class ShelfWorld final : public World {
 
  private:
   Observation View(int container);
-  bool Blocked(int object) const;
-  std::string RemoveError(int object) const;  // empty if the removal is allowed
 
   const Domain& domain_;
   ShelfWorldOptions options_;
