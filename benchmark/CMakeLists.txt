@@ -10,7 +10,8 @@ add_library(rummage::reports ALIAS rummage_reports)
 target_link_libraries(rummage_reports PUBLIC rummage::inference PRIVATE fmt::fmt)
 rummage_set_warnings(rummage_reports)
 
-# The suite runner and reports.
+# The suite runner and reports. It reaches worlds only through the world registry (env/world_registry.h), so it
+# links no backend: the program that runs it registers the world kinds it offers.
 rummage_embed_text(bench_report_plot kBenchReportPlotScript plots/bench_report.py)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE rummage_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -20,6 +21,7 @@ endif()
 add_library(rummage_bench_runner
   runner/suite.cc
   runner/trial.cc
+  runner/trial_record.cc
   runner/results_store.cc
   runner/progress_bar.cc
   runner/suite_runner.cc
@@ -27,7 +29,7 @@ add_library(rummage_bench_runner
   ${bench_report_plot})
 add_library(rummage::bench_runner ALIAS rummage_bench_runner)
 target_link_libraries(rummage_bench_runner
-  PUBLIC rummage::planners rummage::shelf_sim rummage::mujoco rummage::reports
+  PUBLIC rummage::planners rummage::env rummage::reports
   PRIVATE fmt::fmt Ceres::ceres Threads::Threads)
 target_compile_definitions(rummage_bench_runner PRIVATE
   RUMMAGE_GIT_REVISION="${rummage_git_revision}" RUMMAGE_OCTOMAP_VERSION="${OCTOMAP_VERSION}")

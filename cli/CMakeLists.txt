@@ -8,6 +8,6 @@ add_executable(rummage
   command_bench.cc
   command_urdf.cc
   command_scene.cc)
-target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::mujoco CLI11::CLI11 fmt::fmt)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco CLI11::CLI11 fmt::fmt)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION bin)

@@ -9,6 +9,8 @@
 #include "cli/command_common.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "env/mujoco/mujoco_world.h"
+#include "env/shelf_sim/shelf_world.h"
 #include "planners/plugin.h"
 
 namespace rummage::cli {
@@ -17,6 +19,13 @@ PolicyRegistry MakeRegistry(const std::vector<std::string>& plugins) {
   PolicyRegistry registry;
   RegisterBuiltinPolicies(registry);
   for (const std::string& plugin : plugins) LoadPolicyPlugin(plugin, registry);
+  return registry;
+}
+
+WorldRegistry MakeWorldRegistry() {
+  WorldRegistry registry;
+  RegisterShelfWorld(registry);
+  RegisterMujocoWorld(registry);
   return registry;
 }
 
@@ -41,9 +50,10 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_flag("--json", run_args->json, "Print a JSON summary");
   run->callback([run_args] {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
-    const Suite suite = LoadSuite(run_args->suite, registry);  // fully validated before anything is written
-    if (run_args->options.threads < 0) throw InputError("--threads", "", "expected 0 (all cores) or more");
+    const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
     run_args->options.progress = !run_args->no_progress;
+    std::string error;
+    if (!run_args->options.IsValid(&error)) throw InputError("--threads", "", error);
     const RunSummary summary = RunSuite(suite, registry, run_args->options);
     const size_t done = summary.already_done + summary.ran;
     if (run_args->json) {

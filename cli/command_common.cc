@@ -53,11 +53,15 @@ PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin) {
   options.num_samples = samples;
   options.burn_in = burn_in;
   options.thin = thin;
-  if (samples < 1) throw InputError("--samples", "", "expected at least 1 sample, got " + std::to_string(samples));
-  if (burn_in < 0) throw InputError("--burn-in", "", "expected a non-negative number of steps");
-  if (thin < 1) throw InputError("--thin", "", "expected at least 1 step per kept sample");
+  // The bounds are PosteriorOptions::IsValid's; the flag is named from the option its message starts with.
   std::string error;
-  if (!options.IsValid(&error)) throw InputError("posterior options", "", error);
+  if (!options.IsValid(&error)) {
+    const std::string flag = error.rfind("num_samples", 0) == 0 ? "--samples"
+                             : error.rfind("burn_in", 0) == 0   ? "--burn-in"
+                             : error.rfind("thin", 0) == 0      ? "--thin"
+                                                                : "posterior options";
+    throw InputError(flag, "", error);
+  }
   return options;
 }
 

@@ -4,6 +4,7 @@
 // rummage render ... --container K [--width W --height H] -o view.png [--json]
 //   renders what the robot sees when it looks into container K (colour, depth, segmentation side by side) and
 //   prints the detections.
+#include <algorithm>
 #include <iostream>
 
 #include "cli/command_common.h"
@@ -41,8 +42,25 @@ struct SceneArgs {
     urdf->needs(extras);
     extras->needs(urdf);
     cmd->add_option("--shelves-per-unit", shelves_per_unit, "1: a cupboard per container; 2-3: stacked shelf units")
-        ->check(CLI::Range(1, 3))
         ->capture_default_str();
+  }
+
+  // The MuJoCo world's options these flags set, checked by the options' own IsValid (the one place their bounds
+  // are written), with errors naming the flag.
+  MujocoWorldOptions WorldOptions(int width = 640, int height = 480) const {
+    MujocoWorldOptions options;
+    options.width = width;
+    options.height = height;
+    options.robot_urdf = robot_urdf;
+    options.robot_extras = robot_extras;
+    options.shelves_per_unit = shelves_per_unit;
+    std::string error, field;
+    if (!options.IsValid(&error, &field)) {
+      std::string flag = "--" + field;
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      throw InputError(flag, "", error);
+    }
+    return options;
   }
 
   Domain LoadDomain(const Catalog& catalog_types) const {
@@ -65,7 +83,7 @@ void RegisterScene(CLI::App& app) {
     const ObjectLibrary objects = ObjectLibrary::Load(catalog, args->catalog);
     const Domain domain = args->LoadDomain(catalog);
     SceneOptions options;
-    options.shelves_per_unit = args->shelves_per_unit;
+    options.shelves_per_unit = args->WorldOptions().shelves_per_unit;
     if (!args->robot_urdf.empty()) options.robot_mjcf = UrdfToMjcf(args->robot_urdf, args->robot_extras);
     const std::string mjcf = DomainToMjcf(domain, objects, options);
     const MjModelPtr model = LoadMjcfString(mjcf, "the scene");  // it must compile
@@ -87,8 +105,8 @@ void RegisterRender(CLI::App& app) {
   auto args = std::make_shared<Args>();
   args->AddTo(cmd);
   cmd->add_option("--container", args->container, "Container to look into")->capture_default_str();
-  cmd->add_option("--width", args->width, "Camera width in pixels")->check(CLI::Range(16, 1920))->capture_default_str();
-  cmd->add_option("--height", args->height, "Camera height in pixels")->check(CLI::Range(16, 1440))->capture_default_str();
+  cmd->add_option("--width", args->width, "Camera width in pixels")->capture_default_str();
+  cmd->add_option("--height", args->height, "Camera height in pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "PNG file to write: colour | depth | segmentation")->required();
   cmd->add_flag("--json", args->json, "Print the detections as JSON");
   cmd->callback([args] {
@@ -99,12 +117,7 @@ void RegisterRender(CLI::App& app) {
       throw InputError("--container", "", "no container " + std::to_string(args->container) + " in the domain (it has " +
                                               std::to_string(domain.containers.size()) + ")");
     }
-    MujocoWorldOptions options;
-    options.width = args->width;
-    options.height = args->height;
-    options.robot_urdf = args->robot_urdf;
-    options.robot_extras = args->robot_extras;
-    options.shelves_per_unit = args->shelves_per_unit;
+    const MujocoWorldOptions options = args->WorldOptions(args->width, args->height);
     const std::unique_ptr<EglContext> egl = EglContext::Create();
     MujocoWorld world(domain, catalog, objects, options);
     const StepResult look = world.Step(Action::Look(args->container));
@@ -115,7 +128,7 @@ void RegisterRender(CLI::App& app) {
         detections.push_back({{"object", s.object}, {"type", catalog.type(static_cast<size_t>(s.type)).name}});
       }
       WriteJson({{"output", args->output}, {"container", args->container}, {"detections", detections},
-                 {"visible_objects", look.info["visible_objects"]},
+                 {"visible_objects", look.info.visible_objects},
                  {"objects_in_container", domain.ObjectsIn(args->container).size()}},
                 "-");
     }

@@ -1,15 +1,22 @@
 // rummage: the command-line front end. Every subcommand prints results (or JSON with --json) and exits 2 with a
-// one-line error naming the file and field on bad input.
+// one-line error naming the file and field on bad input. Anything else that goes wrong is a bug in Rummage: it exits
+// with kInternalErrorExit and says so.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/version.h"
+
+namespace {
+constexpr int kBadInputExit = 2;
+constexpr int kInternalErrorExit = 70;  // EX_SOFTWARE of sysexits.h
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Rummage: manipulation-based search for occluded objects (Wong, Kaelbling, Lozano-Perez 2013)"};
-  app.set_version_flag("--version", "rummage 0.1.0");
+  app.set_version_flag("--version", std::string("rummage ") + RUMMAGE_VERSION);
   rummage::cli::RegisterPriorCommand(app);
   rummage::cli::RegisterPosteriorCommand(app);
   rummage::cli::RegisterQueryCommand(app);
@@ -28,17 +35,26 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "rummage: error: " << e.what() << "\n";
-    return 2;
+    return kBadInputExit;
   } catch (const rummage::InputError& e) {
     std::cerr << "rummage: error: " << e.what() << "\n";
-    return 2;
+    return kBadInputExit;
   } catch (const std::exception& e) {
-    std::cerr << "rummage: internal error: " << e.what() << "\n";
-    return 1;
+    std::cerr << "rummage: internal error (a bug in rummage; please report it with the command that caused it): "
+              << e.what() << "\n";
+    return kInternalErrorExit;
+  } catch (...) {
+    std::cerr << "rummage: internal error (a bug in rummage; please report it with the command that caused it): "
+                 "an exception that is not a std::exception\n";
+    return kInternalErrorExit;
   }
   if (app.get_subcommands().empty()) {
-    std::cerr << "rummage: error: a subcommand is required (prior, posterior, query, demo, bench, policies, urdf2mjcf); see rummage --help\n";
-    return 2;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    std::cerr << "rummage: error: a subcommand is required (" << names << "); see rummage --help\n";
+    return kBadInputExit;
   }
   return 0;
 }

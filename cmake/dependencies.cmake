@@ -25,7 +25,7 @@ find_package(Python3 COMPONENTS Interpreter)
 
 # MuJoCo world: MuJoCo 2.2.2 and headless OpenGL through EGL.
 find_package(mujoco 2.2 REQUIRED)
-# Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (design notes §4).
+# Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (third_party_notes/mujoco.md).
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(urdfdom REQUIRED)

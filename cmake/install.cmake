@@ -9,10 +9,21 @@ install(TARGETS rummage_core rummage_inference rummage_env rummage_planners
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS rummage_shelf_sim rummage_mujoco rummage_reports rummage_bench_runner
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir core inference env planners)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rummage/${dir}
-          FILES_MATCHING PATTERN "*.h" PATTERN "plugin_example" EXCLUDE)
+# The plugin API (policy and its context, belief, world, registries, episode loop, plugin entry point) and the
+# headers it includes, nothing else: internals such as the reference packer or the policies' helpers stay private.
+set(rummage_plugin_api_headers
+  planners/plugin.h planners/policy.h planners/policy_registry.h planners/search_belief.h planners/episode.h
+  planners/episode_observer.h
+  env/world.h env/world_registry.h env/domain.h env/search_task.h env/cost_model.h
+  inference/catalog.h inference/composition_prior.h inference/container.h inference/container_belief.h
+  inference/contents_estimate.h inference/occupancy_grid.h inference/packing.h inference/posterior_mode.h
+  inference/posterior_sampler.h inference/unobserved_space.h
+  core/box.h core/error.h core/json_io.h core/random.h)
+foreach(header ${rummage_plugin_api_headers})
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rummage/${dir})
 endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/generated/core/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rummage/core)
 install(EXPORT rummageTargets NAMESPACE rummage:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rummage)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rummageConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/rummageConfig.cmake

@@ -1,5 +1,8 @@
 #include "core/json_io.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -54,6 +57,13 @@ void JsonField::ExpectArray() const {
   if (!value_->is_array()) Fail("expected an array, got " + std::string(value_->type_name()));
 }
 
+void JsonField::ExpectOnlyKeys(const std::vector<std::string>& known) const {
+  ExpectObject();
+  for (const auto& [key, value] : value_->items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) Fail("unknown field '" + key + "'");
+  }
+}
+
 std::string JsonField::AsString() const {
   if (!value_->is_string()) Fail("expected a string, got " + std::string(value_->type_name()));
   return value_->get<std::string>();
@@ -79,6 +89,17 @@ int64_t JsonField::AsNonNegativeInt() const {
   const int64_t v = value_->get<int64_t>();
   if (v < 0) Fail("expected a non-negative integer, got " + value_->dump());
   return v;
+}
+
+int JsonField::AsNonNegativeInt32() const {
+  const int64_t v = AsNonNegativeInt();
+  if (v > std::numeric_limits<int>::max()) Fail("integer too large: " + value_->dump());
+  return static_cast<int>(v);
+}
+
+uint64_t JsonField::AsUint64() const {
+  if (value_->is_number_unsigned()) return value_->get<uint64_t>();
+  return static_cast<uint64_t>(AsNonNegativeInt());
 }
 
 std::vector<double> JsonField::AsFiniteDoubles(size_t expected_size) const {

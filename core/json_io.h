@@ -32,10 +32,14 @@ class JsonField {
 
   void ExpectObject() const;
   void ExpectArray() const;
+  // Refuses keys outside `known`, so a misspelt option is an error instead of a silent default.
+  void ExpectOnlyKeys(const std::vector<std::string>& known) const;
   std::string AsString() const;
   double AsFiniteDouble() const;
   double AsPositiveDouble() const;
   int64_t AsNonNegativeInt() const;
+  int AsNonNegativeInt32() const;
+  uint64_t AsUint64() const;       // any non-negative integer up to 2^64 - 1 (seeds)  // a non-negative integer that fits in an int (bounds are the options' IsValid's)
   std::vector<double> AsFiniteDoubles(size_t expected_size) const;  // expected_size 0 = any size
 
   [[noreturn]] void Fail(const std::string& problem) const;

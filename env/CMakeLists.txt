@@ -1,5 +1,10 @@
-# The World interface (world.h, header only), the domain description and the Section IV domain generator.
+# The World interface, the world registry, the search task, cost models, the domain description and the Section IV
+# domain generator. Backends are targets of their own; policies never link them.
 add_library(rummage_env
+  world.cc
+  world_registry.cc
+  search_task.cc
+  cost_model.cc
   domain.cc
   kitchen_domains.cc)
 add_library(rummage::env ALIAS rummage_env)
@@ -7,6 +12,5 @@ set_target_properties(rummage_env PROPERTIES EXPORT_NAME env)
 target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core PRIVATE fmt::fmt)
 rummage_set_warnings(rummage_env)
 
-# Backends, each its own target; policies never link them.
 add_subdirectory(shelf_sim)
 add_subdirectory(mujoco)

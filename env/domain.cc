@@ -16,29 +16,36 @@ std::vector<int> Domain::ObjectsIn(int c) const {
   return ids;
 }
 
-bool Domain::RemovalBlocked(int object, const std::vector<bool>& removed) const {
+bool Domain::RemovalBlocked(int object, const std::vector<bool>& removed, const std::vector<bool>* among) const {
   const DomainObject& o = objects[static_cast<size_t>(object)];
   for (int other : ObjectsIn(o.container)) {
-    if (other != object && !removed[static_cast<size_t>(other)] &&
-        BlocksRemoval(objects[static_cast<size_t>(other)].box, o.box)) {
+    const size_t i = static_cast<size_t>(other);
+    if (other != object && !removed[i] && (among == nullptr || (*among)[i]) &&
+        BlocksRemoval(objects[i].box, o.box)) {
       return true;
     }
   }
   return false;
 }
 
-std::string Domain::RemovalError(int object, const std::vector<bool>& seen, const std::vector<bool>& removed) const {
-  if (object < 0 || object >= static_cast<int>(objects.size())) return "no such object";
-  if (removed[static_cast<size_t>(object)]) return "object was already removed";
-  if (!seen[static_cast<size_t>(object)]) return "object has not been seen";
-  if (RemovalBlocked(object, removed)) return "another object is in front of it";
-  return "";
+Refusal Domain::RemovalRefusal(int object, const std::vector<bool>& seen, const std::vector<bool>& removed,
+                               std::string* text) const {
+  const auto refuse = [&](Refusal refusal, const char* why) {
+    if (text != nullptr) *text = why;
+    return refusal;
+  };
+  if (object < 0 || object >= static_cast<int>(objects.size())) return refuse(Refusal::kNoSuchObject, "no such object");
+  if (removed[static_cast<size_t>(object)]) return refuse(Refusal::kAlreadyRemoved, "object was already removed");
+  if (!seen[static_cast<size_t>(object)]) return refuse(Refusal::kNotSeen, "object has not been seen");
+  if (RemovalBlocked(object, removed)) return refuse(Refusal::kBlocked, "another object is in front of it");
+  return refuse(Refusal::kNone, "");
 }
 
 std::vector<int> Domain::RemovableObjects(int c, const std::vector<bool>& seen, const std::vector<bool>& removed) const {
   std::vector<int> ids;
   for (int id : ObjectsIn(c)) {
-    if (RemovalError(id, seen, removed).empty()) ids.push_back(id);
+    const size_t i = static_cast<size_t>(id);
+    if (seen[i] && !removed[i] && !RemovalBlocked(id, removed, &seen)) ids.push_back(id);
   }
   return ids;
 }

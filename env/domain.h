@@ -1,5 +1,5 @@
 // A search domain: containers with their true contents and the target type. The one description both worlds
-// instantiate (the shelf simulator now, MuJoCo scenes later); see docs/formats.md.
+// instantiate (the shelf simulator and MuJoCo scenes); see docs/formats.md.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/box.h"
+#include "env/world.h"
 #include "inference/catalog.h"
 #include "inference/container.h"
 
@@ -25,12 +26,17 @@ struct Domain {
 
   // Objects of container c, in id order.
   std::vector<int> ObjectsIn(int c) const;
-  // Whether an object not yet removed stands in the way of taking `object` out (core/front_view.h).
-  bool RemovalBlocked(int object, const std::vector<bool>& removed) const;
-  // Why `object` cannot be taken out now ("" if it can): no such object, already removed, not yet seen, or
-  // blocked. Both worlds apply this rule, with their own seen/removed flags per object id.
-  std::string RemovalError(int object, const std::vector<bool>& seen, const std::vector<bool>& removed) const;
-  // The objects of container c that RemovalError allows, in id order.
+  // Whether an object not yet removed stands in the way of taking `object` out (core/front_view.h); with
+  // `among`, only objects flagged there count (e.g. the seen ones).
+  bool RemovalBlocked(int object, const std::vector<bool>& removed, const std::vector<bool>* among = nullptr) const;
+  // Why `object` cannot be taken out now (Refusal::kNone if it can): no such object, already removed, not yet
+  // seen, or blocked by any object, seen or not (the physical truth). Both worlds apply this rule, with their own
+  // seen/removed flags per object id; `text` (optional) gets a one-line reason.
+  Refusal RemovalRefusal(int object, const std::vector<bool>& seen, const std::vector<bool>& removed,
+                         std::string* text = nullptr) const;
+  // What the searcher may ask to take out of container c (World::RemovableObjects): seen, not removed, and no
+  // seen object in front, in id order. Unseen blockers are left for Step to find, so the list reveals nothing
+  // the searcher has not seen.
   std::vector<int> RemovableObjects(int c, const std::vector<bool>& seen, const std::vector<bool>& removed) const;
 
   nlohmann::json ToJson(const Catalog& catalog) const;

@@ -1,11 +1,15 @@
-// The World interface every backend implements (the geometric shelf simulator now, the MuJoCo world later).
-// Conventions of the benchmark suites users know: Step(action) returns the observation, its cost, whether it
-// succeeded, whether the episode is done (the domain's target type has been reported) and a free-form info record;
-// a failed precondition is an error the policy sees, never a crash.
+// The World interface every backend implements (the geometric shelf simulator and the MuJoCo world). Conventions of
+// the benchmark suites users know (dm_control, Gymnasium): Reset(seed) rebuilds the whole state deterministically;
+// Step(action) returns the observation, its cost, whether the world carried the action out and a typed StepInfo.
+// A refused action is a result the policy sees, never a crash, and leaves the world unchanged.
+//
+// The world is physics only: what the robot is searching for and when the search is over is the task's business
+// (env/search_task.h), as dm_control separates the task from the physics.
 #pragma once
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,7 +22,7 @@ struct ObjectSighting {
   int object = -1;     // world-wide object id
   int type = -1;       // catalog index as reported (perfect recognition, as in the paper, unless a world adds noise)
   int container = -1;
-  Box3 box;            // in the container frame
+  Box3 box;            // where the object stands now (container frame), as far as the sensor can tell
 };
 
 struct FreeSpaceSighting {
@@ -48,35 +52,79 @@ struct Action {
   static Action Remove(int object) { return {Kind::kRemove, -1, object}; }
 };
 
-struct StepResult {
-  bool ok = true;
-  std::string error;  // why the action was refused (ok == false); the world is unchanged then
-  Observation observation;
-  double cost = 0.0;
-  bool done = false;     // this step reported an object of the domain's target type
-  // World-specific measurements: the shelf world gives new_objects; the MuJoCo world visible_objects,
-  // missed_detections, sim_time (s) and, for removals, disturbance_m (see mujoco_world.h).
-  nlohmann::json info = nlohmann::json::object();
+// Why a world refused an action.
+enum class Refusal {
+  kNone,
+  kNoSuchContainer,
+  kNoSuchObject,
+  kAlreadyRemoved,
+  kNotSeen,   // the searcher cannot ask to move what it has not seen
+  kBlocked,   // something in front of the object keeps it in place
+};
+const char* RefusalName(Refusal refusal);  // "none", "no_such_container", ... (the trial record's spelling)
+
+// Everything the runner or a policy reads about a step, beyond the observation. Fields a world does not measure
+// keep their defaults.
+struct StepInfo {
+  Refusal refusal = Refusal::kNone;
+  std::string refusal_text;     // one line for people, "" when carried out
+  int visible_objects = 0;      // objects of the looked-at container in view (detected or not)
+  int missed_detections = 0;    // in view, not yet seen, missed by a noisy detector this time
+  double sim_time = 0.0;        // simulated seconds since Reset (0 in worlds without time)
+  double disturbance_m = 0.0;   // removals: the largest displacement of any object left in the containers
+  // Physics warnings raised during this step, counted per kind (e.g. "contact_full", "bad_qacc").
+  std::map<std::string, int> physics_warnings;
+  bool physics_unstable = false;  // the simulation diverged (and was reset by the engine): results are void
+  // A world's own extras, recorded as they are (name -> value).
+  std::map<std::string, double> extras;
 };
 
-// Whether an observation reports an object of the given type (what StepResult::done says for the target).
-inline bool ReportsType(const Observation& observation, int type) {
-  for (const ObjectSighting& s : observation.objects) {
-    if (s.type == type) return true;
+struct StepResult {
+  bool ok = true;  // false: refused (info.refusal says why); the world is unchanged then
+  Observation observation;
+  double cost = 0.0;
+  StepInfo info;
+
+  static StepResult Refused(Refusal refusal, std::string text) {
+    StepResult result;
+    result.ok = false;
+    result.info.refusal = refusal;
+    result.info.refusal_text = std::move(text);
+    return result;
   }
-  return false;
-}
+};
+
+// One simulated physics step, handed to frame listeners (video recorders) while a world simulates, e.g. during a
+// removal, so that motion is visible and not only its end. What to draw is read from the world itself.
+struct PhysicsFrame {
+  double sim_time = 0.0;
+};
+
+class FrameListener {
+ public:
+  virtual ~FrameListener() = default;
+  virtual void OnPhysicsFrame(const PhysicsFrame& frame) = 0;
+};
 
 class World {
  public:
   virtual ~World() = default;
+  // Rebuilds the whole state (poses, what has been seen, any noise generator) deterministically from the seed.
+  virtual void Reset(uint64_t seed) = 0;
   virtual int num_containers() const = 0;
   virtual const ContainerGeometry& container(int c) const = 0;
   virtual StepResult Step(const Action& action) = 0;
   // The cost Step would charge for this action (so cost-aware policies can plan with the real costs).
   virtual double ActionCost(const Action& action) const = 0;
-  // Seen objects of container c that can be taken out now: visible and with nothing in front of them.
+  // Seen, not yet removed objects of container c with no *seen* object in front of them: what the searcher can
+  // ask to take out. An unseen object may still be in the way, which Step then refuses (Refusal::kBlocked), as a
+  // robot finds out when it tries.
   virtual std::vector<int> RemovableObjects(int container) const = 0;
+  // The objects of container c that a look would show now, by the true ids and without detector noise; changes
+  // nothing the searcher can observe. For set-up checks (is a target in view at the start?), never for policies.
+  virtual std::vector<int> ObjectsInView(int container) = 0;
+  // Where frames go while the world simulates (nullptr: nowhere). Worlds without physics never call it.
+  virtual void SetFrameListener(FrameListener* listener) { (void)listener; }
 };
 
 }  // namespace rummage

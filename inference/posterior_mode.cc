@@ -74,7 +74,7 @@ PosteriorMode FindPosteriorMode(const CompositionPrior& prior, const Eigen::Vect
     options.line_search_direction_type = ceres::LBFGS;
     options.max_num_iterations = 200;
     options.logging_type = ceres::SILENT;
-    // The Metropolis-Hastings correction makes moderate precision enough (see the design notes).
+    // The Metropolis-Hastings correction makes moderate precision enough: it corrects what the mode misses.
     options.gradient_tolerance = 1e-9;
     options.function_tolerance = 1e-12;
     ceres::GradientProblemSolver::Summary summary;

@@ -1,4 +1,6 @@
 add_library(rummage_planners
+  policy.cc
+  episode.cc
   search_belief.cc
   policy_registry.cc
   plugin_loader.cc

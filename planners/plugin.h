@@ -12,7 +12,9 @@
 #include "planners/policy_registry.h"
 
 // Bump whenever Policy, SearchContext, PolicyRegistry or anything they expose changes layout or meaning.
-#define RUMMAGE_PLUGIN_ABI_VERSION 1
+// 2: Choose returns a Decision (explicit give-up, P(target in c) with it); Predictions() is gone; the World has
+//    Reset and a typed StepInfo; SearchContext has a planning budget and the refusals since the last step.
+#define RUMMAGE_PLUGIN_ABI_VERSION 2
 
 namespace rummage {
 

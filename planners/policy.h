@@ -1,7 +1,10 @@
 // The search-policy interface. A policy is a small class with one entry point, Choose(), called at every decision
-// with what the searcher knows; it returns the next action. Built-in policies and plugins implement it alike.
+// with what the searcher knows; it returns a Decision: the next action, or an explicit give-up, and optionally its
+// per-container P(target in c), which the runner records for calibration without asking again (so recording
+// changes nothing). Built-in policies and plugins implement it alike.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,12 +17,44 @@
 namespace rummage {
 
 struct SearchContext {
+  SearchContext(const World& world_, SearchBelief& belief_, int target_type_, Rng& rng_, const Domain* truth_ = nullptr)
+      : world(world_), belief(belief_), target_type(target_type_), rng(rng_), truth(truth_) {}
+
   const World& world;      // container geometry, removable objects, action costs; never the hidden truth
   SearchBelief& belief;    // what has been seen, and the model's estimates per container
   int target_type;
   Rng& rng;                // the trial's seeded generator
   const Domain* truth = nullptr;  // the true contents, given only to policies that need_ground_truth()
-  std::string last_error;  // why the previous action was refused, if it was
+  // Wall-clock seconds a decision should take at most (a budget for lookahead or planning; the runner measures,
+  // it does not interrupt).
+  double planning_budget_s = std::numeric_limits<double>::infinity();
+  // The world's answer to the previous decision if it refused it (Refusal::kNone otherwise), and every object
+  // whose removal was refused since the world last carried out an action.
+  Refusal last_refusal = Refusal::kNone;
+  std::string last_error;
+  std::vector<int> refused_objects;
+
+  // What the policy may try to take out of container c: the world's removable objects less the refused ones.
+  std::vector<int> RemovableObjects(int container) const;
+};
+
+struct Decision {
+  enum class Status {
+    kAct,     // carry out `action`
+    kGiveUp,  // nothing left worth trying
+  };
+  Status status = Status::kAct;
+  Action action;
+  std::string reason;  // why it gave up, for the record
+  // The policy's P(target in the unobserved space of c) for every container, or empty if it has no such model.
+  std::vector<double> p_target;
+
+  static Decision Act(const Action& action, std::vector<double> p_target = {}) {
+    return {Status::kAct, action, "", std::move(p_target)};
+  }
+  static Decision GiveUp(std::string reason, std::vector<double> p_target = {}) {
+    return {Status::kGiveUp, Action{}, std::move(reason), std::move(p_target)};
+  }
 };
 
 class Policy {
@@ -27,11 +62,8 @@ class Policy {
   virtual ~Policy() = default;
   // Called once per trial, after the initial looks.
   virtual void Reset(SearchContext& /*context*/) {}
-  // The next action: usually Action::Remove of a removable object.
-  virtual Action Choose(SearchContext& context) = 0;
-  // The model's P(target in the unobserved space of c) for every container, recorded for calibration at each
-  // decision; empty if the policy has no such model.
-  virtual std::vector<double> Predictions(SearchContext& /*context*/) { return {}; }
+  // The next decision: usually Decision::Act(Action::Remove(o)) for an object of context.RemovableObjects(c).
+  virtual Decision Choose(SearchContext& context) = 0;
   virtual bool needs_ground_truth() const { return false; }
   // How the searcher's belief samples the posterior for this policy.
   virtual PosteriorOptions posterior_options() const {

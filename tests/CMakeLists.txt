@@ -15,6 +15,7 @@ add_executable(rummage_tests
   cli_test.cc
   shelf_world_test.cc
   policies_test.cc
+  episode_test.cc
   bench_runner_test.cc
   paper_suite_test.cc
   mujoco_render_test.cc
@@ -29,9 +30,18 @@ target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rummage_tests rummage)
 rummage_set_warnings(rummage_tests)
-gtest_discover_tests(rummage_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(rummage_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED no_mujoco_log)
+
+# MuJoCo's default warning handler appends to a MUJOCO_LOG.TXT in the working folder; Rummage installs its own.
+# After every test has run, no such file may exist anywhere in the source or build tree (stale ones are removed
+# before the tests start, so only this run's can fail it).
+set(find_logs "find '${PROJECT_SOURCE_DIR}' '${PROJECT_BINARY_DIR}' -name MUJOCO_LOG.TXT")
+add_test(NAME RemoveStaleMujocoLogs COMMAND bash -c "${find_logs} -delete")
+set_tests_properties(RemoveStaleMujocoLogs PROPERTIES FIXTURES_SETUP no_mujoco_log)
+add_test(NAME NoMujocoLogLeftBehind COMMAND bash -c "logs=$(${find_logs}); [ -z \"$logs\" ] || { echo \"MuJoCo wrote: $logs\"; exit 1; }")
+set_tests_properties(NoMujocoLogLeftBehind PROPERTIES FIXTURES_CLEANUP no_mujoco_log)
 
 # The example plugin, built against the installed package, loaded and run by the installed rummage.
 add_test(NAME PluginBuiltAgainstInstalledPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(PluginBuiltAgainstInstalledPackage PROPERTIES TIMEOUT 600)
+set_tests_properties(PluginBuiltAgainstInstalledPackage PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED no_mujoco_log)

@@ -147,6 +147,30 @@ TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
       {SuiteText(1, 1, R"([{"name": "sim"}, {"name": "sim", "label": "Sim 50", "params": {"samples": 5}}])"),
        "policies[1].params.samples"},
       {"{\"name\": ", "malformed JSON"},
+      {[] {
+         std::string s = SuiteText(1);
+         s.replace(s.find("\"trials\""), 8, "\"mujoco\": {\"width\": 64}, \"trials\"");
+         return s;
+       }(),
+       "mujoco: options for world 'mujoco', but the suite's world is 'shelf', which does not honour them"},
+      {[] {
+         std::string s = SuiteText(1);
+         s.replace(s.find("\"world\": \"shelf\""), 16, "\"world\": \"mujoco\", \"mujoco\": {\"width\": 8}");
+         return s;
+       }(),
+       "mujoco.width: camera width must be in [16, 1920]"},
+      {[] {
+         std::string s = SuiteText(1);
+         s.replace(s.find("\"world\": \"shelf\""), 16, "\"world\": \"holodeck\"");
+         return s;
+       }(),
+       "world: unknown world 'holodeck' (known: shelf, mujoco)"},
+      {[] {
+         std::string s = SuiteText(1);
+         s.replace(s.find("\"trials\""), 8, "\"shelf\": {\"look_cost\": -1}, \"trials\"");
+         return s;
+       }(),
+       "shelf.look_cost: look_cost must be in [0, 1000]"},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     const std::string suite = WriteTempFile("bad" + std::to_string(i) + ".json", cases[i].text);
@@ -175,9 +199,75 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
                            "fig5_footprint.png", "reliability.png", "calibration.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
+  // A suite without the "paper-fig4" tag gets no comparison with the paper's numbers.
+  std::ifstream report(dir + "/report.md");
+  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("Paper (Wong"), std::string::npos);
   const auto missing = RunRummage("bench report " + Dir("no-such-results"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("context.json"), std::string::npos) << missing.err;
+}
+
+// Labels are optional in suites: the report, its figures and the plot script name targets and policies by type
+// and policy name then. The paper's tag brings the paper's numbers into the report.
+TEST(BenchRunnerTest, ASuiteWithoutLabelsReportsAndPlots) {
+  std::string text = R"({"name": "no-labels", "tags": ["paper-fig4"], "catalog": ")" +
+                     SourcePath("models/objects/catalog.json") +
+                     R"(", "generator": {"name": "kitchen", "containers": 4}, "policies": [{"name": "systematic"},
+      {"name": "sim", "params": {"samples": 40}}], "targets": [{"type": "cup"}, {"type": "pot"}], "trials": 3, "seed": 4})";
+  const std::string suite = WriteTempFile("no-labels.json", text);
+  const std::string dir = Dir("no-labels");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
+  const auto result = RunRummage("bench report " + dir + " --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(result.out);
+  EXPECT_EQ(summary["rows"].size(), 4u);
+  EXPECT_EQ(summary["rows"][0]["target_label"], "cup");
+  EXPECT_EQ(summary["rows"][0]["policy_label"], "systematic");
+  for (const char* file : {"fig4_cup.png", "fig4_pot.png", "fig5_footprint.png", "reliability.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  }
+  std::ifstream report(dir + "/report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("Paper (Wong"), std::string::npos);
+}
+
+// Records are read through one schema: a record of another schema version, a record twice, or records without
+// their context.json are refused, by resume and report alike, with one line naming the file and line.
+TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
+  const std::string suite = WriteTempFile("schema.json", SuiteText(1, 3));
+  const std::string dir = Dir("schema");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
+  std::ifstream in(dir + "/trials.jsonl");
+  std::string first;
+  std::getline(in, first);
+  in.close();
+  const auto rewrite = [&](const std::string& text) {
+    std::ofstream out(dir + "/trials.jsonl", std::ios::trunc);
+    out << text;
+  };
+  nlohmann::json old = nlohmann::json::parse(first);
+  old["schema_version"] = 1;
+  rewrite(old.dump() + "\n");
+  for (const std::string& command : {"bench run " + suite + " -o " + dir + " --no-progress", "bench report " + dir}) {
+    const auto result = RunRummage(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.err.find("trials.jsonl: line 1.schema_version: trial record schema 1"), std::string::npos)
+        << result.err;
+  }
+  rewrite(first + "\n" + first + "\n");
+  for (const std::string& command : {"bench run " + suite + " -o " + dir + " --no-progress", "bench report " + dir}) {
+    const auto result = RunRummage(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.err.find("recorded twice"), std::string::npos) << result.err;
+  }
+  std::filesystem::remove(dir + "/context.json");
+  rewrite(first + "\n");
+  const auto orphan = RunRummage("bench run " + suite + " -o " + dir + " --no-progress");
+  EXPECT_EQ(orphan.exit_code, 2);
+  EXPECT_NE(orphan.err.find("without a context.json"), std::string::npos) << orphan.err;
 }
 
 }  // namespace

@@ -12,6 +12,10 @@
 #include "env/kitchen_domains.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/search_task.h"
+#include "env/shelf_sim/shelf_world.h"
+#include "planners/episode.h"
+#include "planners/policy_registry.h"
 #include "tests/egl_fixture.h"
 #include "tests/test_helpers.h"
 
@@ -136,7 +140,7 @@ TEST_F(MujocoWorldTest, ThePr2StepsBackToSeeTheBackOfALowShelf) {
   EXPECT_LT(world.data()->qpos[world.model()->jnt_qposadr[mj_name2id(world.model(), mjOBJ_JOINT, "base_y")]],
             -options.stand_off - 0.1);
   EXPECT_EQ(look.observation.objects.size(), 1u) << "the cup at the back of the low shelf is not in view";
-  EXPECT_TRUE(look.done);
+  EXPECT_TRUE(SearchTask(domain.target_type).Reports(look.observation));
 }
 
 TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
@@ -147,12 +151,13 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
   ASSERT_EQ(look.observation.clouds.size(), 1u);
   EXPECT_GT(look.observation.clouds[0].points.size(), 1000u);
-  EXPECT_FALSE(world.Step(Action::Remove(1)).ok);  // not seen yet
+  EXPECT_EQ(world.Step(Action::Remove(1)).info.refusal, Refusal::kNotSeen);
   const StepResult removal = world.Step(Action::Remove(0));
-  ASSERT_TRUE(removal.ok) << removal.error;
+  ASSERT_TRUE(removal.ok) << removal.info.refusal_text;
   EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
-  EXPECT_TRUE(removal.done);  // the target, the cup, is in view now
-  EXPECT_FALSE(look.done);
+  const SearchTask task(domain.target_type, &domain);
+  EXPECT_TRUE(task.Reports(removal.observation));  // the target, the cup, is in view now
+  EXPECT_FALSE(task.Reports(look.observation));
   // The plate stack physically left the cupboard and stands on the side table, and sliding it out barely moved
   // its neighbours.
   const int body = mj_name2id(world.model(), mjOBJ_BODY, "object_0");
@@ -160,12 +165,13 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   EXPECT_NEAR(world.data()->xpos[3 * body + 0], slot.x(), 0.01);
   EXPECT_NEAR(world.data()->xpos[3 * body + 1], slot.y(), 0.01);
   EXPECT_NEAR(world.data()->xpos[3 * body + 2], kTableHeight + 0.05, 0.005);
-  EXPECT_LT(removal.info.at("disturbance_m").get<double>(), 0.002);
-  EXPECT_GT(removal.info.at("sim_time").get<double>(), look.info.at("sim_time").get<double>() + 0.5);
-  EXPECT_EQ(removal.info.at("visible_objects").get<int>(), 2);  // the cup and the can
+  EXPECT_LT(removal.info.disturbance_m, 0.002);
+  EXPECT_GT(removal.info.sim_time, look.info.sim_time + 0.5);
+  EXPECT_EQ(removal.info.visible_objects, 2);  // the cup and the can
+  EXPECT_TRUE(removal.info.physics_warnings.empty());
   const StepResult twice = world.Step(Action::Remove(0));
   EXPECT_FALSE(twice.ok);
-  EXPECT_NE(twice.error.find("already removed"), std::string::npos);
+  EXPECT_EQ(twice.info.refusal, Refusal::kAlreadyRemoved);
 }
 
 TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
@@ -183,7 +189,7 @@ TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
   EXPECT_LT(camera.y(), 0.0);
   EXPECT_GT(camera.z(), 0.0);
   const StepResult removal = world.Step(Action::Remove(0));
-  ASSERT_TRUE(removal.ok) << removal.error;
+  ASSERT_TRUE(removal.ok) << removal.info.refusal_text;
   EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
 }
 
@@ -228,8 +234,8 @@ TEST_F(MujocoWorldTest, NoisyDetectorMissesAndConfusesAsSeeded) {
     for (int c = 0; c < world.num_containers(); ++c) {
       const StepResult r = world.Step(Action::Look(c));
       for (int id : SeenIds(r.observation)) ids.push_back(id);
-      *visible += r.info.at("visible_objects").get<int>();
-      *missed += r.info.at("missed_detections").get<int>();
+      *visible += r.info.visible_objects;
+      *missed += r.info.missed_detections;
     }
     return ids;
   };
@@ -350,6 +356,87 @@ TEST(MujocoSuiteTest, ResultsDoNotDependOnTheThreadCount) {
   for (int trial = 0; trial < 6; ++trial) {
     EXPECT_EQ(runs[0][trial]["domain_redraws"], runs[0][trial - trial % 3]["domain_redraws"]);
   }
+}
+
+// MuJoCo's warnings go into the step's info and the episode's record, never to a MUJOCO_LOG.TXT in the working
+// folder: a contact buffer of one contact overflows as soon as two objects rest on the floor.
+TEST_F(MujocoWorldTest, PhysicsWarningsAreCountedAndNoLogFileIsWritten) {
+  const std::filesystem::path previous = std::filesystem::current_path();
+  const std::filesystem::path folder = std::filesystem::path(testing::WriteTempFile("anchor-warn", "")).parent_path() / "cwd-warn";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  std::filesystem::current_path(folder);
+  const Domain domain = HiddenCupDomain();
+  MujocoWorldOptions options;
+  options.max_contacts = 1;
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  world.Step(Action::Look(0));
+  const StepResult removal = world.Step(Action::Remove(0));
+  ASSERT_TRUE(removal.ok) << removal.info.refusal_text;
+  ASSERT_TRUE(removal.info.physics_warnings.count("contact_full")) << "no contact_full warning";
+  EXPECT_GT(removal.info.physics_warnings.at("contact_full"), 0);
+  EXPECT_FALSE(removal.info.physics_unstable);
+  // Through the episode loop the counts reach the episode's result (and so the trial record).
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  const auto policy = registry.Create("systematic", registry.ValidateParams("systematic", nullptr, "t", "p"));
+  world.Reset(1);
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy->posterior_options());
+  Rng rng(1);
+  const EpisodeResult episode =
+      RunEpisode(world, *policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{});
+  EXPECT_EQ(episode.status, EpisodeStatus::kFound);
+  EXPECT_GT(episode.physics_warnings.count("contact_full"), 0u);
+  std::filesystem::current_path(previous);
+  EXPECT_FALSE(std::filesystem::exists(folder / "MUJOCO_LOG.TXT")) << "MuJoCo wrote its log into the working folder";
+}
+
+// A simulation that diverges (a NaN velocity: MuJoCo resets the data) ends the episode with its own status.
+TEST_F(MujocoWorldTest, ADivergedSimulationEndsTheEpisodeAsUnstable) {
+  const Domain domain = HiddenCupDomain();
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
+  world.mutable_data()->qvel[world.model()->jnt_dofadr[world.model()->body_jntadr[mj_name2id(
+      world.model(), mjOBJ_BODY, "object_2")]]] = std::nan("");
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  const auto policy = registry.Create("systematic", registry.ValidateParams("systematic", nullptr, "t", "p"));
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy->posterior_options());
+  Rng rng(1);
+  const EpisodeResult episode =
+      RunEpisode(world, *policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{});
+  EXPECT_EQ(episode.status, EpisodeStatus::kPhysicsUnstable) << EpisodeStatusName(episode.status);
+  EXPECT_GT(episode.physics_warnings.count("bad_qvel"), 0u);
+}
+
+// The volume cost model is honoured by the MuJoCo world as by the shelf world (the same formula), and sightings
+// report where an object stands now.
+TEST_F(MujocoWorldTest, VolumeCostsAndCurrentPoses) {
+  const Domain domain = HiddenCupDomain();
+  MujocoWorldOptions options;
+  options.cost_model = CostModel::kVolume;
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  ShelfWorldOptions shelf_options;
+  shelf_options.cost_model = CostModel::kVolume;
+  ShelfWorld shelf(domain, shelf_options);
+  for (int o = 0; o < 3; ++o) {
+    EXPECT_DOUBLE_EQ(world.ActionCost(Action::Remove(o)), shelf.ActionCost(Action::Remove(o)));
+    EXPECT_GT(world.ActionCost(Action::Remove(o)), 0.5);
+  }
+  EXPECT_NE(world.ActionCost(Action::Remove(0)), world.ActionCost(Action::Remove(2)));
+  // Push the can 2 cm sideways before the first look: it is reported where it now stands.
+  const int q = world.model()->jnt_qposadr[world.model()->body_jntadr[mj_name2id(world.model(), mjOBJ_BODY, "object_2")]];
+  world.mutable_data()->qpos[q] += 0.02;
+  mj_forward(world.model(), world.mutable_data());
+  const StepResult look = world.Step(Action::Look(0));
+  bool found_can = false;
+  for (const ObjectSighting& s : look.observation.objects) {
+    if (s.object != 2) continue;
+    found_can = true;
+    EXPECT_NEAR(s.box.min[0], domain.objects[2].box.min[0] + 0.02, 1e-9);
+    EXPECT_NEAR(s.box.max[1], domain.objects[2].box.max[1], 1e-9);
+  }
+  EXPECT_TRUE(found_can);
+  EXPECT_EQ(world.Step(Action::Remove(5)).info.refusal, Refusal::kNoSuchObject);
 }
 
 // A detector that always confuses types never truly finds the target: trials that stop on a reported target are

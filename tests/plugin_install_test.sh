@@ -9,12 +9,19 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+# The plugin API is installed, internals are not.
+for header in planners/plugin.h planners/policy.h planners/episode.h env/world.h env/world_registry.h core/version.h; do
+  [ -f "$work/prefix/include/rummage/$header" ] || fail "plugin API header $header not installed"
+done
+for header in inference/reference_packer.h planners/policies/policy_helpers.h env/mujoco/mujoco_world.h; do
+  [ ! -e "$work/prefix/include/rummage/$header" ] || fail "internal header $header installed"
+done
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 cmake -S "$source_dir/planners/plugin_example" -B "$work/plugin" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/plugin" >/dev/null
 cmake -S "$source_dir/planners/plugin_example" -B "$work/plugin-abi" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DEXAMPLE_PLUGIN_ABI=999 >/dev/null
+  -DEXAMPLE_PLUGIN_ABI=1 >/dev/null
 cmake --build "$work/plugin-abi" >/dev/null
 rummage="$work/prefix/bin/rummage"
 plugin="$work/plugin/librummage_example_plugin.so"
@@ -40,7 +47,7 @@ expect_error() {  # expect_error FRAGMENT ARGS...: exit code 2 and one line nami
   [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "not one line: $err"
   printf '%s' "$err" | grep -q -- "$fragment" || fail "expected '$fragment' in: $err"
 }
-expect_error "plugin ABI 999" policies --plugin "$work/plugin-abi/librummage_example_plugin.so"
+expect_error "plugin ABI 1," policies --plugin "$work/plugin-abi/librummage_example_plugin.so"
 expect_error "duplicate" policies --plugin "$plugin" --plugin "$plugin"
 expect_error "cannot load plugin" policies --plugin "$work/no-such-plugin.so"
 expect_error "entry point not found" policies --plugin "$(ls /lib/x86_64-linux-gnu/libm.so.6 /usr/lib/*/libm.so.6 2>/dev/null | head -n 1)"

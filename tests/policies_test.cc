@@ -5,6 +5,7 @@
 
 #include "env/shelf_sim/shelf_world.h"
 #include "inference/prior_fit.h"
+#include "planners/episode.h"
 #include "planners/policy_registry.h"
 #include "planners/search_belief.h"
 #include "tests/test_helpers.h"
@@ -24,46 +25,61 @@ void AddRow(Domain& d, int c, const char* type, int count, double y0 = 0.0) {
   }
 }
 
-// Runs one policy on one domain, as the suite runner does (all containers looked at first).
+// One policy on one domain: Choose() asks for the first decision after the initial looks; Run() runs a whole
+// episode through the runner's own loop (RunEpisode) on a fresh world, belief and generator of the same seed.
 class Harness {
  public:
-  Harness(Domain domain, const std::string& policy, uint64_t seed,
-          ShelfWorldOptions options = ShelfWorldOptions{})
-      : domain_(std::move(domain)), world_(domain_, options), rng_(seed) {
-    PolicyRegistry registry;
-    RegisterBuiltinPolicies(registry);
-    policy_ = registry.Create(policy, registry.ValidateParams(policy, nullptr, "test", "policy"));
+  Harness(Domain domain, const std::string& policy, uint64_t seed, ShelfWorldOptions options = ShelfWorldOptions{})
+      : domain_(std::move(domain)), options_(options), seed_(seed), world_(domain_, options), rng_(seed) {
+    RegisterBuiltinPolicies(registry_);
+    policy_name_ = policy;
+    policy_ = MakePolicy();
     belief_ = std::make_unique<SearchBelief>(KitchenPrior(), KitchenCatalog(), domain_.containers,
                                              policy_->posterior_options());
-    context_ = std::make_unique<SearchContext>(
-        SearchContext{world_, *belief_, domain_.target_type, rng_, policy_->needs_ground_truth() ? &domain_ : nullptr, ""});
+    context_ = std::make_unique<SearchContext>(world_, *belief_, domain_.target_type, rng_,
+                                               policy_->needs_ground_truth() ? &domain_ : nullptr);
     for (int c = 0; c < world_.num_containers(); ++c) belief_->Apply(world_.Step(Action::Look(c)).observation);
     policy_->Reset(*context_);
   }
 
-  Action Choose() { return policy_->Choose(*context_); }
+  Action Choose() {
+    const Decision d = policy_->Choose(*context_);
+    EXPECT_EQ(d.status, Decision::Status::kAct) << d.reason;
+    return d.action;
+  }
   int ContainerOf(const Action& a) const { return domain_.objects.at(static_cast<size_t>(a.object)).container; }
 
-  // Steps until the target is seen; returns the containers removals came from.
+  // Runs until the target is seen; returns the containers removals came from. Every decision must be a removal
+  // the world carries out.
   std::vector<int> Run(int budget = 100) {
+    ShelfWorld world(domain_, options_);
+    const std::unique_ptr<Policy> policy = MakePolicy();
+    SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain_.containers, policy->posterior_options());
+    Rng rng(seed_);
+    EpisodeOptions options;
+    options.max_removals = budget;
+    options.ground_truth = &domain_;
+    const EpisodeResult result =
+        RunEpisode(world, *policy, belief, SearchTask(domain_.target_type, &domain_), rng, options);
+    EXPECT_EQ(result.status, EpisodeStatus::kFound) << EpisodeStatusName(result.status) << ": " << result.detail;
+    EXPECT_EQ(result.refusals, 0);
     std::vector<int> containers;
-    while (!belief_->TypeSeen(domain_.target_type) && static_cast<int>(containers.size()) < budget) {
-      const Action a = Choose();
-      EXPECT_EQ(a.kind, Action::Kind::kRemove);
-      const StepResult r = world_.Step(a);
-      EXPECT_TRUE(r.ok) << r.error;
-      if (!r.ok) break;
-      containers.push_back(ContainerOf(a));
-      belief_->MarkRemoved(a.object);
-      belief_->Apply(r.observation);
-    }
+    for (const EpisodeResult::Removal& r : result.removals) containers.push_back(r.container);
     return containers;
   }
 
  private:
+  std::unique_ptr<Policy> MakePolicy() const {
+    return registry_.Create(policy_name_, registry_.ValidateParams(policy_name_, nullptr, "test", "policy"));
+  }
+
   Domain domain_;
+  ShelfWorldOptions options_;
+  uint64_t seed_;
   ShelfWorld world_;
   Rng rng_;
+  PolicyRegistry registry_;
+  std::string policy_name_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<SearchBelief> belief_;
   std::unique_ptr<SearchContext> context_;
@@ -178,7 +194,9 @@ class PricedWorld final : public World {
     if (r.ok) r.cost = ActionCost(a);
     return r;
   }
+  void Reset(uint64_t seed) override { inner_.Reset(seed); }
   std::vector<int> RemovableObjects(int c) const override { return inner_.RemovableObjects(c); }
+  std::vector<int> ObjectsInView(int c) override { return inner_.ObjectsInView(c); }
 
  private:
   ShelfWorld& inner_;
@@ -202,10 +220,10 @@ TEST(ExpectedCostPolicyTest, UsesTheCostsTheWorldReports) {
     const auto policy = registry.Create("expected-cost", registry.ValidateParams("expected-cost", nullptr, "t", "p"));
     SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
     Rng rng(5);
-    SearchContext context{world, belief, d.target_type, rng, nullptr, ""};
+    SearchContext context(world, belief, d.target_type, rng);
     belief.Apply(world.Step(Action::Look(0)).observation);
     policy->Reset(context);
-    return policy->Choose(context).object;
+    return policy->Choose(context).action.object;
   };
   const int unit_choice = first_choice(-1, 1.0);
   ASSERT_TRUE(unit_choice == 0 || unit_choice == 1);

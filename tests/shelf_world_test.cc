@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "env/kitchen_domains.h"
+#include "env/search_task.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
@@ -35,13 +36,15 @@ TEST(ShelfWorldTest, AnObjectDirectlyBehindAnotherIsNotSeenUntilTheFrontOneIsRem
   ASSERT_TRUE(look.ok);
   EXPECT_EQ(SeenIds(look.observation), (std::vector<int>{0, 2}));
   EXPECT_FALSE(world.IsSeen(1));
-  EXPECT_FALSE(look.done);
-  EXPECT_EQ(look.info.at("new_objects").get<int>(), 2);
+  const SearchTask task(domain.target_type, &domain);
+  EXPECT_FALSE(task.Reports(look.observation));
+  EXPECT_EQ(look.info.visible_objects, 2);
   const StepResult removal = world.Step(Action::Remove(0));
-  ASSERT_TRUE(removal.ok) << removal.error;
+  ASSERT_TRUE(removal.ok) << removal.info.refusal_text;
   EXPECT_EQ(removal.cost, 1.0);
   EXPECT_EQ(SeenIds(removal.observation), (std::vector<int>{1}));
-  EXPECT_TRUE(removal.done);  // the cup is the target
+  EXPECT_TRUE(task.Reports(removal.observation));  // the cup is the target
+  EXPECT_TRUE(task.ReportsRealTarget(removal.observation));
 }
 
 TEST(ShelfWorldTest, FreeSpaceStopsAtTheFirstObjectAndSpaceBehindStaysUnknown) {
@@ -72,16 +75,32 @@ TEST(ShelfWorldTest, FreeSpaceStopsAtTheFirstObjectAndSpaceBehindStaysUnknown) {
 TEST(ShelfWorldTest, RemovalPreconditionsAreErrorsNotCrashes) {
   const Domain domain = HandMadeDomain();
   ShelfWorld world(domain, ShelfWorldOptions{});
-  EXPECT_NE(world.Step(Action::Remove(1)).error.find("not been seen"), std::string::npos);
+  EXPECT_EQ(world.Step(Action::Remove(1)).info.refusal, Refusal::kNotSeen);
+  EXPECT_NE(world.Step(Action::Remove(1)).info.refusal_text.find("not been seen"), std::string::npos);
   world.Step(Action::Look(0));
   EXPECT_EQ(world.RemovableObjects(0), (std::vector<int>{0, 2}));
-  EXPECT_NE(world.Step(Action::Remove(7)).error.find("no such object"), std::string::npos);
-  EXPECT_NE(world.Step(Action::Remove(-1)).error.find("no such object"), std::string::npos);
-  EXPECT_NE(world.Step(Action::Look(3)).error.find("no such container"), std::string::npos);
+  EXPECT_EQ(world.Step(Action::Remove(7)).info.refusal, Refusal::kNoSuchObject);
+  EXPECT_NE(world.Step(Action::Remove(-1)).info.refusal_text.find("no such object"), std::string::npos);
+  EXPECT_EQ(world.Step(Action::Look(3)).info.refusal, Refusal::kNoSuchContainer);
   ASSERT_TRUE(world.Step(Action::Remove(0)).ok);
   const StepResult twice = world.Step(Action::Remove(0));
   EXPECT_FALSE(twice.ok);
-  EXPECT_NE(twice.error.find("already removed"), std::string::npos);
+  EXPECT_EQ(twice.info.refusal, Refusal::kAlreadyRemoved);
+}
+
+// What the searcher may ask to remove is judged on what it has seen: an unseen object in front does not take a seen
+// one off the list (that would tell the policy something hides there), but the world still refuses the removal.
+TEST(DomainTest, RemovableObjectsRevealNoUnseenBlocker) {
+  Domain d = HandMadeDomain();
+  d.objects.push_back({Type("detergent"), 0, Box3{{0.18, 0.0, 0.0}, {0.25, 0.10, 0.24}}});  // 3: in front of the bowl
+  const std::vector<bool> removed(d.objects.size(), false);
+  std::vector<bool> seen = {true, false, true, false};
+  EXPECT_EQ(d.RemovableObjects(0, seen, removed), (std::vector<int>{0, 2}));
+  std::string why;
+  EXPECT_EQ(d.RemovalRefusal(2, seen, removed, &why), Refusal::kBlocked);
+  EXPECT_NE(why.find("in front"), std::string::npos);
+  seen[3] = true;  // once the detergent is seen, the bowl is off the list
+  EXPECT_EQ(d.RemovableObjects(0, seen, removed), (std::vector<int>{0, 3}));
 }
 
 TEST(ShelfWorldTest, AVisibleObjectWithAnotherInFrontCannotBeRemoved) {
@@ -93,7 +112,8 @@ TEST(ShelfWorldTest, AVisibleObjectWithAnotherInFrontCannotBeRemoved) {
   ASSERT_TRUE(world.IsSeen(2));
   const StepResult blocked = world.Step(Action::Remove(2));
   EXPECT_FALSE(blocked.ok);
-  EXPECT_NE(blocked.error.find("in front"), std::string::npos);
+  EXPECT_EQ(blocked.info.refusal, Refusal::kBlocked);
+  EXPECT_NE(blocked.info.refusal_text.find("in front"), std::string::npos);
   ASSERT_TRUE(world.Step(Action::Remove(3)).ok);
   EXPECT_TRUE(world.Step(Action::Remove(2)).ok);
 }
@@ -101,7 +121,7 @@ TEST(ShelfWorldTest, AVisibleObjectWithAnotherInFrontCannotBeRemoved) {
 TEST(ShelfWorldTest, VolumeCostModelChargesBigObjectsMore) {
   const Domain domain = HandMadeDomain();
   ShelfWorldOptions options;
-  options.cost_model = ShelfWorldOptions::CostModel::kVolume;
+  options.cost_model = CostModel::kVolume;
   ShelfWorld world(domain, options);
   world.Step(Action::Look(0));
   EXPECT_LT(world.ActionCost(Action::Remove(0)), world.ActionCost(Action::Remove(2)));

@@ -34,6 +34,11 @@ OTHER_COLOURS = ["tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink
                  "tab:cyan"]
 FOOTPRINT_POLICIES = ("systematic", "sim", "sim-geom")
 LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
+# The trial record this script reads (benchmark/runner/trial_record.h, docs/formats.md "Trial records") and the
+# fields it uses; a record of another schema is an error, not a guess.
+SCHEMA_VERSION = 2
+RECORD_FIELDS = ("trial", "policy", "policy_label", "target", "domain", "found", "items_moved", "removals",
+                 "calibration")
 
 
 class ReportError(Exception):
@@ -59,18 +64,28 @@ class Trial:
     calib_in: list = field(default_factory=list)
 
 
-def parse_trial(obj):
-    """Turns one decoded JSON line into a Trial; raises KeyError/TypeError/ValueError when malformed."""
-    removals = [(int(r["container"]), str(r.get("type", ""))) for r in obj.get("removals") or []]
-    calibration = obj.get("calibration") or {}
-    p = [float(v) for v in calibration.get("p") or []]
-    hit = [int(v) for v in calibration.get("in") or []]
+def check_schema(version, where):
+    if version != SCHEMA_VERSION:
+        raise ReportError(f"{where}: trial record schema {version!r}, this script reads {SCHEMA_VERSION}")
+
+
+def parse_trial(obj, where):
+    """Turns one decoded JSON line into a Trial; raises ReportError for another schema, KeyError/TypeError/ValueError
+    when malformed."""
+    check_schema(obj.get("schema_version"), where)
+    missing = [f for f in RECORD_FIELDS if f not in obj]
+    if missing:
+        raise KeyError(", ".join(missing))
+    removals = [(int(r["container"]), str(r["type"])) for r in obj["removals"]]
+    calibration = obj["calibration"]
+    p = [float(v) for v in calibration["p"]]
+    hit = [int(v) for v in calibration["in"]]
     if len(p) != len(hit):
         warn(f"calibration p/in lengths differ ({len(p)} vs {len(hit)}); using the common prefix")
         n = min(len(p), len(hit))
         p, hit = p[:n], hit[:n]
     # Policies are told apart by their suite label (one registry name may appear with several parameter sets).
-    return Trial(policy=str(obj.get("policy_label", obj["policy"])), target=str(obj["target"]), domain=int(obj["domain"]),
+    return Trial(policy=str(obj["policy_label"]), target=str(obj["target"]), domain=int(obj["domain"]),
                  found=bool(obj["found"]), items_moved=int(obj["items_moved"]), removals=removals,
                  calib_p=p, calib_in=hit)
 
@@ -90,7 +105,7 @@ def load_trials(path):
         if not line.strip():
             continue
         try:
-            trials.append(parse_trial(json.loads(line)))
+            trials.append(parse_trial(json.loads(line), f"{path}:{number}"))
         except (ValueError, KeyError, TypeError, AttributeError) as e:
             if number != len(lines):
                 warn(f"{path}:{number}: skipping unparseable trial ({e.__class__.__name__}: {e})")
@@ -103,8 +118,10 @@ def load_context(path):
     try:
         with open(path, encoding="utf-8") as f:
             context = json.load(f)
+        check_schema(context.get("record_schema_version"), path)
         suite = context["suite"]
-        targets = [(str(t["type"]), str(t["label"])) for t in suite["targets"]]
+        # Labels are optional in suites: a target's defaults to its type, a policy's to its name.
+        targets = [(str(t["type"]), str(t.get("label") or t["type"])) for t in suite["targets"]]
         policies = [(str(p.get("label") or p["name"]), str(p.get("label") or p["name"])) for p in suite["policies"]]
         # Trials are keyed by label; the paper's colours and Fig. 5's choice go by registry name.
         LABEL_TO_NAME.update({str(p.get("label") or p["name"]): str(p["name"]) for p in suite["policies"]})

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "benchmark/plots/python_plot.h"
@@ -15,6 +16,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "benchmark/runner/results_store.h"
+#include "benchmark/runner/trial_record.h"
 
 extern const char* const kBenchReportPlotScript;
 
@@ -68,40 +70,71 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   const std::string context_path = ResultsStore::ContextPath(options.dir);
   const std::string trials_path = ResultsStore::TrialsPath(options.dir);
   const nlohmann::json context = ReadJsonFile(context_path);
-  const JsonField suite(context.at("suite"), context_path, "suite");
+  const JsonField context_root(context, context_path);
+  const JsonField suite = context_root["suite"];
+  const std::string suite_name = suite["name"].AsString();
+  const std::string suite_hash = context_root["suite_hash"].AsString();
+  const size_t trials_total = static_cast<size_t>(context_root["trials_total"].AsNonNegativeInt());
+  // The suite's targets and policies in its order, with the labels the runner gave them (a label defaults to the
+  // name, as the suite parser says).
+  struct Entry {
+    std::string name, label;
+  };
+  const auto entries = [](const JsonField& list, const char* name_key) {
+    list.ExpectArray();
+    std::vector<Entry> out;
+    for (size_t i = 0; i < list.Size(); ++i) {
+      const std::string name = list[i][name_key].AsString();
+      out.push_back({name, list[i].Has("label") ? list[i]["label"].AsString() : name});
+    }
+    return out;
+  };
+  const std::vector<Entry> targets = entries(suite["targets"], "type"), policies = entries(suite["policies"], "name");
+  std::vector<std::string> tags;
+  if (suite.Has("tags")) {
+    for (size_t i = 0; i < suite["tags"].Size(); ++i) tags.push_back(suite["tags"][i].AsString());
+  }
+
   std::ifstream in(trials_path);
   if (!in) throw InputError(trials_path, "", "cannot open trial records");
-  std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy)
+  std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
+  std::set<size_t> seen_trials;
   std::string line;
   size_t trials = 0, line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
-    nlohmann::json record;
+    const std::string where = "line " + std::to_string(line_number);
+    nlohmann::json json;
     try {
-      record = nlohmann::json::parse(line);
+      json = nlohmann::json::parse(line);
     } catch (const nlohmann::json::exception&) {
       if (in.peek() == EOF) break;  // a torn last line of a killed run
-      throw InputError(trials_path, "line " + std::to_string(line_number), "malformed trial record");
+      throw InputError(trials_path, where, "malformed trial record");
     }
-    try {
-      Group& g = groups[{record.at("target").get<std::string>(),
-                         record.value("policy_label", record.at("policy").get<std::string>())}];
-      const bool found = record.at("found").get<bool>();
-      g.moved.push_back(found ? record.at("items_moved").get<double>() : kNever);
-      g.found += found ? 1 : 0;
-      g.containers += record.at("containers_visited").get<double>();
-      g.cost += record.at("cost").get<double>();
-      g.decisions += record.at("decisions").get<size_t>();
-      g.planning_ms += record.at("timing").at("planning_ms_total").get<double>();
-      const auto& p = record.at("calibration").at("p");
-      const auto& in_c = record.at("calibration").at("in");
-      if (p.size() != in_c.size()) throw InputError(trials_path, "line " + std::to_string(line_number), "calibration.p and calibration.in differ in length");
-      for (double v : p) g.p.push_back(v);
-      for (int y : in_c) g.truth.push_back(y);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(trials_path, "line " + std::to_string(line_number), std::string("bad trial record: ") + e.what());
+    const TrialRecord record = TrialRecord::FromJson(json, trials_path, where);
+    if (record.trial >= trials_total) {
+      throw InputError(trials_path, where + ".trial", "trial " + std::to_string(record.trial) + " is not in this suite (" +
+                                                          std::to_string(trials_total) + " trials)");
     }
+    if (!seen_trials.insert(record.trial).second) {
+      throw InputError(trials_path, where + ".trial", "trial " + std::to_string(record.trial) + " is recorded twice");
+    }
+    const auto known = [](const std::vector<Entry>& list, const std::string& name, const std::string& label) {
+      return std::any_of(list.begin(), list.end(), [&](const Entry& e) { return e.name == name && e.label == label; });
+    };
+    if (!known(targets, record.target, record.target_label) || !known(policies, record.policy, record.policy_label)) {
+      throw InputError(trials_path, where, "a record of a policy or target this suite does not have");
+    }
+    Group& g = groups[{record.target, record.policy_label}];
+    g.moved.push_back(record.found() ? record.items_moved() : kNever);
+    g.found += record.found() ? 1 : 0;
+    g.containers += record.containers_visited();
+    g.cost += record.cost;
+    g.decisions += static_cast<size_t>(record.decisions);
+    g.planning_ms += record.planning_ms_total();
+    g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
+    g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
     ++trials;
   }
   if (trials == 0) throw InputError(trials_path, "", "no trial records yet: run `rummage bench run` first");
@@ -110,10 +143,11 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   std::string table =
       "| target | policy | trials | found | median | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& target : suite["targets"].value()) {
-    for (const auto& policy : suite["policies"].value()) {
-      const std::string target_name = target.at("type"), policy_name = policy.at("name");
-      const auto it = groups.find({target_name, policy.value("label", policy_name)});
+  for (const Entry& target : targets) {
+    for (const Entry& policy : policies) {
+      const std::string& target_name = target.name;
+      const std::string& policy_name = policy.name;
+      const auto it = groups.find({target_name, policy.label});
       if (it == groups.end()) continue;
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());
@@ -123,9 +157,9 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       const double ms = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
       const bool calibrated = !g.p.empty();
       const double ece = calibrated ? ExpectedCalibrationError(g.p, g.truth) : 0.0;
-      const std::string label = policy.value("label", policy_name);
+      const std::string& label = policy.label;
       rows.push_back({{"target", target_name},
-                      {"target_label", target.value("label", target_name)},
+                      {"target_label", target.label},
                       {"policy", policy_name},
                       {"policy_label", label},
                       {"trials", g.moved.size()},
@@ -140,26 +174,27 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                       {"ece", calibrated ? nlohmann::json(ece) : nlohmann::json(nullptr)},
                       {"calibration_pairs", g.p.size()}});
       table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
-                           target_name, target.value("label", target_name), label, g.moved.size(),
+                           target_name, target.label, label, g.moved.size(),
                            100.0 * static_cast<double>(g.found) / n, Show(median), Show(q25), Show(q75), Show(p90),
                            g.containers / n, ms, calibrated ? fmt::format("{:.3f}", ece) : "–");
     }
   }
-  const nlohmann::json summary = {{"suite", suite["name"].value()}, {"suite_hash", context.at("suite_hash")},
-                                  {"trials", trials}, {"rows", rows}};
+  const nlohmann::json summary = {{"suite", suite_name}, {"suite_hash", suite_hash}, {"trials", trials}, {"rows", rows}};
   std::string report = fmt::format("# {} — {} trials\n\nItems moved until the target was seen (lower is better). "
                                    "Trials that never found it count as never (a percentile they reach reads "
                                    "\"never\").\n\n",
-                                   suite["name"].AsString(), trials);
+                                   suite_name, trials);
   report += table;
-  report += "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n";
+  if (std::find(tags.begin(), tags.end(), "paper-fig4") != tags.end()) {
+    report += "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n";
+  }
   report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
             "containers (10 bins); see reliability.png.\n";
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
   if (options.plots) {
     report += "\n";
-    for (const auto& target : suite["targets"].value()) {
-      std::string label = target.value("label", target.at("type").get<std::string>());
+    for (const Entry& target : targets) {
+      std::string label = target.label;
       for (char& c : label) {
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '_';
       }

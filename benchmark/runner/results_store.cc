@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "benchmark/runner/trial_record.h"
 #include "core/json_io.h"
 
 namespace rummage {
@@ -39,6 +40,10 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
                            "); use another output directory");
     }
   } else {
+    // Records without their context cannot be told apart from another suite's: never adopt them.
+    if (std::filesystem::exists(TrialsPath(dir))) {
+      throw InputError(TrialsPath(dir), "", "trial records without a context.json beside them; use another output directory");
+    }
     WriteFileAtomically(context_path, context.dump(2) + "\n");
   }
   const std::string trials_path = TrialsPath(dir);
@@ -56,10 +61,16 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
   while (std::getline(lines, line)) {
     ++line_number;
     if (line.empty()) continue;
+    const std::string where = "line " + std::to_string(line_number);
+    nlohmann::json json;
     try {
-      completed_.insert(nlohmann::json::parse(line).at("trial").get<size_t>());
+      json = nlohmann::json::parse(line);
     } catch (const nlohmann::json::exception&) {
-      throw InputError(trials_path, "line " + std::to_string(line_number), "not a trial record; refusing to append");
+      throw InputError(trials_path, where, "not a trial record; refusing to append");
+    }
+    const size_t trial = TrialRecord::FromJson(json, trials_path, where).trial;
+    if (!completed_.insert(trial).second) {
+      throw InputError(trials_path, where, "trial " + std::to_string(trial) + " is recorded twice; refusing to append");
     }
   }
   fd_ = ::open(trials_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);

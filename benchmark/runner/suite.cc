@@ -22,14 +22,6 @@ double OptionalNumber(const JsonField& parent, const char* key, double fallback)
   return parent.Has(key) ? parent[key].AsFiniteDouble() : fallback;
 }
 
-// Refuses keys outside `known`, so a misspelt option is an error instead of a silent default.
-void ExpectOnlyKeys(const JsonField& field, const std::vector<std::string>& known) {
-  field.ExpectObject();
-  for (const auto& [key, value] : field.value().items()) {
-    if (std::find(known.begin(), known.end(), key) == known.end()) field.Fail("unknown field '" + key + "'");
-  }
-}
-
 // A bounded integer field.
 int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
   const int64_t v = field.AsNonNegativeInt();
@@ -40,69 +32,57 @@ int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
 }  // namespace
 
 std::string Suite::Hash() const {
-  return fmt::format("{:016x}", Fnv1a(asset_texts, Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
+  return fmt::format("{:016x}", Fnv1a(world->DependencyText(), Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
 }
 
-Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
+bool Suite::HasTag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
+
+Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const WorldRegistry& worlds) {
   Suite suite;
   suite.path = path;
   suite.json = ReadJsonFile(path);
   const JsonField root(suite.json, path);
-  ExpectOnlyKeys(root, {"name", "version", "description", "world", "catalog", "generator", "prior_fit",
-                        "cost_model", "policies", "targets", "trials", "seed", "max_removals", "mujoco"});
+  std::vector<std::string> known = {"name",     "version", "description", "tags",   "world",
+                                    "catalog",  "generator", "prior_fit", "cost_model", "policies",
+                                    "targets",  "trials",  "seed",        "max_removals", "planning_budget_s"};
+  for (const WorldInfo& info : worlds.worlds()) known.push_back(info.name);  // each world's own options block
+  root.ExpectOnlyKeys(known);
   suite.name = root["name"].AsString();
-  if (root.Has("world")) suite.world = root["world"].AsString();
-  if (suite.world != "shelf" && suite.world != "mujoco") {
-    root["world"].Fail("unknown world '" + suite.world + "' (known: shelf, mujoco)");
+  if (root.Has("tags")) {
+    const JsonField tags = root["tags"];
+    tags.ExpectArray();
+    for (size_t i = 0; i < tags.Size(); ++i) suite.tags.push_back(tags[i].AsString());
   }
-  if (root.Has("mujoco")) {
-    const JsonField mujoco = root["mujoco"];
-    ExpectOnlyKeys(mujoco, {"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
-                            "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit"});
-    // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
-    if (mujoco.Has("robot_urdf") != mujoco.Has("robot_extras")) {
-      mujoco.Fail("robot_urdf and robot_extras go together");
+  const std::string world_name = root.Has("world") ? root["world"].AsString() : "shelf";
+  const WorldInfo& world = worlds.Require(world_name, path, "world");
+  for (const WorldInfo& other : worlds.worlds()) {
+    if (other.name != world_name && root.Has(other.name)) {
+      root[other.name].Fail("options for world '" + other.name + "', but the suite's world is '" + world_name +
+                            "', which does not honour them");
     }
-    if (mujoco.Has("robot_urdf")) {
-      const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-      suite.mujoco.robot_urdf = (dir / mujoco["robot_urdf"].AsString()).lexically_normal().string();
-      suite.mujoco.robot_extras = (dir / mujoco["robot_extras"].AsString()).lexically_normal().string();
-      for (const auto& [field, file] : {std::pair{"robot_urdf", suite.mujoco.robot_urdf},
-                                        std::pair{"robot_extras", suite.mujoco.robot_extras}}) {
-        if (!std::filesystem::exists(file)) mujoco[field].Fail("no such file " + file);
-      }
-    }
-    if (mujoco.Has("width")) suite.mujoco.width = BoundedInt(mujoco["width"], 16, 1920);
-    if (mujoco.Has("height")) suite.mujoco.height = BoundedInt(mujoco["height"], 16, 1440);
-    if (mujoco.Has("min_pixels")) suite.mujoco.min_pixels = BoundedInt(mujoco["min_pixels"], 1, 1000000);
-    if (mujoco.Has("cloud_stride")) suite.mujoco.cloud_stride = BoundedInt(mujoco["cloud_stride"], 1, 64);
-    if (mujoco.Has("shelves_per_unit")) suite.mujoco.shelves_per_unit = BoundedInt(mujoco["shelves_per_unit"], 1, 3);
-    suite.mujoco.settle_seconds = OptionalNumber(mujoco, "settle_seconds", suite.mujoco.settle_seconds);
-    suite.mujoco.miss_rate = OptionalNumber(mujoco, "miss_rate", suite.mujoco.miss_rate);
-    suite.mujoco.confusion_rate = OptionalNumber(mujoco, "confusion_rate", suite.mujoco.confusion_rate);
-    std::string mujoco_error;
-    if (!suite.mujoco.IsValid(&mujoco_error)) mujoco.Fail(mujoco_error);
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   suite.catalog_path = (base / root["catalog"].AsString()).lexically_normal().string();
   suite.catalog = Catalog::Load(suite.catalog_path);
-  if (suite.world == "mujoco") {
-    suite.objects = ObjectLibrary::Load(suite.catalog, suite.catalog_path);
-    // Length-prefixed, so moving text from one file to the next changes the hash.
-    const auto add = [&](const std::string& text) { suite.asset_texts += std::to_string(text.size()) + ":" + text; };
-    for (size_t i = 0; i < suite.catalog.size(); ++i) add(suite.objects.asset(static_cast<int>(i)).text);
-    if (!suite.mujoco.robot_urdf.empty()) {
-      add(ReadTextFile(suite.mujoco.robot_urdf));
-      add(ReadTextFile(suite.mujoco.robot_extras));
+  WorldConfig config;
+  config.suite_path = path;
+  config.options = root.Has(world_name) ? &suite.json.at(world_name) : nullptr;
+  config.catalog = &suite.catalog;
+  config.catalog_path = suite.catalog_path;
+  if (root.Has("cost_model")) {
+    const std::string model = root["cost_model"].AsString();
+    if (!ParseCostModel(model, &config.cost_model)) {
+      root["cost_model"].Fail("unknown cost model '" + model + "' (known: unit, volume)");
     }
   }
+  suite.world = world.configure(config);
 
   const JsonField generator = root["generator"];
-  ExpectOnlyKeys(generator, {"name", "containers", "training_containers", "resolution", "min_fill", "max_fill",
+  generator.ExpectOnlyKeys({"name", "containers", "training_containers", "resolution", "min_fill", "max_fill",
                              "concentration"});
   const std::string generator_name = generator["name"].AsString();
   if (generator_name != "kitchen") generator["name"].Fail("unknown domain generator '" + generator_name + "' (known: kitchen)");
-  if (generator.Has("containers")) suite.generator.containers = BoundedInt(generator["containers"], 1, 10);
+  if (generator.Has("containers")) suite.generator.containers = generator["containers"].AsNonNegativeInt32();
   suite.generator.resolution = OptionalNumber(generator, "resolution", suite.generator.resolution);
   suite.generator.min_fill = OptionalNumber(generator, "min_fill", suite.generator.min_fill);
   suite.generator.max_fill = OptionalNumber(generator, "max_fill", suite.generator.max_fill);
@@ -115,29 +95,18 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
 
   if (root.Has("prior_fit")) {
     const JsonField fit = root["prior_fit"];
-    ExpectOnlyKeys(fit, {"pseudo_count", "shrinkage_strength", "shrinkage_variance"});
+    fit.ExpectOnlyKeys({"pseudo_count", "shrinkage_strength", "shrinkage_variance"});
     suite.prior_fit.pseudo_count = OptionalNumber(fit, "pseudo_count", suite.prior_fit.pseudo_count);
     suite.prior_fit.shrinkage_strength = OptionalNumber(fit, "shrinkage_strength", suite.prior_fit.shrinkage_strength);
     suite.prior_fit.shrinkage_variance = OptionalNumber(fit, "shrinkage_variance", suite.prior_fit.shrinkage_variance);
     if (!suite.prior_fit.IsValid(&error)) fit.Fail(error);
   }
-  if (root.Has("cost_model")) {
-    const std::string model = root["cost_model"].AsString();
-    if (model == "unit") {
-      suite.world_options.cost_model = ShelfWorldOptions::CostModel::kUnit;
-    } else if (model == "volume") {
-      suite.world_options.cost_model = ShelfWorldOptions::CostModel::kVolume;
-    } else {
-      root["cost_model"].Fail("unknown cost model '" + model + "' (known: unit, volume)");
-    }
-  }
-
   const JsonField policies = root["policies"];
   policies.ExpectArray();
   if (policies.Size() == 0) policies.Fail("expected at least one policy");
   for (size_t i = 0; i < policies.Size(); ++i) {
     const JsonField entry = policies[i];
-    ExpectOnlyKeys(entry, {"name", "label", "params"});
+    entry.ExpectOnlyKeys({"name", "label", "params"});
     SuitePolicy policy;
     policy.name = entry["name"].AsString();
     registry.Require(policy.name, path, entry["name"].path());
@@ -157,7 +126,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
   if (targets.Size() == 0) targets.Fail("expected at least one target");
   for (size_t i = 0; i < targets.Size(); ++i) {
     const JsonField entry = targets[i];
-    ExpectOnlyKeys(entry, {"type", "label"});
+    entry.ExpectOnlyKeys({"type", "label"});
     SuiteTarget target;
     target.name = entry["type"].AsString();
     target.type = static_cast<int>(suite.catalog.IndexOf(target.name, path, entry["type"].path()));
@@ -168,8 +137,9 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry) {
     suite.targets.push_back(target);
   }
   suite.trials = BoundedInt(root["trials"], 1, 10000000);
-  suite.seed = static_cast<uint64_t>(root["seed"].AsNonNegativeInt());
+  suite.seed = root["seed"].AsUint64();
   if (root.Has("max_removals")) suite.max_removals = BoundedInt(root["max_removals"], 1, 1000000);
+  if (root.Has("planning_budget_s")) suite.planning_budget_s = root["planning_budget_s"].AsPositiveDouble();
   // A target that fits in no container can never be found: refuse the suite now, not in trial 1.
   const KitchenDomainGenerator check(suite.catalog, suite.generator, path);
   for (size_t i = 0; i < suite.targets.size(); ++i) {

@@ -3,13 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "env/kitchen_domains.h"
-#include "env/mujoco/mujoco_world.h"
-#include "env/shelf_sim/shelf_world.h"
+#include "env/world_registry.h"
 #include "inference/catalog.h"
 #include "inference/prior_fit.h"
 #include "planners/policy_registry.h"
@@ -33,30 +34,30 @@ struct Suite {
   std::string path;
   nlohmann::json json;  // the file as read
   std::string name;
-  std::string world = "shelf";
+  std::vector<std::string> tags;  // e.g. "paper-fig4": the report compares with the paper's numbers
   std::string catalog_path;  // resolved relative to the suite file
   Catalog catalog;
   KitchenDomainOptions generator;
   int training_containers = 9;
   PriorFitOptions prior_fit;
-  ShelfWorldOptions world_options;
-  MujocoWorldOptions mujoco;  // "world": "mujoco" only
-  ObjectLibrary objects;      // "world": "mujoco" only: the catalog types' MJCF assets
-  std::string asset_texts;    // their files' text and the robot's, which the results also depend on
+  std::shared_ptr<const WorldFactory> world;  // the configured world kind ("world", its block, "cost_model")
   std::vector<SuitePolicy> policies;
   std::vector<SuiteTarget> targets;
   int trials = 0;
   uint64_t seed = 0;
   int max_removals = 200;
+  double planning_budget_s = std::numeric_limits<double>::infinity();
 
-  // Identifies what the results depend on: the suite text, the catalog contents and, for MuJoCo suites, the object
-  // assets' and the robot files' text (FNV-1a, hex).
+  // Identifies what the results depend on: the suite text, the catalog contents and the world's further files
+  // (object assets, robot) (FNV-1a, hex).
   std::string Hash() const;
+  bool HasTag(const std::string& tag) const;
   size_t num_trials() const { return static_cast<size_t>(trials) * targets.size() * policies.size(); }
 };
 
 // Throws InputError(path, field, ...) on anything wrong: missing fields, unknown world, generator, policy,
-// policy parameter or type, bad numbers, a target that fits in no container.
-Suite LoadSuite(const std::string& path, const PolicyRegistry& registry);
+// policy parameter or type, bad numbers, a field the chosen world does not honour (another world's block), a
+// target that fits in no container.
+Suite LoadSuite(const std::string& path, const PolicyRegistry& policies, const WorldRegistry& worlds);
 
 }  // namespace rummage

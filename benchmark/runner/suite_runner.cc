@@ -16,6 +16,8 @@
 #include "benchmark/runner/progress_bar.h"
 #include "benchmark/runner/results_store.h"
 #include "benchmark/runner/trial.h"
+#include "core/error.h"
+#include "core/version.h"
 
 #ifndef RUMMAGE_GIT_REVISION
 #define RUMMAGE_GIT_REVISION "unknown"
@@ -68,8 +70,10 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
           {"git_revision", RUMMAGE_GIT_REVISION},
           {"host", host},
           {"threads", threads},
+          {"world", suite.world->Describe()},
+          {"record_schema_version", TrialRecord::kSchemaVersion},
           {"versions",
-           {{"rummage", "0.1.0"},
+           {{"rummage", RUMMAGE_VERSION},
             {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
             {"ceres", CERES_VERSION_STRING},
             {"octomap", RUMMAGE_OCTOMAP_VERSION},
@@ -78,7 +82,20 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
             {"compiler", __VERSION__}}}};
 }
 
+bool RunOptions::IsValid(std::string* error) const {
+  if (output_dir.empty()) {
+    *error = "an output directory is required";
+  } else if (threads < 0 || threads > kMaxThreads) {
+    *error = "threads must be in [0, " + std::to_string(kMaxThreads) + "] (0 = all cores)";
+  } else {
+    return true;
+  }
+  return false;
+}
+
 RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("run options", "", error);
   const auto start = std::chrono::steady_clock::now();
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -104,7 +121,7 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
       const size_t slot = next.fetch_add(1);
       if (slot >= limit) return;
       try {
-        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot])));
+        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot])).ToJson());
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

@@ -9,10 +9,12 @@
 namespace rummage {
 
 struct RunOptions {
-  std::string output_dir;
-  int threads = 0;            // 0 = all cores
+  static constexpr int kMaxThreads = 256;
+  std::string output_dir;     // required
+  int threads = 0;            // worker threads, [0, kMaxThreads]; 0 = all cores
   bool progress = true;       // progress bar on stderr
   size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
+  bool IsValid(std::string* error) const;
 };
 
 struct RunSummary {

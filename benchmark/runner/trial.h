@@ -1,20 +1,19 @@
-// One trial: a domain, a target and a policy, run until the target is seen (or the removal budget runs out),
-// recorded as key/value properties like OMPL's benchmark runs.
+// One trial: a domain, a target and a policy, run as one episode (planners/episode.h) until the target is seen (or
+// the removal budget runs out), recorded as a TrialRecord.
 #pragma once
 
 #include <cstdint>
-#include <map>
-#include <mutex>
 #include <future>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <utility>
-#include <nlohmann/json.hpp>
-#include <string>
-#include <vector>
 
 #include "benchmark/runner/suite.h"
+#include "benchmark/runner/trial_record.h"
 #include "env/kitchen_domains.h"
 #include "inference/composition_prior.h"
+#include "planners/episode_observer.h"
 #include "planners/policy_registry.h"
 
 namespace rummage {
@@ -38,14 +37,14 @@ struct SuiteSetup {
 
   SuiteSetup(const Suite& suite, const PolicyRegistry& registry);
   uint64_t TrialSeed(const TrialKey& key) const;
-  // The world's own seed (its noisy detector): the same for every policy of a (domain, target), so policies meet
-  // the same detector noise, and a stream apart from the policy's.
+  // The world's own seed (e.g. a noisy detector): the same for every policy of a (domain, target), so policies
+  // meet the same noise, and a stream apart from the policy's.
   uint64_t WorldSeed(const TrialKey& key) const;
 
-  // MuJoCo suites: which redraw of (domain, target) hides the target from the rendered view. The first trial of
-  // a (domain, target) to ask gets `search` set and must fulfil it (a value, or the exception that ended the
-  // search); every trial, that one included, reads the answer from `answer`, so trials of the other policies,
-  // running on other threads at the same time, wait for the one search instead of repeating it.
+  // Which redraw of (domain, target) hides the target from the world's view at the start. The first trial of a
+  // (domain, target) to ask gets `search` set and must fulfil it (a value, or the exception that ended the search);
+  // every trial, that one included, reads the answer from `answer`, so trials of the other policies, running on
+  // other threads at the same time, wait for the one search instead of repeating it.
   struct HiddenAttemptSlot {
     std::shared_ptr<std::promise<uint64_t>> search;  // non-null for the one trial that searches
     std::shared_future<uint64_t> answer;
@@ -57,8 +56,8 @@ struct SuiteSetup {
   mutable std::map<std::pair<int, int>, std::shared_future<uint64_t>> hidden_attempts_;
 };
 
-// Runs one trial; the JSON record holds everything but wall-clock times in deterministic fields and puts times
-// under "timing", so records compare equal across runs and thread counts once "timing" is dropped.
-nlohmann::json RunTrial(const SuiteSetup& setup, const TrialKey& key);
+// Runs one trial. observer (may be nullptr) watches the episode, e.g. to record a video; it changes nothing in
+// the record.
+TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, EpisodeObserver* observer = nullptr);
 
 }  // namespace rummage

@@ -1,9 +1,10 @@
-# MuJoCo scenes from domains, headless EGL rendering and perception.
+# MuJoCo scenes from domains, headless EGL rendering and perception, and the "mujoco" world kind.
 add_library(rummage_mujoco
   egl_context.cc
   mjcf_model.cc
   offscreen_renderer.cc
   perception.cc
+  physics_health.cc
   png_image.cc
   mujoco_world.cc
   object_library.cc

@@ -2,35 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <tuple>
 
 #include "core/error.h"
+#include "core/json_io.h"
+#include "env/mujoco/egl_context.h"
 #include "env/mujoco/perception.h"
+#include "env/mujoco/physics_health.h"
 #include "env/mujoco/urdf_to_mjcf.h"
 
 namespace rummage {
 
-bool MujocoWorldOptions::IsValid(std::string* error) const {
-  if (width < 16 || height < 16 || width > 1920 || height > 1440) {
-    *error = "camera resolution must be between 16x16 and 1920x1440";
-  } else if (min_pixels < 1) {
-    *error = "min_pixels must be at least 1";
-  } else if (cloud_stride < 1) {
-    *error = "cloud_stride must be at least 1";
-  } else if (!(max_range > 0.0)) {
-    *error = "max_range must be positive";
-  } else if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) {
-    *error = "settle_seconds must be in [0, 10]";
-  } else if (shelves_per_unit < 1 || shelves_per_unit > 3) {
-    *error = "shelves_per_unit must be 1, 2 or 3";
-  } else if (!(miss_rate >= 0.0 && miss_rate < 1.0)) {
-    *error = "miss_rate must be in [0, 1)";
-  } else if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) {
-    *error = "confusion_rate must be in [0, 1]";
-  } else {
-    return true;
-  }
-  return false;
+bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
+  const auto fail = [&](const char* name, const char* problem) {
+    *error = problem;
+    if (field != nullptr) *field = name;
+    return false;
+  };
+  if (width < 16 || width > 1920) return fail("width", "camera width must be in [16, 1920] pixels");
+  if (height < 16 || height > 1440) return fail("height", "camera height must be in [16, 1440] pixels");
+  if (min_pixels < 1 || min_pixels > 1000000) return fail("min_pixels", "min_pixels must be in [1, 1000000]");
+  if (cloud_stride < 1 || cloud_stride > 64) return fail("cloud_stride", "cloud_stride must be in [1, 64]");
+  if (!(max_range > 0.0)) return fail("max_range", "max_range must be positive");
+  if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) return fail("settle_seconds", "settle_seconds must be in [0, 10]");
+  if (shelves_per_unit < 1 || shelves_per_unit > 3) return fail("shelves_per_unit", "shelves_per_unit must be 1, 2 or 3");
+  if (!(miss_rate >= 0.0 && miss_rate < 1.0)) return fail("miss_rate", "miss_rate must be in [0, 1)");
+  if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) return fail("confusion_rate", "confusion_rate must be in [0, 1]");
+  if (max_contacts < 0 || max_contacts > 1000000) return fail("max_contacts", "max_contacts must be in [0, 1000000]");
+  if (robot_urdf.empty() != robot_extras.empty()) return fail("robot_urdf", "robot_urdf and robot_extras go together");
+  return true;
 }
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
@@ -40,8 +41,9 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
       layout_(LayoutScene(domain, options.shelves_per_unit)),
       num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw InputError("mujoco world", "options", error);
+  std::string error, field;
+  if (!options_.IsValid(&error, &field)) throw InputError("mujoco world options", field, error);
+  InstallMujocoHandlers();
   const std::string robot =
       options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
   if (objects.size() != catalog.size()) {
@@ -50,7 +52,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
   // in interpenetration: refuse it here too, not only when a domain is read from a file.
   domain.Validate(catalog, "mujoco world domain");
-  const SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit};
+  const SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.max_contacts};
   model_ = LoadMjcfString(DomainToMjcf(domain, objects, scene), "domain scene");
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
@@ -84,11 +86,31 @@ void MujocoWorld::Reset(uint64_t seed) {
   rng_.Seed(seed);
 }
 
-void MujocoWorld::Simulate(int steps) {
-  for (int i = 0; i < steps; ++i) mj_step(model_.get(), data_.get());
+void MujocoWorld::StepPhysics() {
+  mj_step(model_.get(), data_.get());
+  if (listener_ != nullptr) listener_->OnPhysicsFrame(PhysicsFrame{data_->time});
 }
 
-double MujocoWorld::ActionCost(const Action& action) const { return action.kind == Action::Kind::kLook ? 0.0 : 1.0; }
+void MujocoWorld::Simulate(int steps) {
+  for (int i = 0; i < steps; ++i) StepPhysics();
+}
+
+double MujocoWorld::ActionCost(const Action& action) const {
+  if (action.kind == Action::Kind::kLook) return 0.0;
+  if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
+  return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
+}
+
+Box3 MujocoWorld::CurrentBox(int o) const {
+  const int q = qpos_of_object_[static_cast<size_t>(o)];
+  Box3 box = domain_.objects[static_cast<size_t>(o)].box;
+  for (int a = 0; a < 3; ++a) {
+    const double moved = data_->qpos[q + a] - model_->qpos0[q + a];
+    box.min[a] += moved;
+    box.max[a] += moved;
+  }
+  return box;
+}
 
 std::vector<int> MujocoWorld::RemovableObjects(int container) const {
   return domain_.RemovableObjects(container, seen_, removed_);
@@ -194,7 +216,7 @@ int MujocoWorld::ReportedType(int object) {
   return reported;
 }
 
-std::vector<int> MujocoWorld::VisibleObjects(int c) {
+std::vector<int> MujocoWorld::ObjectsInView(int c) {
   camera_ = PoseRobotToLookAt(c);
   renderer_->Render(data_.get(), camera_, &frame_);
   std::vector<int> pixels(domain_.objects.size(), 0);  // over all of an object's geoms
@@ -212,8 +234,8 @@ std::vector<int> MujocoWorld::VisibleObjects(int c) {
   return visible;
 }
 
-Observation MujocoWorld::Look(int c, nlohmann::json* info) {
-  const std::vector<int> visible = VisibleObjects(c);
+Observation MujocoWorld::Look(int c, StepInfo* info) {
+  const std::vector<int> visible = ObjectsInView(c);
   const int camera = camera_;
   Observation observation;
   int missed = 0;
@@ -224,11 +246,10 @@ Observation MujocoWorld::Look(int c, nlohmann::json* info) {
       continue;
     }
     seen_[static_cast<size_t>(object)] = true;
-    const DomainObject& o = domain_.objects[static_cast<size_t>(object)];
-    observation.objects.push_back({object, ReportedType(object), o.container, o.box});
+    observation.objects.push_back({object, ReportedType(object), c, CurrentBox(object)});
   }
-  (*info)["visible_objects"] = visible.size();
-  (*info)["missed_detections"] = missed;
+  info->visible_objects = static_cast<int>(visible.size());
+  info->missed_detections = missed;
   PointCloudSighting cloud;
   cloud.container = c;
   const Eigen::Vector3d& origin = layout_.container_origins[static_cast<size_t>(c)];
@@ -277,7 +298,7 @@ double MujocoWorld::CarryOut(int o) {
     const Eigen::Vector3d velocity = (to - from) / (steps * dt);
     for (int k = 1; k <= steps; ++k) {
       hold(from + (to - from) * (static_cast<double>(k) / steps), velocity);
-      mj_step(model_.get(), data_.get());
+      StepPhysics();
     }
   }
   // Put down on the side table, upright as it stood (its centre as high above the table top as it stood above the
@@ -296,27 +317,117 @@ double MujocoWorld::CarryOut(int o) {
 
 StepResult MujocoWorld::Step(const Action& action) {
   StepResult result;
+  WarningCounter warnings(data_.get());
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
-      return StepResult{false, "look: no such container", {}, 0.0};
+      return StepResult::Refused(Refusal::kNoSuchContainer, "look: no such container");
     }
     result.observation = Look(action.container, &result.info);
   } else {
     const int o = action.object;
-    const std::string error = domain_.RemovalError(o, seen_, removed_);
-    if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
+    std::string why;
+    const Refusal refusal = domain_.RemovalRefusal(o, seen_, removed_, &why);
+    if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
     const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
-    const double disturbance = CarryOut(o);
+    const Box3 was = CurrentBox(o);
+    result.info.disturbance_m = CarryOut(o);
     removed_[static_cast<size_t>(o)] = true;
     ++removed_count_;
     result.observation = Look(object.container, &result.info);
-    result.observation.free_space.push_back({object.container, object.box});
-    result.info["disturbance_m"] = disturbance;
+    result.observation.free_space.push_back({object.container, was});
   }
   result.cost = ActionCost(action);
-  result.info["sim_time"] = data_->time;
-  result.done = ReportsType(result.observation, domain_.target_type);
+  result.info.sim_time = data_->time;
+  result.info.physics_unstable = warnings.Unstable();
+  result.info.physics_warnings = warnings.Take();
   return result;
+}
+
+namespace {
+
+class MujocoWorldFactory final : public WorldFactory {
+ public:
+  MujocoWorldFactory(const Catalog& catalog, ObjectLibrary objects, const MujocoWorldOptions& options,
+                     std::string dependency_text)
+      : catalog_(catalog), objects_(std::move(objects)), options_(options), dependency_text_(std::move(dependency_text)) {}
+
+  const std::string& name() const override { return name_; }
+  std::unique_ptr<World> Create(const Domain& domain) const override {
+    // Rendering needs an OpenGL context current on this thread: one per thread, made on first use, kept for the
+    // thread's life.
+    thread_local std::unique_ptr<EglContext> egl = EglContext::Create();
+    return std::make_unique<MujocoWorld>(domain, catalog_, objects_, options_);
+  }
+  std::string DependencyText() const override { return dependency_text_; }
+  nlohmann::json Describe() const override {
+    return {{"name", name_},
+            {"cost_model", CostModelName(options_.cost_model)},
+            {"width", options_.width},
+            {"height", options_.height},
+            {"robot", !options_.robot_urdf.empty()},
+            {"mujoco", mj_versionString()}};
+  }
+
+ private:
+  std::string name_ = "mujoco";
+  Catalog catalog_;  // a copy: the factory may outlive the suite object it was configured from
+  ObjectLibrary objects_;
+  MujocoWorldOptions options_;
+  std::string dependency_text_;
+};
+
+MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite_path) {
+  MujocoWorldOptions options;
+  block.ExpectOnlyKeys({"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
+                        "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts"});
+  // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
+  const std::filesystem::path dir = std::filesystem::path(suite_path).parent_path();
+  for (const auto& [key, path] : {std::pair{"robot_urdf", &options.robot_urdf},
+                                  std::pair{"robot_extras", &options.robot_extras}}) {
+    if (!block.Has(key)) continue;
+    *path = (dir / block[key].AsString()).lexically_normal().string();
+    if (!std::filesystem::exists(*path)) block[key].Fail("no such file " + *path);
+  }
+  for (const auto& [key, value] : {std::pair{"width", &options.width}, std::pair{"height", &options.height},
+                                   std::pair{"min_pixels", &options.min_pixels},
+                                   std::pair{"cloud_stride", &options.cloud_stride},
+                                   std::pair{"shelves_per_unit", &options.shelves_per_unit},
+                                   std::pair{"max_contacts", &options.max_contacts}}) {
+    if (block.Has(key)) *value = block[key].AsNonNegativeInt32();
+  }
+  for (const auto& [key, value] : {std::pair{"settle_seconds", &options.settle_seconds},
+                                   std::pair{"miss_rate", &options.miss_rate},
+                                   std::pair{"confusion_rate", &options.confusion_rate}}) {
+    if (block.Has(key)) *value = block[key].AsFiniteDouble();
+  }
+  std::string error, field;
+  if (!options.IsValid(&error, &field)) JsonField(block.value(), block.source(), block.path() + "." + field).Fail(error);
+  return options;
+}
+
+}  // namespace
+
+void RegisterMujocoWorld(WorldRegistry& registry) {
+  registry.Register(
+      {"mujoco", "Domains as MuJoCo scenes seen through rendered cameras (the PR2's head camera with a robot)",
+       [](const WorldConfig& config) -> std::unique_ptr<WorldFactory> {
+         static const nlohmann::json kEmpty = nlohmann::json::object();
+         MujocoWorldOptions options =
+             ParseOptions(JsonField(config.options ? *config.options : kEmpty, config.suite_path, "mujoco"),
+                          config.suite_path);
+         options.cost_model = config.cost_model;
+         ObjectLibrary objects = ObjectLibrary::Load(*config.catalog, config.catalog_path);
+         // The results depend on the assets' and the robot's text too. Length-prefixed, so moving text from one
+         // file to the next changes the hash.
+         std::string texts;
+         const auto add = [&](const std::string& text) { texts += std::to_string(text.size()) + ":" + text; };
+         for (size_t i = 0; i < config.catalog->size(); ++i) add(objects.asset(static_cast<int>(i)).text);
+         if (!options.robot_urdf.empty()) {
+           add(ReadTextFile(options.robot_urdf));
+           add(ReadTextFile(options.robot_extras));
+         }
+         return std::make_unique<MujocoWorldFactory>(*config.catalog, std::move(objects), options, std::move(texts));
+       }});
 }
 
 }  // namespace rummage

@@ -13,15 +13,17 @@
 // Remove(o): the object must have been detected and have nothing in front of it (as in the shelf world). A scripted
 // motion of its free joint then lifts it up to 1 cm (within the headroom) and slides it straight out of the opening,
 // upright, at 0.5 m/s, with the physics running, so anything it touches reacts; once clear of the cupboard it is
-// put down on the side table (the carry through
-// free air is not simulated; the PR2's arm does the whole motion in a later issue), the scene settles, and the
-// cupboard is looked at again, so the rendering shows what the removal uncovered. The space the object took is
-// reported free.
+// put down on the side table (the carry through free air is not simulated), the scene settles, and the cupboard is
+// looked at again, so the rendering shows what the removal uncovered. The space the object took is reported free.
+// Every physics step is handed to the frame listener, if any.
 //
-// Step's info: visible_objects (in view of the look, detected or not), missed_detections (visible, not yet seen,
-// missed by the noisy detector this time), sim_time (s) and, for a removal, disturbance_m (the largest
-// displacement of any object left in the cupboards). A missed object still blocks removals behind it (the truth
-// decides what can be pulled out); looking again may detect it.
+// Sightings report an object's box where the object stands now (its domain box moved with its body), so a
+// neighbour a removal pushed is reported where it went. Step's info: visible_objects (in view of the look, detected
+// or not), missed_detections (visible, not yet seen, missed by the noisy detector this time), sim_time (s), for a
+// removal disturbance_m (the largest displacement of any object left in the cupboards), and MuJoCo's warnings of the
+// step per kind; a bad qpos/qvel/qacc marks the step physics_unstable. A missed object still blocks removals behind
+// it (the truth decides what can be pulled out; Step refuses with Refusal::kBlocked); looking again may detect it.
+// Removal costs follow the suite's cost model, as in the shelf world; looks are free.
 #pragma once
 
 #include <memory>
@@ -34,6 +36,8 @@
 #include "env/mujoco/scene_mjcf.h"
 #include "env/world.h"
 #include "core/random.h"
+#include "env/cost_model.h"
+#include "env/world_registry.h"
 #include "inference/catalog.h"
 
 namespace rummage {
@@ -52,7 +56,10 @@ struct MujocoWorldOptions {
   int shelves_per_unit = 1;       // 1: a cupboard per container; 2-3: stacked into shelf units (LayoutScene)
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
   double confusion_rate = 0.0;
-  bool IsValid(std::string* error) const;
+  int max_contacts = 0;           // MuJoCo's contact buffer; 0 = sized by the number of objects
+  CostModel cost_model = CostModel::kUnit;
+  // field (optional) gets the name of the offending option, as a suite's "mujoco" block spells it.
+  bool IsValid(std::string* error, std::string* field = nullptr) const;
 };
 
 class MujocoWorld final : public World {
@@ -64,27 +71,33 @@ class MujocoWorld final : public World {
 
   // Rebuilds the whole state (poses, velocities, what has been seen, the detector's generator) deterministically
   // from the seed.
-  void Reset(uint64_t seed);
+  void Reset(uint64_t seed) override;
 
   int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
   const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   StepResult Step(const Action& action) override;
   double ActionCost(const Action& action) const override;
   std::vector<int> RemovableObjects(int container) const override;
-
-  bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
   // nothing but the robot's pose and the last frame.
-  std::vector<int> VisibleObjects(int c);
+  std::vector<int> ObjectsInView(int c) override;
+  void SetFrameListener(FrameListener* listener) override { listener_ = listener; }
+
+  bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   int ObjectOfGeom(int geom) const { return object_of_geom_[static_cast<size_t>(geom)]; }
   const mjModel* model() const { return model_.get(); }
   const Frame& last_frame() const { return frame_; }  // what the last look rendered
   const mjData* data() const { return data_.get(); }
-  // Advances the physics by n steps (for settling tests and benchmarks).
+  // For tests that break the physics on purpose (e.g. a NaN velocity).
+  mjData* mutable_data() { return data_.get(); }
+  // Advances the physics by n steps, handing each to the frame listener.
   void Simulate(int steps);
 
  private:
-  Observation Look(int container, nlohmann::json* info);
+  Observation Look(int container, StepInfo* info);
+  void StepPhysics();
+  // Object o's domain box moved with its body since the scene was built.
+  Box3 CurrentBox(int o) const;
   // Slides object o out of its cupboard's opening, then puts it down on the side table; returns how far any other
   // object moved meanwhile (metres).
   double CarryOut(int o);
@@ -109,6 +122,11 @@ class MujocoWorld final : public World {
   int robot_camera_ = -1;
   int camera_ = -1;  // of the last render
   int removed_count_ = 0;
+  FrameListener* listener_ = nullptr;
 };
+
+// "mujoco": suites give a "mujoco" block (docs/formats.md); "cost_model" is honoured. Loads the catalog's object
+// library once; worlds render through a headless EGL context made per thread on first use.
+void RegisterMujocoWorld(WorldRegistry& registry);
 
 }  // namespace rummage

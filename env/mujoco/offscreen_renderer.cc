@@ -12,7 +12,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
                          std::to_string(model->vis.global.offheight) + " is smaller than the requested " +
                          std::to_string(width) + "x" + std::to_string(height) + " frame");
   }
-  // Metric depth from the buffer needs the clip planes MuJoCo uses (design notes §4).
+  // Metric depth from the buffer needs the clip planes MuJoCo uses: znear and zfar scaled by the model extent.
   znear_ = model->vis.map.znear * model->stat.extent;
   zfar_ = model->vis.map.zfar * model->stat.extent;
   mjv_defaultScene(&scene_);

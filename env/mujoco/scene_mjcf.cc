@@ -132,7 +132,9 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-      40 * (domain.objects.size() + 10), 10 * (domain.objects.size() + 10), options.offscreen_width,
+      40 * (domain.objects.size() + 10),
+      options.max_contacts > 0 ? static_cast<size_t>(options.max_contacts) : 10 * (domain.objects.size() + 10),
+      options.offscreen_width,
       options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
     xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.container_origins[c],

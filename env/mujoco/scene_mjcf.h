@@ -45,9 +45,10 @@ Eigen::Vector3d SideTableSlot(int k);
 struct SceneOptions {
   int offscreen_width = 640, offscreen_height = 480;  // sizes the offscreen buffer
   // UrdfToMjcf's output, or empty: adds the robot's bodies and actuators, its geoms kept out of collisions (it is
-  // placed kinematically until the arm motion issue).
+  // placed kinematically).
   std::string robot_mjcf;
   int shelves_per_unit = 1;  // see LayoutScene
+  int max_contacts = 0;      // MuJoCo's contact buffer (nconmax); 0 = sized by the number of objects
 };
 
 // Objects are their library assets scaled by a common factor so that their footprints are kClearance narrower than

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "core/front_view.h"
 
 namespace rummage {
@@ -14,22 +15,54 @@ FrontViewGrid GridOf(const ContainerGeometry& c) {
 
 }  // namespace
 
-ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options)
-    : domain_(domain),
-      options_(options),
-      removed_(domain.objects.size(), false),
-      seen_(domain.objects.size(), false) {
+bool ShelfWorldOptions::IsValid(std::string* error, std::string* field) const {
+  if (!(look_cost >= 0.0 && look_cost <= 1000.0)) {
+    *error = "look_cost must be in [0, 1000]";
+    if (field != nullptr) *field = "look_cost";
+    return false;
+  }
+  return true;
+}
+
+ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options) : domain_(domain), options_(options) {
+  std::string error, field;
+  if (!options_.IsValid(&error, &field)) throw InputError("shelf world options", field, error);
+  Reset(0);
+}
+
+void ShelfWorld::Reset(uint64_t /*seed*/) {
+  removed_.assign(domain_.objects.size(), false);
+  seen_.assign(domain_.objects.size(), false);
+  reported_depth_.clear();
   for (const ContainerGeometry& c : domain_.containers) {
-    const FrontViewGrid grid = GridOf(c);
-    reported_depth_.emplace_back(static_cast<size_t>(grid.nx), 0.0);
+    reported_depth_.emplace_back(static_cast<size_t>(GridOf(c).nx), 0.0);
   }
 }
 
 double ShelfWorld::ActionCost(const Action& action) const {
   if (action.kind == Action::Kind::kLook) return options_.look_cost;
-  if (options_.cost_model == ShelfWorldOptions::CostModel::kUnit) return 1.0;
   if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
-  return 0.5 + 50.0 * domain_.objects[static_cast<size_t>(action.object)].box.Volume();
+  return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
+}
+
+std::vector<int> ShelfWorld::ObjectsInView(int c) {
+  const ContainerGeometry& geometry = domain_.containers[static_cast<size_t>(c)];
+  const std::vector<int> ids = domain_.ObjectsIn(c);
+  std::vector<Box3> boxes;
+  std::vector<bool> ignore;
+  for (int id : ids) {
+    boxes.push_back(domain_.objects[static_cast<size_t>(id)].box);
+    ignore.push_back(removed_[static_cast<size_t>(id)]);
+  }
+  std::vector<bool> hit(ids.size(), false);
+  for (const RayHit& h : CastFrontRays(GridOf(geometry), boxes, ignore)) {
+    if (h.box >= 0) hit[static_cast<size_t>(h.box)] = true;
+  }
+  std::vector<int> visible;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    if (hit[i]) visible.push_back(ids[i]);
+  }
+  return visible;
 }
 
 std::vector<int> ShelfWorld::RemovableObjects(int container) const {
@@ -40,20 +73,26 @@ StepResult ShelfWorld::Step(const Action& action) {
   StepResult result;
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
-      return StepResult{false, "look: no such container", {}, 0.0};
+      return StepResult::Refused(Refusal::kNoSuchContainer, "look: no such container");
     }
     result.observation = View(action.container);
     result.cost = options_.look_cost;
   } else {
-    const std::string error = domain_.RemovalError(action.object, seen_, removed_);
-    if (!error.empty()) return StepResult{false, "remove: " + error, {}, 0.0};
+    std::string why;
+    const Refusal refusal = domain_.RemovalRefusal(action.object, seen_, removed_, &why);
+    if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
     result.cost = ActionCost(action);
     removed_[static_cast<size_t>(action.object)] = true;
     // The robot watches the container while it takes the object out: what the removal uncovers is observed.
     result.observation = View(domain_.objects[static_cast<size_t>(action.object)].container);
   }
-  result.done = ReportsType(result.observation, domain_.target_type);
-  result.info["new_objects"] = result.observation.objects.size();
+  int visible = 0;
+  for (int id : domain_.ObjectsIn(action.kind == Action::Kind::kLook
+                                      ? action.container
+                                      : domain_.objects[static_cast<size_t>(action.object)].container)) {
+    visible += seen_[static_cast<size_t>(id)] && !removed_[static_cast<size_t>(id)] ? 1 : 0;
+  }
+  result.info.visible_objects = visible;  // every seen object stays in view until removed
   return result;
 }
 
@@ -105,6 +144,42 @@ Observation ShelfWorld::View(int c) {
     i = end;
   }
   return observation;
+}
+
+namespace {
+
+class ShelfWorldFactory final : public WorldFactory {
+ public:
+  explicit ShelfWorldFactory(const ShelfWorldOptions& options) : options_(options) {}
+  const std::string& name() const override { return name_; }
+  std::unique_ptr<World> Create(const Domain& domain) const override {
+    return std::make_unique<ShelfWorld>(domain, options_);
+  }
+  nlohmann::json Describe() const override {
+    return {{"name", name_}, {"cost_model", CostModelName(options_.cost_model)}, {"look_cost", options_.look_cost}};
+  }
+
+ private:
+  std::string name_ = "shelf";
+  ShelfWorldOptions options_;
+};
+
+}  // namespace
+
+void RegisterShelfWorld(WorldRegistry& registry) {
+  registry.Register({"shelf", "The geometric shelf world of the paper's Section IV: exact geometry, front-view occlusion",
+                     [](const WorldConfig& config) -> std::unique_ptr<WorldFactory> {
+                       ShelfWorldOptions options;
+                       options.cost_model = config.cost_model;
+                       if (config.options != nullptr) {
+                         const JsonField block(*config.options, config.suite_path, "shelf");
+                         block.ExpectOnlyKeys({"look_cost"});
+                         if (block.Has("look_cost")) options.look_cost = block["look_cost"].AsFiniteDouble();
+                         std::string error, field;
+                         if (!options.IsValid(&error, &field)) block[field].Fail(error);
+                       }
+                       return std::make_unique<ShelfWorldFactory>(options);
+                     }});
 }
 
 }  // namespace rummage

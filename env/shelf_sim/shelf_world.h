@@ -3,30 +3,37 @@
 // (no other object overlapping its x range closer to the opening) can be removed.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "env/cost_model.h"
 #include "env/domain.h"
 #include "env/world.h"
+#include "env/world_registry.h"
 
 namespace rummage {
 
 struct ShelfWorldOptions {
-  // Cost of a removal: "unit" = 1 per item moved (the paper's measure); "volume" = 0.5 + 50 * volume in m^3
-  // (a pot costs about twice a cup), for cost-aware policies.
-  enum class CostModel { kUnit, kVolume };
-  CostModel cost_model = CostModel::kUnit;
-  double look_cost = 0.0;  // looks are free in the paper's experiment (manipulation dominates)
+  CostModel cost_model = CostModel::kUnit;  // what a removal costs (env/cost_model.h)
+  double look_cost = 0.0;  // per look, in [0, 1000]; looks are free in the paper's experiment (manipulation dominates)
+  // field (optional) gets the name of the offending option.
+  bool IsValid(std::string* error, std::string* field = nullptr) const;
 };
 
 class ShelfWorld final : public World {
  public:
+  // Throws InputError on invalid options.
   ShelfWorld(const Domain& domain, const ShelfWorldOptions& options);
+
+  // The shelf world has no randomness: every seed gives the domain as generated, nothing seen yet.
+  void Reset(uint64_t seed) override;
 
   int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
   const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   StepResult Step(const Action& action) override;
   double ActionCost(const Action& action) const override;
   std::vector<int> RemovableObjects(int container) const override;
+  std::vector<int> ObjectsInView(int container) override;
 
   bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
@@ -40,5 +47,8 @@ class ShelfWorld final : public World {
   std::vector<bool> removed_, seen_;
   std::vector<std::vector<double>> reported_depth_;  // per container, per line of sight: free space reported so far
 };
+
+// "shelf": suites may give a "shelf" block with "look_cost"; "cost_model" is honoured.
+void RegisterShelfWorld(WorldRegistry& registry);
 
 }  // namespace rummage

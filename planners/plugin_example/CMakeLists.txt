@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(rummage_example_plugin LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(rummage 0.1 REQUIRED)
+find_package(rummage 0.2 REQUIRED)
 add_library(rummage_example_plugin MODULE nearest_container_policy.cc)
 target_link_libraries(rummage_example_plugin PRIVATE rummage::planners)
 # Only for Rummage's own test of the ABI check: pretend to be built for another plugin ABI.

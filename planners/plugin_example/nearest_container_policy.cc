@@ -12,24 +12,23 @@ class NearestFirstPolicy final : public rummage::Policy {
  public:
   explicit NearestFirstPolicy(double min_probability) : min_probability_(min_probability) {}
 
-  std::vector<double> Predictions(rummage::SearchContext& context) override {
+  rummage::Decision Choose(rummage::SearchContext& context) override {
+    // Algorithm 1's P(target in c) per container; returned with the decision, so the runner records it too.
     std::vector<double> p;
     for (int c = 0; c < context.belief.num_containers(); ++c) {
       p.push_back(context.belief.container(c).Estimate(context.rng).p_in[static_cast<size_t>(context.target_type)]);
     }
-    return p;
-  }
-
-  rummage::Action Choose(rummage::SearchContext& context) override {
-    const std::vector<double> p = Predictions(context);
     int fallback = -1;
     for (int c = 0; c < context.world.num_containers(); ++c) {
-      const std::vector<int> removable = context.world.RemovableObjects(c);
+      const std::vector<int> removable = context.RemovableObjects(c);
       if (removable.empty()) continue;
       if (fallback < 0) fallback = removable.front();
-      if (p[static_cast<size_t>(c)] >= min_probability_) return rummage::Action::Remove(removable.front());
+      if (p[static_cast<size_t>(c)] >= min_probability_) {
+        return rummage::Decision::Act(rummage::Action::Remove(removable.front()), std::move(p));
+      }
     }
-    return fallback >= 0 ? rummage::Action::Remove(fallback) : rummage::Action::Look(0);
+    if (fallback < 0) return rummage::Decision::GiveUp("nothing left to take out", std::move(p));
+    return rummage::Decision::Act(rummage::Action::Remove(fallback), std::move(p));
   }
 
  private:

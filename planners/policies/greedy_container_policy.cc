@@ -13,17 +13,13 @@ class GreedyContainerPolicy final : public SamplingPolicy {
  public:
   GreedyContainerPolicy(const PolicyParams& params, bool geometric) : SamplingPolicy(params), geometric_(geometric) {}
 
-  // Sim takes the posterior theta of the target as its P(target in c) (paper Sec. IV), so that is what its
-  // calibration records.
-  std::vector<double> Predictions(SearchContext& context) override {
-    return geometric_ ? TargetProbability(context) : TargetTheta(context);
-  }
-
-  Action Choose(SearchContext& context) override {
+  Decision Choose(SearchContext& context) override {
+    // Sim takes the posterior theta of the target as its P(target in c) (paper Sec. IV), so that is what its
+    // decisions report.
+    std::vector<double> all = geometric_ ? TargetProbability(context) : TargetTheta(context);
     std::vector<int> candidates = geometric_ ? ContainersWithRemovableObjects(context) : NonEmptyContainers(context);
     if (candidates.empty()) candidates = ContainersWithRemovableObjects(context);
-    if (candidates.empty()) return Action::Look(0);
-    const std::vector<double> all = Predictions(context);
+    if (candidates.empty()) return Decision::GiveUp("no container has an object that can be taken out", std::move(all));
     std::vector<double> scores;
     for (int c : candidates) scores.push_back(all[static_cast<size_t>(c)]);
     int chosen = ArgmaxWithRandomTies(scores, context.rng);
@@ -34,7 +30,8 @@ class GreedyContainerPolicy final : public SamplingPolicy {
       for (size_t i = 0; i < candidates.size(); ++i) scores[i] = theta[static_cast<size_t>(candidates[i])];
       chosen = ArgmaxWithRandomTies(scores, context.rng);
     }
-    return Action::Remove(LargestFrontObject(context, candidates[static_cast<size_t>(chosen)]));
+    const Action action = Action::Remove(LargestFrontObject(context, candidates[static_cast<size_t>(chosen)]));
+    return Decision::Act(action, std::move(all));
   }
 
  private:

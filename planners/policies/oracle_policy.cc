@@ -40,16 +40,18 @@ class OraclePolicy final : public Policy {
     next_ = 0;
   }
 
-  Action Choose(SearchContext& context) override {
+  Decision Choose(SearchContext& context) override {
     while (next_ < plan_.size()) {
       const int object = plan_[next_++];
       const int c = context.truth->objects[static_cast<size_t>(object)].container;
-      const std::vector<int> removable = context.world.RemovableObjects(c);
-      if (std::find(removable.begin(), removable.end(), object) != removable.end()) return Action::Remove(object);
+      const std::vector<int> removable = context.RemovableObjects(c);
+      if (std::find(removable.begin(), removable.end(), object) != removable.end()) {
+        return Decision::Act(Action::Remove(object));
+      }
     }
     // The plan is exhausted only if the world disagrees with the truth it was given; move anything.
-    for (int c : ContainersWithRemovableObjects(context)) return Action::Remove(LargestFrontObject(context, c));
-    return Action::Look(0);
+    for (int c : ContainersWithRemovableObjects(context)) return Decision::Act(Action::Remove(LargestFrontObject(context, c)));
+    return Decision::GiveUp("nothing left to move");
   }
 
   // reachable: whether any line of sight meets the target at all.

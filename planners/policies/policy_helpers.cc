@@ -9,7 +9,7 @@ namespace rummage {
 std::vector<int> ContainersWithRemovableObjects(const SearchContext& context) {
   std::vector<int> containers;
   for (int c = 0; c < context.world.num_containers(); ++c) {
-    if (!context.world.RemovableObjects(c).empty()) containers.push_back(c);
+    if (!context.RemovableObjects(c).empty()) containers.push_back(c);
   }
   return containers;
 }
@@ -25,7 +25,7 @@ std::vector<int> NonEmptyContainers(SearchContext& context) {
 int LargestFrontObject(const SearchContext& context, int container) {
   int best = -1;
   double best_area = -1.0;
-  for (int id : context.world.RemovableObjects(container)) {
+  for (int id : context.RemovableObjects(container)) {
     const SeenObject* seen = context.belief.Find(id);
     if (seen == nullptr) continue;
     const double area = (seen->box.max[0] - seen->box.min[0]) * (seen->box.max[2] - seen->box.min[2]);

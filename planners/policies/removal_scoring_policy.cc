@@ -20,14 +20,12 @@ class RemovalScoringPolicy final : public SamplingPolicy {
   RemovalScoringPolicy(const PolicyParams& params, bool information_gain)
       : SamplingPolicy(params), information_gain_(information_gain) {}
 
-  std::vector<double> Predictions(SearchContext& context) override { return TargetProbability(context, true); }
-
-  Action Choose(SearchContext& context) override {
-    const std::vector<double> presence = TargetProbability(context, true);
+  Decision Choose(SearchContext& context) override {
+    std::vector<double> presence = TargetProbability(context, true);
     std::vector<int> objects;
     std::vector<double> scores, fallback;
     for (int c = 0; c < context.world.num_containers(); ++c) {
-      for (int id : context.world.RemovableObjects(c)) {
+      for (int id : context.RemovableObjects(c)) {
         const double cost = std::max(context.world.ActionCost(Action::Remove(id)), 1e-9);
         double value = 0.0;
         if (presence[static_cast<size_t>(c)] > 0.0) {
@@ -46,16 +44,16 @@ class RemovalScoringPolicy final : public SamplingPolicy {
         fallback.push_back(presence[static_cast<size_t>(c)] / cost);
       }
     }
-    if (objects.empty()) return Action::Look(0);
+    if (objects.empty()) return Decision::GiveUp("no object can be taken out", std::move(presence));
     int chosen = ArgmaxWithRandomTies(scores, context.rng);
     if (scores[static_cast<size_t>(chosen)] <= 1e-12) {
       // Rank containers by presence, then take that container's largest front object.
       chosen = ArgmaxWithRandomTies(fallback, context.rng);
       const SeenObject* seen = context.belief.Find(objects[static_cast<size_t>(chosen)]);
       const int front = seen ? LargestFrontObject(context, seen->container) : -1;
-      if (front >= 0) return Action::Remove(front);
+      if (front >= 0) return Decision::Act(Action::Remove(front), std::move(presence));
     }
-    return Action::Remove(objects[static_cast<size_t>(chosen)]);
+    return Decision::Act(Action::Remove(objects[static_cast<size_t>(chosen)]), std::move(presence));
   }
 
  private:

@@ -12,12 +12,12 @@ class SystematicPolicy final : public Policy {
     for (int c = 0; c < context.world.num_containers(); ++c) order_.push_back(c);
     for (size_t i = order_.size(); i > 1; --i) std::swap(order_[i - 1], order_[context.rng.Below(i)]);
   }
-  Action Choose(SearchContext& context) override {
+  Decision Choose(SearchContext& context) override {
     for (int c : order_) {
       const int object = LargestFrontObject(context, c);
-      if (object >= 0) return Action::Remove(object);
+      if (object >= 0) return Decision::Act(Action::Remove(object));
     }
-    return Action::Look(0);  // nothing left to move anywhere
+    return Decision::GiveUp("nothing left to move anywhere");
   }
   PosteriorOptions posterior_options() const override {
     PosteriorOptions options = Policy::posterior_options();

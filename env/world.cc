@@ -1,0 +1,17 @@
+#include "env/world.h"
+
+namespace rummage {
+
+const char* RefusalName(Refusal refusal) {
+  switch (refusal) {
+    case Refusal::kNone: return "none";
+    case Refusal::kNoSuchContainer: return "no_such_container";
+    case Refusal::kNoSuchObject: return "no_such_object";
+    case Refusal::kAlreadyRemoved: return "already_removed";
+    case Refusal::kNotSeen: return "not_seen";
+    case Refusal::kBlocked: return "blocked";
+  }
+  return "unknown";
+}
+
+}  // namespace rummage

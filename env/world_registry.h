@@ -1,0 +1,65 @@
+// Name -> world kind, as policies have their registry: a suite names its world and gives it an options block; the
+// kind validates the block into its typed options and returns a factory that builds worlds on domains. The runner
+// and the suite hold only the factory and never name a concrete world. Built-in kinds are registered explicitly
+// (RegisterShelfWorld in env/shelf_sim, RegisterMujocoWorld in env/mujoco), so a program that runs only shelf
+// suites need not link MuJoCo.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/json_io.h"
+#include "env/cost_model.h"
+#include "env/domain.h"
+#include "env/world.h"
+#include "inference/catalog.h"
+
+namespace rummage {
+
+// What a suite gives a world kind to configure itself from.
+struct WorldConfig {
+  std::string suite_path;            // for errors and for paths relative to the suite file
+  const nlohmann::json* options;     // the suite's block named after the world (e.g. "mujoco"); nullptr if absent
+  CostModel cost_model = CostModel::kUnit;
+  const Catalog* catalog = nullptr;
+  std::string catalog_path;          // the catalog file, for assets named relative to it
+};
+
+// A world kind with validated, typed options. Create is called from several threads at once.
+class WorldFactory {
+ public:
+  virtual ~WorldFactory() = default;
+  virtual const std::string& name() const = 0;
+  // A world on the domain (which must outlive it), already Reset(0). Throws InputError on a domain the world
+  // cannot build.
+  virtual std::unique_ptr<World> Create(const Domain& domain) const = 0;
+  // The text of any further files the results depend on (assets, robot), for the suite hash; "" if none.
+  virtual std::string DependencyText() const { return ""; }
+  // For the run's context.json: the options in force, renderer, versions.
+  virtual nlohmann::json Describe() const = 0;
+};
+
+struct WorldInfo {
+  std::string name;
+  std::string description;
+  // Validates config (throws InputError naming the suite file and field) and returns the factory.
+  std::function<std::unique_ptr<WorldFactory>(const WorldConfig&)> configure;
+};
+
+class WorldRegistry {
+ public:
+  // Throws InputError(origin, name, ...) on an empty name, no configure function or a duplicate name.
+  void Register(WorldInfo info, const std::string& origin = "built-in");
+  const WorldInfo* Find(const std::string& name) const;
+  // Throws InputError(source, field, "unknown world ... (known: ...)").
+  const WorldInfo& Require(const std::string& name, const std::string& source, const std::string& field) const;
+  const std::vector<WorldInfo>& worlds() const { return worlds_; }
+
+ private:
+  std::vector<WorldInfo> worlds_;
+};
+
+}  // namespace rummage

@@ -1,0 +1,70 @@
+// One episode loop for the runner, the demos and the tests: look into every container, then let the policy decide
+// and the world act until the task reports the target, the removal budget runs out, or the policy gives up.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/random.h"
+#include "env/search_task.h"
+#include "env/world.h"
+#include "planners/episode_observer.h"
+#include "planners/policy.h"
+#include "planners/search_belief.h"
+
+namespace rummage {
+
+enum class EpisodeStatus {
+  kFound,            // the target was reported and is real
+  kFalseDetection,   // a noisy detector reported a target that is not one
+  kBudget,           // max_removals reached
+  kGaveUp,           // the policy had nothing left to try
+  kStalled,          // kMaxEmptyLooks looks in a row showed nothing new
+  kPolicyError,      // kMaxRefusals actions refused
+  kPolicyFailure,    // the policy threw
+  kPhysicsUnstable,  // the simulation diverged; the trial's numbers are void
+};
+// The trial record's spelling: "found", "false_detection", "budget", "gave_up", "stalled", "policy_error",
+// "policy_failure", "physics_unstable".
+const char* EpisodeStatusName(EpisodeStatus status);
+// false for an unknown name.
+bool ParseEpisodeStatus(const std::string& name, EpisodeStatus* status);
+
+struct EpisodeOptions {
+  int max_removals = 200;  // >= 1
+  double planning_budget_s = std::numeric_limits<double>::infinity();  // per decision, > 0; see SearchContext
+  const Domain* ground_truth = nullptr;  // handed to policies that need_ground_truth(), never to others
+  bool IsValid(std::string* error) const;
+};
+
+struct EpisodeResult {
+  EpisodeStatus status = EpisodeStatus::kFound;
+  std::string detail;  // why it ended, for people (the give-up reason, the refusal, the exception)
+  struct Removal {
+    int object = -1;
+    int container = -1;
+  };
+  std::vector<Removal> removals;  // in order
+  int looks = 0;
+  double cost = 0.0;
+  int refusals = 0;
+  std::map<std::string, int> refusals_by_kind;  // RefusalName -> count
+  double max_disturbance_m = 0.0;
+  double sim_time = 0.0;  // simulated seconds at the end (0 in worlds without time)
+  std::map<std::string, int> physics_warnings;
+  std::vector<double> planning_ms;  // wall-clock per decision (the policy's Choose only)
+
+  int containers_visited() const;
+};
+
+// Stop an episode whose policy keeps asking for refused actions (kMaxRefusals in a row), or keeps looking without
+// seeing anything new.
+constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
+
+// The world must be freshly Reset and the belief new. observer may be nullptr. Throws only what the world throws.
+EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, const SearchTask& task, Rng& rng,
+                         const EpisodeOptions& options, EpisodeObserver* observer = nullptr);
+
+}  // namespace rummage

@@ -1,0 +1,194 @@
+// The one episode loop (planners/episode.h): what observers see and in which order, how decisions, refusals,
+// give-ups, budgets and failing policies end an episode, and that watching an episode changes nothing in it.
+#include "planners/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "env/kitchen_domains.h"
+#include "env/shelf_sim/shelf_world.h"
+#include "planners/policy_registry.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+using testing::KitchenCatalog;
+using testing::KitchenPrior;
+const auto Type = testing::KitchenType;
+
+// A detergent carton at the front left, the target cup right behind it, a bowl at the back right.
+Domain CupBehindCarton() {
+  Domain d;
+  d.containers.push_back(ContainerGeometry{"c", {0.40, 0.30, 0.30}, 0.02});
+  d.objects.push_back({Type("detergent"), 0, Box3{{0.0, 0.0, 0.0}, {0.14, 0.10, 0.24}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.15, 0.0}, {0.11, 0.23, 0.10}}});
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.20, 0.12, 0.0}, {0.36, 0.28, 0.08}}});
+  d.target_type = Type("cup");
+  return d;
+}
+
+// Writes every event as one line, in order.
+class Transcript final : public EpisodeObserver {
+ public:
+  std::vector<std::string> lines;
+  void OnEpisodeStart(const SearchContext&) override { lines.push_back("start"); }
+  void OnDecision(const SearchContext&, const Decision& d) override {
+    lines.push_back(d.status == Decision::Status::kGiveUp ? "give up" : "decide " + Describe(d.action));
+  }
+  void OnStep(const Action& a, const StepResult& r) override {
+    lines.push_back(std::string(r.ok ? "step " : "refused ") + Describe(a));
+  }
+  void OnEpisodeEnd(const EpisodeResult& r) override { lines.push_back(std::string("end ") + EpisodeStatusName(r.status)); }
+
+ private:
+  static std::string Describe(const Action& a) {
+    return a.kind == Action::Kind::kLook ? "look " + std::to_string(a.container) : "remove " + std::to_string(a.object);
+  }
+};
+
+// A policy that plays a fixed script of decisions, then gives up; or throws what it is told to.
+class ScriptedPolicy final : public Policy {
+ public:
+  explicit ScriptedPolicy(std::vector<Decision> script, std::function<void()> thrower = nullptr)
+      : script_(std::move(script)), thrower_(std::move(thrower)) {}
+  Decision Choose(SearchContext& context) override {
+    refusals_seen.push_back(context.last_refusal);
+    if (thrower_) thrower_();
+    if (next_ < script_.size()) return script_[next_++];
+    return Decision::GiveUp("script over");
+  }
+  std::vector<Refusal> refusals_seen;
+
+ private:
+  std::vector<Decision> script_;
+  size_t next_ = 0;
+  std::function<void()> thrower_;
+};
+
+struct Outcome {
+  EpisodeResult result;
+  std::vector<std::string> transcript;
+};
+
+Outcome RunScripted(Policy& policy, const Domain& domain, int max_removals = 200) {
+  ShelfWorld world(domain, ShelfWorldOptions{});
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy.posterior_options());
+  Rng rng(1);
+  EpisodeOptions options;
+  options.max_removals = max_removals;
+  Transcript transcript;
+  Outcome run{RunEpisode(world, policy, belief, SearchTask(domain.target_type, &domain), rng, options, &transcript), {}};
+  run.transcript = transcript.lines;
+  return run;
+}
+
+TEST(EpisodeTest, AnObserverSeesEveryDecisionAndStepInOrder) {
+  ScriptedPolicy policy({Decision::Act(Action::Remove(1)), Decision::Act(Action::Remove(0))});
+  const Outcome run = RunScripted(policy, CupBehindCarton());
+  EXPECT_EQ(run.transcript,
+            (std::vector<std::string>{"start", "step look 0", "decide remove 1", "refused remove 1", "decide remove 0",
+                                      "step remove 0", "end found"}));
+  EXPECT_EQ(run.result.status, EpisodeStatus::kFound);
+  EXPECT_EQ(run.result.looks, 1);
+  ASSERT_EQ(run.result.removals.size(), 1u);
+  EXPECT_EQ(run.result.removals[0].object, 0);
+  EXPECT_EQ(run.result.refusals, 1);
+  EXPECT_EQ(run.result.refusals_by_kind.at("not_seen"), 1);
+  EXPECT_EQ(run.result.planning_ms.size(), 2u);
+  // The policy was told why its first removal was refused.
+  EXPECT_EQ(policy.refusals_seen, (std::vector<Refusal>{Refusal::kNone, Refusal::kNotSeen}));
+}
+
+TEST(EpisodeTest, AGiveUpEndsTheEpisodeWithItsReason) {
+  ScriptedPolicy policy({});
+  const Outcome run = RunScripted(policy, CupBehindCarton());
+  EXPECT_EQ(run.result.status, EpisodeStatus::kGaveUp);
+  EXPECT_EQ(run.result.detail, "script over");
+  EXPECT_EQ(run.transcript.back(), "end gave_up");
+}
+
+TEST(EpisodeTest, TheBudgetStopsAnEpisode) {
+  ScriptedPolicy policy({Decision::Act(Action::Remove(2))});  // the bowl: the cup stays hidden
+  const Outcome run = RunScripted(policy, CupBehindCarton(), 1);
+  EXPECT_EQ(run.result.status, EpisodeStatus::kBudget);
+  EXPECT_EQ(run.result.removals.size(), 1u);
+}
+
+TEST(EpisodeTest, RefusalsInARowEndTheEpisodeAsAPolicyError) {
+  ScriptedPolicy policy(std::vector<Decision>(kMaxRefusals + 5, Decision::Act(Action::Remove(99))));
+  const Outcome run = RunScripted(policy, CupBehindCarton());
+  EXPECT_EQ(run.result.status, EpisodeStatus::kPolicyError);
+  EXPECT_EQ(run.result.refusals, kMaxRefusals);
+  EXPECT_NE(run.result.detail.find("no such object"), std::string::npos) << run.result.detail;
+}
+
+TEST(EpisodeTest, LookingWithoutSeeingAnythingNewStalls) {
+  ScriptedPolicy policy(std::vector<Decision>(kMaxEmptyLooks + 5, Decision::Act(Action::Look(0))));
+  const Outcome run = RunScripted(policy, CupBehindCarton());
+  EXPECT_EQ(run.result.status, EpisodeStatus::kStalled);
+  EXPECT_EQ(run.result.looks, 1 + kMaxEmptyLooks);
+}
+
+TEST(EpisodeTest, APolicyThatThrowsEndsItsEpisodeNotTheProgram) {
+  ScriptedPolicy standard({}, [] { throw std::runtime_error("out of ideas"); });
+  const Outcome a = RunScripted(standard, CupBehindCarton());
+  EXPECT_EQ(a.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(a.result.detail.find("out of ideas"), std::string::npos);
+  ScriptedPolicy odd({}, [] { throw 42; });
+  const Outcome b = RunScripted(odd, CupBehindCarton());
+  EXPECT_EQ(b.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(b.result.detail.find("not a std::exception"), std::string::npos);
+}
+
+TEST(EpisodeTest, StatusNamesRoundTrip) {
+  for (int i = 0; i <= static_cast<int>(EpisodeStatus::kPhysicsUnstable); ++i) {
+    EpisodeStatus parsed{};
+    ASSERT_TRUE(ParseEpisodeStatus(EpisodeStatusName(static_cast<EpisodeStatus>(i)), &parsed));
+    EXPECT_EQ(static_cast<int>(parsed), i);
+  }
+  EpisodeStatus unused{};
+  EXPECT_FALSE(ParseEpisodeStatus("victory", &unused));
+}
+
+// An observer that reads everything a calibration record needs (the decision's probabilities, the belief).
+class Reader final : public EpisodeObserver {
+ public:
+  size_t pairs = 0, seen = 0;
+  void OnDecision(const SearchContext& context, const Decision& decision) override {
+    pairs += decision.p_target.size();
+    seen += context.belief.seen().size();
+  }
+};
+
+TEST(EpisodeTest, WatchingAnEpisodeChangesNothingInIt) {
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  for (const char* name : {"sim", "sim-geom", "info-gain"}) {
+    const Domain domain = generator.Generate(2013, 3, Type("cup"));
+    const auto run = [&](EpisodeObserver* observer) {
+      const auto policy = registry.Create(name, registry.ValidateParams(name, {{"samples", 60}}, "t", "p"));
+      ShelfWorld world(domain, ShelfWorldOptions{});
+      SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy->posterior_options());
+      Rng rng(9);
+      return RunEpisode(world, *policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{},
+                        observer);
+    };
+    Reader reader;
+    const EpisodeResult watched = run(&reader), alone = run(nullptr);
+    EXPECT_GT(reader.pairs, 0u) << name << ": the policy reports P(target in c) with its decisions";
+    ASSERT_EQ(watched.removals.size(), alone.removals.size()) << name;
+    for (size_t i = 0; i < alone.removals.size(); ++i) EXPECT_EQ(watched.removals[i].object, alone.removals[i].object);
+    EXPECT_EQ(watched.status, alone.status);
+    EXPECT_EQ(watched.planning_ms.size(), alone.planning_ms.size());
+  }
+}
+
+}  // namespace
+}  // namespace rummage
