@@ -11,6 +11,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(BUILD_SHARED_LIBS ON)
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The build tree has the install tree's layout (programs in bin/, libraries in lib/), so build-tree and installed
+# binaries share that one relative RUNPATH. CMake's build-tree RUNPATH would otherwise be padded with ":" (empty
+# entries, which make the loader search the current folder) to leave room for rewriting it at install.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 option(RUMMAGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUMMAGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)

@@ -11,8 +11,9 @@ find_package(Threads REQUIRED)
 if(NOT TARGET rummage_octomap)
   add_library(rummage_octomap INTERFACE)
   target_include_directories(rummage_octomap SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
-  target_link_directories(rummage_octomap INTERFACE ${OCTOMAP_LIBRARY_DIRS})
-  target_link_libraries(rummage_octomap INTERFACE octomap octomath)
+  # Full paths, not a link directory: a system link directory left an empty entry in the binaries' RUNPATH, which
+  # made the loader search the current folder.
+  target_link_libraries(rummage_octomap INTERFACE ${OCTOMAP_LIBRARIES})
 endif()
 
 if(RUMMAGE_BUILD_TESTS)
@@ -29,6 +30,8 @@ find_package(mujoco 2.2 REQUIRED)
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(urdfdom REQUIRED)
+# urdfdom reports problems through console_bridge; the URDF converter captures them (third_party_notes/urdfdom.md).
+find_package(console_bridge REQUIRED)
 # FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images now, videos later.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)

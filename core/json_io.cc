@@ -4,17 +4,28 @@
 #include <limits>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace rummage {
 
 std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file for reading");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  // Read in chunks up to the limit, so that /dev/zero or a huge file is refused instead of filling memory.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes) {
+      throw InputError(path, "", "larger than the " + std::to_string(kMaxInputFileBytes >> 20) + " MiB input limit");
+    }
+  }
+  if (in.bad()) throw InputError(path, "", "read error");
+  return text;
 }
 
 nlohmann::json ReadJsonFile(const std::string& path) {
@@ -62,6 +73,11 @@ void JsonField::ExpectOnlyKeys(const std::vector<std::string>& known) const {
   for (const auto& [key, value] : value_->items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) Fail("unknown field '" + key + "'");
   }
+}
+
+bool JsonField::AsBool() const {
+  if (!value_->is_boolean()) Fail("expected true or false, got " + value_->dump());
+  return value_->get<bool>();
 }
 
 std::string JsonField::AsString() const {

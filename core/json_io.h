@@ -10,7 +10,10 @@
 
 namespace rummage {
 
-// The whole file; throws InputError(path, "", "cannot open ...").
+// Input files (catalogs, priors, suites, domains, models) are refused beyond this size.
+constexpr size_t kMaxInputFileBytes = size_t{64} << 20;
+
+// The whole file; throws InputError(path, "", "cannot open ...") or when it exceeds kMaxInputFileBytes.
 std::string ReadTextFile(const std::string& path);
 // Parses a JSON file; throws InputError naming the file (missing, unreadable, malformed with line/column).
 nlohmann::json ReadJsonFile(const std::string& path);
@@ -35,6 +38,7 @@ class JsonField {
   // Refuses keys outside `known`, so a misspelt option is an error instead of a silent default.
   void ExpectOnlyKeys(const std::vector<std::string>& known) const;
   std::string AsString() const;
+  bool AsBool() const;
   double AsFiniteDouble() const;
   double AsPositiveDouble() const;
   int64_t AsNonNegativeInt() const;

@@ -67,19 +67,23 @@ nlohmann::json Domain::ToJson(const Catalog& catalog) const {
 
 Domain Domain::FromJson(const nlohmann::json& json, const Catalog& catalog, const std::string& source) {
   const JsonField root(json, source);
+  root.ExpectOnlyKeys({"description", "target", "containers", "objects"});
   Domain domain;
   const JsonField target = root["target"];
   domain.target_type = static_cast<int>(catalog.IndexOf(target.AsString(), source, "target"));
   const JsonField containers = root["containers"];
   containers.ExpectArray();
+  if (containers.Size() > kMaxContainers) containers.Fail("more than " + std::to_string(kMaxContainers) + " containers");
   for (size_t c = 0; c < containers.Size(); ++c) {
-    const ContainerDescription description = ContainerDescription::FromJson(containers[c].value(), source);
+    const ContainerDescription description = ContainerDescription::FromJson(containers[c]);
     domain.containers.push_back(description.geometry);
   }
   const JsonField objects = root["objects"];
   objects.ExpectArray();
+  if (objects.Size() > kMaxObjects) objects.Fail("more than " + std::to_string(kMaxObjects) + " objects");
   for (size_t i = 0; i < objects.Size(); ++i) {
     const JsonField o = objects[i];
+    o.ExpectOnlyKeys({"type", "container", "box"});
     DomainObject object;
     object.type = static_cast<int>(catalog.IndexOf(o["type"].AsString(), source, o["type"].path()));
     const int64_t container = o["container"].AsNonNegativeInt();

@@ -20,6 +20,9 @@ struct DomainObject {
 };
 
 struct Domain {
+  // Documented limits of domain files (docs/formats.md).
+  static constexpr size_t kMaxContainers = 100, kMaxObjects = 5000;
+
   std::vector<ContainerGeometry> containers;
   std::vector<DomainObject> objects;  // object id = index
   int target_type = -1;

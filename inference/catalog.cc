@@ -12,12 +12,15 @@ const char* ShapeName(Shape shape) { return shape == Shape::kBox ? "box" : "cyli
 
 Catalog Catalog::FromJson(const nlohmann::json& json, const std::string& source) {
   const JsonField root(json, source);
+  root.ExpectOnlyKeys({"description", "types"});
   const JsonField list = root["types"];
   list.ExpectArray();
   if (list.Size() == 0) list.Fail("expected at least one object type");
+  if (list.Size() > kMaxTypes) list.Fail("more than " + std::to_string(kMaxTypes) + " object types");
   Catalog catalog;
   for (size_t i = 0; i < list.Size(); ++i) {
     const JsonField entry = list[i];
+    entry.ExpectOnlyKeys({"name", "shape", "size", "color", "mjcf"});
     ObjectType type;
     type.name = entry["name"].AsString();
     if (type.name.empty()) entry["name"].Fail("expected a non-empty name");
@@ -36,7 +39,7 @@ Catalog Catalog::FromJson(const nlohmann::json& json, const std::string& source)
     const JsonField size = entry["size"];
     const std::vector<double> values = size.AsFiniteDoubles(3);
     for (size_t k = 0; k < 3; ++k) {
-      if (!(values[k] > 0.0)) size[k].Fail("expected a positive size in metres");
+      if (!(values[k] > 0.0 && values[k] <= kMaxSize)) size[k].Fail("expected a size in (0, 5] metres");
       type.size[k] = values[k];
     }
     if (type.shape == Shape::kCylinder && std::abs(type.size[0] - type.size[1]) > 1e-9) {
@@ -55,6 +58,11 @@ Catalog Catalog::FromJson(const nlohmann::json& json, const std::string& source)
     if (entry.Has("mjcf")) {
       const std::filesystem::path asset = entry["mjcf"].AsString();
       if (asset.empty()) entry["mjcf"].Fail("expected a file path");
+      // Longer names fail inside the file system with an error that names no field.
+      if (asset.string().size() > 4096) entry["mjcf"].Fail("path longer than 4096 characters");
+      for (const auto& part : asset) {
+        if (part.string().size() > 255) entry["mjcf"].Fail("a path component longer than 255 characters");
+      }
       type.mjcf = asset.is_absolute() ? asset.string() : (std::filesystem::path(source).parent_path() / asset).string();
       type.mjcf_as_written = asset.string();
     }

@@ -29,6 +29,10 @@ struct ObjectType {
 
 class Catalog {
  public:
+  // Documented limits (docs/formats.md): a catalog beyond them is refused.
+  static constexpr size_t kMaxTypes = 200;   // the prior's covariance is types x types
+  static constexpr double kMaxSize = 5.0;    // metres, per side
+
   Catalog() = default;
   // Validates every entry; throws InputError (source names the file) on unknown shape, non-positive size,
   // bad colour or duplicate name. Relative "mjcf" paths are resolved against the folder of `source`.

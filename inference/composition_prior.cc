@@ -33,6 +33,9 @@ CompositionPrior CompositionPrior::Create(std::vector<std::string> types, Eigen:
   }
   if (!mu.allFinite()) throw InputError(source, "mu", "non-finite value");
   if (!sigma.allFinite()) throw InputError(source, "sigma", "non-finite value");
+  // Log-ratio means and covariances beyond these make exp() overflow in the posterior: refuse them here.
+  if (mu.cwiseAbs().maxCoeff() > kMaxMu) throw InputError(source, "mu", "values must lie in [-1e3, 1e3]");
+  if (sigma.cwiseAbs().maxCoeff() > kMaxSigma) throw InputError(source, "sigma", "entries must lie in [-1e4, 1e4]");
   const double scale = std::max(1.0, sigma.cwiseAbs().maxCoeff());
   if ((sigma - sigma.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
     throw InputError(source, "sigma", "matrix is not symmetric");
@@ -57,8 +60,12 @@ CompositionPrior CompositionPrior::Create(std::vector<std::string> types, Eigen:
 
 CompositionPrior CompositionPrior::FromJson(const nlohmann::json& json, const std::string& source) {
   const JsonField root(json, source);
+  root.ExpectOnlyKeys({"description", "types", "reference_type", "mu", "sigma", "fit"});
   const JsonField types_field = root["types"];
   types_field.ExpectArray();
+  if (types_field.Size() > kMaxTypes) {
+    types_field.Fail("more than " + std::to_string(kMaxTypes) + " object types (the covariance is types x types)");
+  }
   std::vector<std::string> types;
   for (size_t i = 0; i < types_field.Size(); ++i) types.push_back(types_field[i].AsString());
   if (types.size() < 2) types_field.Fail("expected at least 2 object types");

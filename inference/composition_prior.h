@@ -16,6 +16,9 @@ namespace rummage {
 
 class CompositionPrior {
  public:
+  // Documented limits (docs/formats.md): beyond them a prior file is refused.
+  static constexpr size_t kMaxTypes = 200;  // the covariance is (types - 1)^2
+  static constexpr double kMaxMu = 1e3, kMaxSigma = 1e4;
   // Validates sizes, finiteness, symmetry and positive definiteness; throws InputError(source, field, ...).
   static CompositionPrior Create(std::vector<std::string> types, Eigen::VectorXd mu, Eigen::MatrixXd sigma,
                                  const std::string& source = "<prior>");

@@ -50,8 +50,11 @@ Box3 ReadBox(const JsonField& field) {
 }  // namespace
 
 ContainerDescription ContainerDescription::FromJson(const nlohmann::json& json, const std::string& source) {
-  const JsonField root(json, source);
-  root.ExpectObject();
+  return FromJson(JsonField(json, source));
+}
+
+ContainerDescription ContainerDescription::FromJson(const JsonField& root) {
+  root.ExpectOnlyKeys({"description", "name", "interior", "resolution", "known_free", "known_occupied"});
   ContainerDescription description;
   description.geometry.name = root["name"].AsString();
   const JsonField interior = root["interior"];
@@ -68,7 +71,7 @@ ContainerDescription ContainerDescription::FromJson(const nlohmann::json& json, 
     }
   }
   std::string error;
-  if (!description.geometry.IsValid(&error)) throw InputError(source, "interior", error);
+  if (!description.geometry.IsValid(&error)) interior.Fail(error);
   for (const char* key : {"known_free", "known_occupied"}) {
     if (!root.Has(key)) continue;
     const JsonField list = root[key];

@@ -1,6 +1,8 @@
 // A container's interior as the inference core sees it: a box with a front opening, discretised into cells.
 #pragma once
 
+#include "core/json_io.h"
+
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -30,6 +32,8 @@ struct ContainerDescription {
   std::vector<Box3> known_occupied;  // space taken by observed objects
 
   static ContainerDescription FromJson(const nlohmann::json& json, const std::string& source);
+  // The same for a container inside another file (errors name its path there, e.g. containers[3].interior[1]).
+  static ContainerDescription FromJson(const JsonField& root);
   static ContainerDescription Load(const std::string& path);
 };
 

@@ -9,16 +9,17 @@
 namespace rummage {
 
 bool PriorFitOptions::IsValid(std::string* error) const {
-  if (!(pseudo_count > 0.0) || !std::isfinite(pseudo_count)) {
-    *error = "pseudo_count must be a positive finite number";
+  // Bounds far beyond any sensible value, but small enough that the fitted covariance stays representable.
+  if (!(pseudo_count > 0.0 && pseudo_count <= 100.0)) {
+    *error = "pseudo_count must be in (0, 100]";
     return false;
   }
-  if (!(shrinkage_strength >= 0.0) || !std::isfinite(shrinkage_strength)) {
-    *error = "shrinkage_strength must be a non-negative finite number";
+  if (!(shrinkage_strength >= 0.0 && shrinkage_strength <= 1e6)) {
+    *error = "shrinkage_strength must be in [0, 1e6]";
     return false;
   }
-  if (!(shrinkage_variance > 0.0) || !std::isfinite(shrinkage_variance)) {
-    *error = "shrinkage_variance must be a positive finite number";
+  if (!(shrinkage_variance > 0.0 && shrinkage_variance <= 1e4)) {
+    *error = "shrinkage_variance must be in (0, 1e4]";
     return false;
   }
   return true;

@@ -1,4 +1,6 @@
 #include <dlfcn.h>
+#include <elf.h>
+#include <link.h>
 
 #include "core/error.h"
 #include "planners/plugin.h"
@@ -19,7 +21,21 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
     ::dlclose(handle);
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "not a Rummage plugin: entry point not found");
   }
-  const PluginInfo* info = reinterpret_cast<EntryPoint>(symbol)();
+  // Calling a data symbol of that name would jump into data: check that it is a function first.
+  Dl_info where{};
+  void* entry_info = nullptr;
+  const bool described = ::dladdr1(symbol, &where, &entry_info, RTLD_DL_SYMENT) != 0 && entry_info != nullptr;
+  const auto* entry = static_cast<const ElfW(Sym)*>(entry_info);
+  if (!described || ELF64_ST_TYPE(entry->st_info) != STT_FUNC) {
+    ::dlclose(handle);
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "not a Rummage plugin: the entry point is not a function");
+  }
+  const PluginInfo* info = nullptr;
+  try {
+    info = reinterpret_cast<EntryPoint>(symbol)();
+  } catch (...) {
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "the plugin's entry point threw");
+  }
   if (info == nullptr || info->register_policies == nullptr) {
     ::dlclose(handle);
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "plugin returned no registration function");
@@ -33,7 +49,7 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
   }
   // Register into a scratch registry first so a duplicate name leaves the real one untouched.
   PolicyRegistry staged;
-  for (const PolicyInfo& existing : registry.policies()) staged.Register(existing);
+  for (const PolicyInfo& existing : registry.policies()) staged.Register(existing, registry.OriginOf(existing.name));
   const size_t before = staged.policies().size();
   try {
     info->register_policies(&staged);
@@ -42,6 +58,9 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
                                           "' registers a duplicate or invalid policy (" + e.what() + ")");
   } catch (const std::exception& e) {
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, std::string("plugin registration failed: ") + e.what());
+  } catch (...) {
+    throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT,
+                     "plugin registration failed: it threw something that is not a std::exception");
   }
   for (size_t i = before; i < staged.policies().size(); ++i) registry.Register(staged.policies()[i], path);
 }

@@ -9,9 +9,18 @@ namespace rummage {
 void PolicyRegistry::Register(PolicyInfo info, const std::string& origin) {
   if (info.name.empty() || !info.create) throw InputError(origin, "policy", "a policy needs a name and a factory");
   if (Find(info.name) != nullptr) {
-    throw InputError(origin, info.name, "duplicate policy name (already registered)");
+    throw InputError(origin, info.name, "duplicate policy name (already registered by " + OriginOf(info.name) + ")");
   }
   policies_.push_back(std::move(info));
+  origins_.push_back(origin);
+}
+
+const std::string& PolicyRegistry::OriginOf(const std::string& name) const {
+  static const std::string kUnknown = "nobody";
+  for (size_t i = 0; i < policies_.size(); ++i) {
+    if (policies_[i].name == name) return origins_[i];
+  }
+  return kUnknown;
 }
 
 const PolicyInfo* PolicyRegistry::Find(const std::string& name) const {
@@ -72,7 +81,16 @@ PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohm
 std::unique_ptr<Policy> PolicyRegistry::Create(const std::string& name, const PolicyParams& params) const {
   const PolicyInfo* info = Find(name);
   if (info == nullptr) throw InputError("policy", name, "unknown policy");
-  return info->create(params);
+  std::unique_ptr<Policy> policy;
+  try {
+    policy = info->create(params);
+  } catch (const std::exception& e) {
+    throw InputError(OriginOf(name), name, std::string("the policy's factory threw: ") + e.what());
+  } catch (...) {
+    throw InputError(OriginOf(name), name, "the policy's factory threw something that is not a std::exception");
+  }
+  if (!policy) throw InputError(OriginOf(name), name, "the policy's factory returned no policy");
+  return policy;
 }
 
 }  // namespace rummage

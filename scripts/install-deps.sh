@@ -13,7 +13,7 @@ PACKAGES=(
   # tests and micro-benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # MuJoCo world, headless EGL rendering (Mesa llvmpipe on CPU-only machines), robot models, planning
-  libmujoco-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 liburdfdom-dev libompl-dev
+  libmujoco-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 liburdfdom-dev libconsole-bridge-dev libompl-dev
   # videos
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # plots

@@ -8,7 +8,7 @@ out="${1:-results}"
 bash scripts/install-deps.sh
 cmake --preset default
 cmake --build --preset default -j "$(nproc)" --target rummage
-rummage=build/default/cli/rummage
+rummage=build/default/bin/rummage
 "$rummage" bench run benchmark/suites/paper-fig4.json -o "$out/fig4"
 "$rummage" bench report "$out/fig4"
 "$rummage" demo cups-cans -o "$out/cups-cans"

@@ -52,7 +52,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCatalog{"UnknownShape", R"({"types":[{"name":"a","shape":"cone","size":[1,1,1],"color":[0,0,0]}]})",
                    "types[0].shape", "unknown shape"},
         BadCatalog{"NegativeSize", R"({"types":[{"name":"a","shape":"box","size":[1,-1,1],"color":[0,0,0]}]})",
-                   "types[0].size[1]", "positive"},
+                   "types[0].size[1]", "expected a size in (0, 5] metres"},
         BadCatalog{"DuplicateName",
                    R"({"types":[{"name":"a","shape":"box","size":[1,1,1],"color":[0,0,0]},
                                 {"name":"a","shape":"box","size":[1,1,1],"color":[0,0,0]}]})",

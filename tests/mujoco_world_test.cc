@@ -94,7 +94,9 @@ TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
   world.Reset(0);
   for (int c = 0; c < world.num_containers(); ++c) {
     const StepResult look = world.Step(Action::Look(c));
-    if (!domain.ObjectsIn(c).empty()) EXPECT_FALSE(look.observation.objects.empty()) << "shelf " << c;
+    if (!domain.ObjectsIn(c).empty()) {
+      EXPECT_FALSE(look.observation.objects.empty()) << "shelf " << c;
+    }
     for (const ObjectSighting& s : look.observation.objects) EXPECT_EQ(s.container, c);
   }
 }

@@ -196,7 +196,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "<mujoco><worldbody><geom type='box' size='1 1 1'/><body><freejoint/>" GOOD_GEOM
                  "</body></worldbody></mujoco>",
                  "geom 0", "must belong to the body"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test) { return std::string(test.param.name); });
 
 TEST(ObjectLibraryTest, MissingAssetsNameTheCatalogField) {
   testing::ExpectInputError([] { LoadObjectAsset("/nonexistent/cup.xml", KitchenCatalog().type(0)); },

@@ -104,7 +104,7 @@ TEST(UrdfToMjcfTest, MatchesThePublishedPr2Geometry) {
 
 TEST(UrdfToMjcfTest, BadInputNamesTheFileAndField) {
   const std::string broken = testing::WriteTempFile("broken.urdf", "<robot name='x'><link name='a'/><joint name='j' type='revolute'>");
-  testing::ExpectInputError([&] { UrdfToMjcf(broken, kExtras); }, {broken, "urdfdom cannot parse it"});
+  testing::ExpectInputError([&] { UrdfToMjcf(broken, kExtras); }, {broken, "robot: urdfdom: Error reading Element value"});
   const std::string bad_extras = testing::WriteTempFile("extras.json", R"({"camera": {"name": "c", "link": "nose",
       "horizontal_fov_deg": 57, "width": 640, "height": 480}})");
   testing::ExpectInputError([&] { UrdfToMjcf(kUrdf, bad_extras); }, {kUrdf, "camera.link", "nose"});

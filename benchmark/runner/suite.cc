@@ -113,6 +113,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
     policy.label = entry.Has("label") ? entry["label"].AsString() : policy.name;
     policy.params = entry.Has("params") ? entry["params"].value() : nlohmann::json();
     policy.values = registry.ValidateParams(policy.name, policy.params, path, entry.path() + ".params");
+    registry.Create(policy.name, policy.values);  // a plugin whose factory fails is refused now, not in trial 1
     for (const SuitePolicy& other : suite.policies) {
       if (other.label == policy.label) {
         entry.Fail("two policies share the label '" + policy.label + "'; give each entry its own \"label\"");
@@ -133,6 +134,9 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
     target.label = entry.Has("label") ? entry["label"].AsString() : target.name;
     for (const SuiteTarget& other : suite.targets) {
       if (other.type == target.type) entry["type"].Fail("target '" + target.name + "' is listed twice");
+      if (other.label == target.label) {
+        entry.Fail("two targets share the label '" + target.label + "' (their figures would overwrite each other)");
+      }
     }
     suite.targets.push_back(target);
   }

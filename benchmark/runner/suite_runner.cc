@@ -99,8 +99,9 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   const auto start = std::chrono::steady_clock::now();
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  ResultsStore store(options.output_dir, RunContext(suite, threads), suite.Hash());
+  // The prior is fitted (and so validated) before the results directory is touched.
   const SuiteSetup setup(suite, registry);
+  ResultsStore store(options.output_dir, RunContext(suite, threads), suite.Hash());
   std::vector<size_t> pending;
   for (size_t i = 0; i < suite.num_trials(); ++i) {
     if (!store.completed().count(i)) pending.push_back(i);

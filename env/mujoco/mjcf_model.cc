@@ -3,10 +3,12 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "env/mujoco/physics_health.h"
 
 namespace rummage {
 
 MjModelPtr LoadMjcfString(const std::string& mjcf, const std::string& source) {
+  InstallMujocoHandlers();  // MuJoCo's warnings never reach stdout or a log file in the working folder
   // mjVFS is about 2 MB: on the heap, never on the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

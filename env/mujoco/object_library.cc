@@ -1,5 +1,7 @@
 #include "env/mujoco/object_library.h"
 
+#include <regex>
+
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
@@ -8,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "env/mujoco/physics_health.h"
 #include "env/mujoco/mjcf_model.h"
 
 namespace rummage {
@@ -45,7 +48,15 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
   ObjectAsset asset;
   asset.file = file;
   asset.text = ReadTextFile(file);  // also the clear error for a missing file
+  // MuJoCo's parser reads "nan" and "inf" as numbers and then, e.g., derives a mass from the density instead of the
+  // one written: refuse non-finite attribute values outright.
+  static const std::regex kNonFinite(R"re(([A-Za-z_]+)\s*=\s*"[^"]*\b(nan|inf|infinity)\b)re", std::regex::icase);
+  std::smatch match;
+  if (std::regex_search(asset.text, match, kNonFinite)) {
+    throw InputError(file, match[1].str(), "a non-finite number (" + match[2].str() + ")");
+  }
   char error[1024] = {};
+  InstallMujocoHandlers();
   MjModelPtr model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));
   if (!model) throw InputError(file, "mjcf", std::string("MuJoCo cannot compile it: ") + error);
   const mjModel* m = model.get();

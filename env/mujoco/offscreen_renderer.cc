@@ -1,5 +1,7 @@
 #include "env/mujoco/offscreen_renderer.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace rummage {
@@ -19,7 +21,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
-  mjv_makeScene(model, &scene_, 2000);
+  // Room for every geom and site of the model (and decorations), so no object is silently left out of a view.
+  mjv_makeScene(model, &scene_, std::max(2000, 2 * (model->ngeom + model->nsite) + 100));
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) {
@@ -40,6 +43,10 @@ void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation) 
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  if (scene_.ngeom >= scene_.maxgeom) {
+    throw InputError("mujoco scene", "geoms", "more visual geoms than the renderer's buffer of " +
+                                                  std::to_string(scene_.maxgeom) + ": the view would be incomplete");
+  }
   scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
   scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
   const mjrRect viewport = {0, 0, width_, height_};

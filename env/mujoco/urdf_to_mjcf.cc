@@ -1,10 +1,13 @@
 #include "env/mujoco/urdf_to_mjcf.h"
 
+#include <console_bridge/console.h>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "core/error.h"
@@ -32,31 +35,42 @@ struct Extras {
 Extras ReadExtras(const std::string& path) {
   const nlohmann::json json = ReadJsonFile(path);
   const JsonField root(json, path);
-  root.ExpectObject();
+  root.ExpectOnlyKeys({"description", "base_joints", "camera", "actuator_gain", "actuated_joints"});
+  // Every URDF joint but the fixed ones gets a position actuator; the side file says so, and nothing else is offered.
+  if (root.Has("actuated_joints") && root["actuated_joints"].AsString() != "all") {
+    root["actuated_joints"].Fail("only \"all\" is supported");
+  }
   Extras extras;
   if (root.Has("base_joints")) {
     const JsonField base = root["base_joints"];
+    base.ExpectOnlyKeys({"x", "y", "yaw"});
     const std::vector<double> x = base["x"].AsFiniteDoubles(2), y = base["y"].AsFiniteDoubles(2);
     extras.base_x[0] = x[0];
     extras.base_x[1] = x[1];
     extras.base_y[0] = y[0];
     extras.base_y[1] = y[1];
     if (!(x[0] < x[1]) || !(y[0] < y[1])) base.Fail("expected [lower, upper] ranges with lower < upper");
-    extras.base_yaw = base.Has("yaw") ? base["yaw"].value().get<bool>() : true;
+    extras.base_yaw = base.Has("yaw") ? base["yaw"].AsBool() : true;
   } else {
     extras.base_joints = false;
   }
   if (root.Has("camera")) {
     const JsonField camera = root["camera"];
+    camera.ExpectOnlyKeys({"name", "link", "horizontal_fov_deg", "width", "height"});
     extras.camera_name = camera["name"].AsString();
     extras.camera_link = camera["link"].AsString();
     extras.horizontal_fov = camera["horizontal_fov_deg"].AsPositiveDouble();
     if (extras.horizontal_fov >= 180.0) camera["horizontal_fov_deg"].Fail("expected less than 180 degrees");
-    extras.width = static_cast<int>(camera["width"].AsNonNegativeInt());
-    extras.height = static_cast<int>(camera["height"].AsNonNegativeInt());
-    if (extras.width < 16 || extras.height < 16) camera.Fail("expected a resolution of at least 16x16");
+    extras.width = camera["width"].AsNonNegativeInt32();
+    extras.height = camera["height"].AsNonNegativeInt32();
+    if (extras.width < 16 || extras.height < 16 || extras.width > 4096 || extras.height > 4096) {
+      camera.Fail("expected a resolution from 16x16 to 4096x4096");
+    }
   }
-  if (root.Has("actuator_gain")) extras.gain = root["actuator_gain"].AsPositiveDouble();
+  if (root.Has("actuator_gain")) {
+    extras.gain = root["actuator_gain"].AsPositiveDouble();
+    if (extras.gain > 1e7) root["actuator_gain"].Fail("expected at most 1e7");
+  }
   return extras;
 }
 
@@ -189,11 +203,83 @@ class Writer {
   std::string actuators_;
 };
 
+// urdfdom reports what it dislikes through console_bridge (printed, and then it goes on without the bad element):
+// keep the first warning or error to refuse the file with urdfdom's own reason.
+class CapturedConsole final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+std::string OneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& text, const std::string& path) {
+  // Counted before urdfdom sees it: urdfdom recurses per link and long chains exhaust its stack.
+  size_t links = 0;
+  for (size_t at = text.find("<link"); at != std::string::npos; at = text.find("<link", at + 5)) ++links;
+  if (links > kMaxUrdfLinks) {
+    throw InputError(path, "robot", "more than " + std::to_string(kMaxUrdfLinks) + " links (" + std::to_string(links) + ")");
+  }
+  static std::mutex mutex;  // console_bridge's output handler is process-wide
+  const std::lock_guard<std::mutex> lock(mutex);
+  CapturedConsole console;
+  console_bridge::useOutputHandler(&console);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (...) {
+    console_bridge::restorePreviousOutputHandler();
+    throw;
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!console.first.empty()) throw InputError(path, "robot", "urdfdom: " + OneLine(console.first));
+  if (!model) throw InputError(path, "robot", "urdfdom cannot parse it (malformed URDF)");
+  return model;
+}
+
+bool Finite(const urdf::Pose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+         std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+         std::isfinite(p.rotation.w);
+}
+
+// Non-finite numbers that urdfdom let through: refuse them rather than write a model MuJoCo would mangle.
+void CheckFinite(const urdf::ModelInterface& model, const std::string& path) {
+  for (const auto& [name, link] : model.links_) {
+    if (link->inertial) {
+      const urdf::Inertial& i = *link->inertial;
+      if (!Finite(i.origin) || !std::isfinite(i.mass) || !(i.mass >= 0.0) || !std::isfinite(i.ixx) ||
+          !std::isfinite(i.iyy) || !std::isfinite(i.izz) || !std::isfinite(i.ixy) || !std::isfinite(i.ixz) ||
+          !std::isfinite(i.iyz)) {
+        throw InputError(path, "link " + name + " inertial", "expected finite, non-negative values");
+      }
+    }
+    for (const auto& collision : link->collision_array) {
+      if (!Finite(collision->origin)) throw InputError(path, "link " + name + " collision origin", "expected finite values");
+    }
+  }
+  for (const auto& [name, joint] : model.joints_) {
+    if (!Finite(joint->parent_to_joint_origin_transform) || !std::isfinite(joint->axis.x) ||
+        !std::isfinite(joint->axis.y) || !std::isfinite(joint->axis.z)) {
+      throw InputError(path, "joint " + name, "expected a finite origin and axis");
+    }
+    if (joint->limits && (!std::isfinite(joint->limits->lower) || !std::isfinite(joint->limits->upper))) {
+      throw InputError(path, "joint " + name + " limit", "expected finite limits");
+    }
+  }
+}
+
 }  // namespace
 
 std::string UrdfToMjcf(const std::string& urdf_path, const std::string& extras_path) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(ReadTextFile(urdf_path));
-  if (!model) throw InputError(urdf_path, "robot", "urdfdom cannot parse it (malformed URDF)");
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(ReadTextFile(urdf_path), urdf_path);
+  CheckFinite(*model, urdf_path);
   const Extras extras = ReadExtras(extras_path);
   return Writer(*model, extras, urdf_path).Write();
 }

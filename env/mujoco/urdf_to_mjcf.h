@@ -3,12 +3,17 @@
 // user can bring another robot's URDF.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace rummage {
 
+// Documented limit (docs/formats.md): a URDF with more links is refused before it is parsed.
+constexpr size_t kMaxUrdfLinks = 500;
+
 // urdf_path: the robot; extras_path: the side file (docs/formats.md). Returns the MJCF text. Throws InputError
-// naming the file and field on anything malformed (unparsable URDF, unknown joint type or link, bad extras).
+// naming the file and field on anything malformed (unparsable URDF, anything urdfdom warns about, non-finite
+// numbers, unknown joint type or link, bad extras). Thread-safe.
 std::string UrdfToMjcf(const std::string& urdf_path, const std::string& extras_path);
 
 }  // namespace rummage
