@@ -22,15 +22,34 @@ add_executable(rummage_tests
   mujoco_world_test.cc
   object_library_test.cc
   png_image_test.cc
-  urdf_to_mjcf_test.cc)
+  urdf_to_mjcf_test.cc
+  hardening_test.cc)
 target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco urdfdom::urdfdom_model PkgConfig::FFMPEG
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_CLI_PATH="$<TARGET_FILE:rummage>"
   RUMMAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rummage_tests rummage)
+
+# Plugins that misbehave in one way each (tests/plugins/misbehaving_plugin.cc), for the plugin loader's tests.
+set(misbehaviours throw_int null_factory data_symbol choose_throws shared_name)
+set(misbehaviour_code 1)
+foreach(kind ${misbehaviours})
+  add_library(rummage_test_plugin_${kind} MODULE plugins/misbehaving_plugin.cc)
+  target_link_libraries(rummage_test_plugin_${kind} PRIVATE rummage::planners)
+  target_compile_definitions(rummage_test_plugin_${kind} PRIVATE MISBEHAVIOUR=${misbehaviour_code})
+  add_dependencies(rummage_tests rummage_test_plugin_${kind})
+  target_compile_definitions(rummage_tests PRIVATE
+    RUMMAGE_TEST_PLUGIN_${misbehaviour_code}="$<TARGET_FILE:rummage_test_plugin_${kind}>")
+  math(EXPR misbehaviour_code "${misbehaviour_code} + 1")
+endforeach()
 rummage_set_warnings(rummage_tests)
 gtest_discover_tests(rummage_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED no_mujoco_log)
+
+# bench report's plotting child dies with rummage; a full disk is one line (needs root for the tmpfs case).
+add_test(NAME ReportProcessLifetimeAndFullDisk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_process_test.sh $<TARGET_FILE:rummage> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ReportProcessLifetimeAndFullDisk PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED no_mujoco_log)
 
 # MuJoCo's default warning handler appends to a MUJOCO_LOG.TXT in the working folder; Rummage installs its own.
 # After every test has run, no such file may exist anywhere in the source or build tree (stale ones are removed

@@ -11,6 +11,7 @@
 namespace rummage {
 namespace {
 
+using testing::ExpectCleanError;
 using testing::RunRummage;
 using testing::SourcePath;
 using testing::WriteTempFile;
@@ -24,13 +25,6 @@ std::string FitPrior() {
   const auto result = RunRummage("prior fit --catalog " + kCatalog + " --training " + kTraining + " -o " + prior);
   EXPECT_EQ(result.exit_code, 0) << result.err;
   return prior;
-}
-
-void ExpectCleanError(const testing::CommandResult& result, const std::vector<std::string>& fragments) {
-  EXPECT_EQ(result.exit_code, 2) << result.err;
-  EXPECT_EQ(result.err.find("rummage: error: "), 0u) << result.err;
-  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << "not one line: " << result.err;
-  for (const std::string& f : fragments) EXPECT_NE(result.err.find(f), std::string::npos) << f << " in " << result.err;
 }
 
 TEST(CliTest, EverySubcommandHasHelp) {

@@ -189,6 +189,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "geom 0", "only box, cylinder"},
         BadAsset{"TooHeavy", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='40'/>"), "mass",
                  "implausible"},
+        BadAsset{"NanMass", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='nan'/>"), "mass",
+                 "non-finite number (nan)"},
         BadAsset{"TooSlippery",
                  CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='0.3' friction='0.01'/>"),
                  "geom 0.friction", "implausible"},

@@ -79,6 +79,13 @@ CommandResult RunRummage(const std::string& arguments) {
   return result;
 }
 
+void ExpectCleanError(const CommandResult& result, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.err.find("rummage: error: "), 0u) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << "not one line: " << result.err;
+  for (const std::string& f : fragments) EXPECT_NE(result.err.find(f), std::string::npos) << f << " in " << result.err;
+}
+
 std::string SourcePath(const std::string& relative) { return std::string(RUMMAGE_SOURCE_DIR) + "/" + relative; }
 
 const Catalog& KitchenCatalog() {

@@ -30,6 +30,8 @@ struct CommandResult {
   std::string out, err;
 };
 CommandResult RunRummage(const std::string& arguments);
+// Expects exit code 2 and one line "rummage: error: ..." holding every fragment.
+void ExpectCleanError(const CommandResult& result, const std::vector<std::string>& fragments);
 
 std::string SourcePath(const std::string& relative);
 

@@ -50,7 +50,7 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
   asset.text = ReadTextFile(file);  // also the clear error for a missing file
   // MuJoCo's parser reads "nan" and "inf" as numbers and then, e.g., derives a mass from the density instead of the
   // one written: refuse non-finite attribute values outright.
-  static const std::regex kNonFinite(R"re(([A-Za-z_]+)\s*=\s*"[^"]*\b(nan|inf|infinity)\b)re", std::regex::icase);
+  static const std::regex kNonFinite(R"re(([A-Za-z_]+)\s*=\s*["'][^"']*\b(nan|inf|infinity)\b)re", std::regex::icase);
   std::smatch match;
   if (std::regex_search(asset.text, match, kNonFinite)) {
     throw InputError(file, match[1].str(), "a non-finite number (" + match[2].str() + ")");
