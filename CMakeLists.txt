@@ -20,6 +20,7 @@ set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 option(RUMMAGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUMMAGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(RUMMAGE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang with -fsanitize=fuzzer-no-link; the asan preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

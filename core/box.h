@@ -10,9 +10,6 @@ struct Box3 {
   std::array<double, 3> min = {0.0, 0.0, 0.0};
   std::array<double, 3> max = {0.0, 0.0, 0.0};
 
-  static Box3 FromMinSize(const std::array<double, 3>& lo, const std::array<double, 3>& size) {
-    return {lo, {lo[0] + size[0], lo[1] + size[1], lo[2] + size[2]}};
-  }
   bool IsEmpty() const { return !(max[0] > min[0] && max[1] > min[1] && max[2] > min[2]); }
   double Volume() const {
     return IsEmpty() ? 0.0 : (max[0] - min[0]) * (max[1] - min[1]) * (max[2] - min[2]);

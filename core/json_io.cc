@@ -28,14 +28,37 @@ std::string ReadTextFile(const std::string& path) {
   return text;
 }
 
-nlohmann::json ReadJsonFile(const std::string& path) {
-  const std::string text = ReadTextFile(path);
+nlohmann::json ReadJsonFile(const std::string& path) { return ParseJsonText(ReadTextFile(path), path); }
+
+nlohmann::json ParseJsonText(const std::string& text, const std::string& source) {
+  // Depth first, outside strings, before the parser builds anything.
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        throw InputError(source, "", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow (1e400), bad UTF-8
     std::string what = e.what();
     const auto pos = what.find("parse error");
-    throw InputError(path, "", "malformed JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
+    throw InputError(source, "", "malformed JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
   }
 }
 

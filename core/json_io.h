@@ -15,8 +15,14 @@ constexpr size_t kMaxInputFileBytes = size_t{64} << 20;
 
 // The whole file; throws InputError(path, "", "cannot open ...") or when it exceeds kMaxInputFileBytes.
 std::string ReadTextFile(const std::string& path);
-// Parses a JSON file; throws InputError naming the file (missing, unreadable, malformed with line/column).
+// Deeper nesting of arrays and objects is refused (nlohmann's recursive destructor would exhaust the stack).
+constexpr int kMaxJsonDepth = 256;
+
+// Parses a JSON file; throws InputError naming the file (missing, unreadable, malformed with line/column, nested
+// deeper than kMaxJsonDepth).
 nlohmann::json ReadJsonFile(const std::string& path);
+// The same for text from elsewhere; source names it in errors.
+nlohmann::json ParseJsonText(const std::string& text, const std::string& source);
 
 // A JSON value plus where it came from, so every accessor can report "file: field: problem".
 class JsonField {

@@ -93,9 +93,6 @@ class Rng {
     }
   }
 
-  // Derives an independent generator, e.g. one per trial or per container, from this one's stream.
-  Rng Split() { return Rng((*this)()); }
-
  private:
   static uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 

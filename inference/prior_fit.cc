@@ -66,9 +66,15 @@ CompositionPrior FitPrior(const std::vector<std::string>& types, const std::vect
 }
 
 std::vector<TypeCounts> LoadTrainingContainers(const std::string& path) {
-  const nlohmann::json json = ReadJsonFile(path);
+  return TrainingContainersFromJson(ReadJsonFile(path), path);
+}
+
+std::vector<TypeCounts> TrainingContainersFromJson(const nlohmann::json& json, const std::string& path) {
   const JsonField root(json, path);
   root.ExpectArray();
+  if (root.Size() > kMaxTrainingContainers) {
+    root.Fail("more than " + std::to_string(kMaxTrainingContainers) + " training containers");
+  }
   std::vector<TypeCounts> containers;
   for (size_t i = 0; i < root.Size(); ++i) {
     const JsonField entry = root[i];

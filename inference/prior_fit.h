@@ -1,6 +1,8 @@
 // Maximum-likelihood fit of the logistic-normal prior from fully observed training containers (paper Sec. III-A).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -35,5 +37,8 @@ CompositionPrior FitPrior(const std::vector<std::string>& types, const std::vect
 
 // Reads a training file: a JSON list of {type: count} objects. Throws InputError naming the file and field.
 std::vector<TypeCounts> LoadTrainingContainers(const std::string& path);
+// The same for parsed JSON; path names it in errors. At most kMaxTrainingContainers entries.
+constexpr size_t kMaxTrainingContainers = 1000000;
+std::vector<TypeCounts> TrainingContainersFromJson(const nlohmann::json& json, const std::string& path);
 
 }  // namespace rummage

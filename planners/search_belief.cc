@@ -56,11 +56,4 @@ const SeenObject* SearchBelief::Find(int object) const {
   return nullptr;
 }
 
-bool SearchBelief::TypeSeen(int type) const {
-  for (const SeenObject& s : seen_) {
-    if (s.type == type) return true;
-  }
-  return false;
-}
-
 }  // namespace rummage

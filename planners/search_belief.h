@@ -35,7 +35,6 @@ class SearchBelief {
   // Seen, not removed objects of container c.
   std::vector<const SeenObject*> PresentIn(int c) const;
   const SeenObject* Find(int object) const;
-  bool TypeSeen(int type) const;
 
  private:
   std::vector<std::unique_ptr<ContainerBelief>> containers_;

@@ -12,6 +12,8 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev
   # tests and micro-benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # sanitizers and fuzzing (the asan preset: clang-16 with ASan, UBSan and libFuzzer)
+  clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # MuJoCo world, headless EGL rendering (Mesa llvmpipe on CPU-only machines), robot models, planning
   libmujoco-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 liburdfdom-dev libconsole-bridge-dev libompl-dev
   # videos

@@ -1,9 +1,26 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine (as root), builds Rummage and runs every test with ctest.
-# Usage: bash scripts/test.sh [ctest arguments...]
+# Sets up a fresh Debian 12 machine (as root), builds Rummage and runs every test with ctest, then the fast tests
+# again under AddressSanitizer + UndefinedBehaviorSanitizer (clang-16, the asan preset) and every libFuzzer harness
+# for 20 s (scripts/fuzz.sh).
+# Usage: bash scripts/test.sh [ctest arguments for the default build...]
+#        RUMMAGE_SKIP_SANITIZERS=1 bash scripts/test.sh   skips the sanitizer and fuzzing stage
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# ccache may reuse objects compiled in another clone of the repository (paths relative to the clone).
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake --preset default
 cmake --build --preset default -j "$(nproc)"
 ctest --preset default -j "$(nproc)" "$@"
+[ "${RUMMAGE_SKIP_SANITIZERS:-0}" = 1 ] && exit 0
+
+start=$SECONDS
+cmake --preset asan
+cmake --build --preset asan -j "$(nproc)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
+# The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs and the installed-package
+# plugin build, which the default build covers and which take minutes under the sanitizers).
+ctest --preset asan -j "$(nproc)" -E "$(paste -sd "|" tests/asan_excluded.txt)"
+bash scripts/fuzz.sh 20 build/asan
+echo "sanitizers and fuzzing: $((SECONDS - start)) s"

@@ -64,3 +64,7 @@ set_tests_properties(NoMujocoLogLeftBehind PROPERTIES FIXTURES_CLEANUP no_mujoco
 add_test(NAME PluginBuiltAgainstInstalledPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(PluginBuiltAgainstInstalledPackage PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED no_mujoco_log)
+
+if(RUMMAGE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -35,7 +35,6 @@ std::string Suite::Hash() const {
   return fmt::format("{:016x}", Fnv1a(world->DependencyText(), Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
 }
 
-bool Suite::HasTag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
 
 Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const WorldRegistry& worlds) {
   Suite suite;

@@ -51,7 +51,6 @@ struct Suite {
   // Identifies what the results depend on: the suite text, the catalog contents and the world's further files
   // (object assets, robot) (FNV-1a, hex).
   std::string Hash() const;
-  bool HasTag(const std::string& tag) const;
   size_t num_trials() const { return static_cast<size_t>(trials) * targets.size() * policies.size(); }
 };
 

@@ -84,7 +84,6 @@ class MujocoWorld final : public World {
   void SetFrameListener(FrameListener* listener) override { listener_ = listener; }
 
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
-  int ObjectOfGeom(int geom) const { return object_of_geom_[static_cast<size_t>(geom)]; }
   const mjModel* model() const { return model_.get(); }
   const Frame& last_frame() const { return frame_; }  // what the last look rendered
   const mjData* data() const { return data_.get(); }

@@ -1,6 +1,9 @@
 #include "env/mujoco/object_library.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <regex>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
@@ -49,11 +52,20 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
   asset.file = file;
   asset.text = ReadTextFile(file);  // also the clear error for a missing file
   // MuJoCo's parser reads "nan" and "inf" as numbers and then, e.g., derives a mass from the density instead of the
-  // one written: refuse non-finite attribute values outright.
-  static const std::regex kNonFinite(R"re(([A-Za-z_]+)\s*=\s*["'][^"']*\b(nan|inf|infinity)\b)re", std::regex::icase);
-  std::smatch match;
-  if (std::regex_search(asset.text, match, kNonFinite)) {
-    throw InputError(file, match[1].str(), "a non-finite number (" + match[2].str() + ")");
+  // one written: refuse numeric attribute values (all tokens numbers) with a non-finite one.
+  static const std::regex kAttribute(R"re(([A-Za-z_]+)\s*=\s*(["'])([^"']*)\2)re");
+  for (auto it = std::sregex_iterator(asset.text.begin(), asset.text.end(), kAttribute); it != std::sregex_iterator();
+       ++it) {
+    std::istringstream tokens((*it)[3].str());
+    std::string token;
+    bool numeric = true, finite = true;
+    while (numeric && tokens >> token) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      numeric = end != token.c_str() && *end == '\0';
+      finite &= std::isfinite(v);
+    }
+    if (numeric && !finite) throw InputError(file, (*it)[1].str(), "a non-finite number (" + (*it)[3].str() + ")");
   }
   char error[1024] = {};
   InstallMujocoHandlers();

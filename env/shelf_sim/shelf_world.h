@@ -35,7 +35,6 @@ class ShelfWorld final : public World {
   std::vector<int> RemovableObjects(int container) const override;
   std::vector<int> ObjectsInView(int container) override;
 
-  bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   const Domain& domain() const { return domain_; }
 
