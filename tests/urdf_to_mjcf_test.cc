@@ -111,5 +111,12 @@ TEST(UrdfToMjcfTest, BadInputNamesTheFileAndField) {
   testing::ExpectInputError([&] { UrdfToMjcf("/no/robot.urdf", kExtras); }, {"/no/robot.urdf", "cannot open"});
 }
 
+// Inputs the fuzzers found (tests/fuzz/regressions/): each must be a clear error, and, under the asan preset, must
+// not read out of bounds (this one made TinyXML, urdfdom's parser, read past the end of a truncated tag).
+TEST(UrdfToMjcfTest, FuzzerFindingsAreCleanErrors) {
+  const std::string truncated = testing::SourcePath("tests/fuzz/regressions/urdf-truncated-tag.urdf");
+  testing::ExpectInputError([&] { UrdfToMjcf(truncated, kExtras); }, {truncated, "robot", "urdfdom"});
+}
+
 }  // namespace
 }  // namespace rummage

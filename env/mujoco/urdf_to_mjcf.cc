@@ -232,7 +232,9 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& text, const std::stri
   console_bridge::useOutputHandler(&console);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(text);
+    // TinyXML 2.6 (urdfdom's parser) reads past the end of truncated input; NULs after the text keep its reads
+    // inside the buffer (found by tests/fuzz/urdf_fuzzer.cc).
+    model = urdf::parseURDF(text + std::string(256, '\0'));
   } catch (...) {
     console_bridge::restorePreviousOutputHandler();
     throw;

@@ -45,28 +45,32 @@ double ShelfWorld::ActionCost(const Action& action) const {
   return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
 }
 
-std::vector<int> ShelfWorld::ObjectsInView(int c) {
-  const ContainerGeometry& geometry = domain_.containers[static_cast<size_t>(c)];
-  const std::vector<int> ids = domain_.ObjectsIn(c);
-  std::vector<Box3> boxes;
-  std::vector<bool> ignore;
-  for (int id : ids) {
-    boxes.push_back(domain_.objects[static_cast<size_t>(id)].box);
-    ignore.push_back(removed_[static_cast<size_t>(id)]);
+std::vector<int> ShelfWorld::RemovableObjects(int container) const {
+  return domain_.RemovableObjects(container, seen_, removed_);
+}
+
+ShelfWorld::Rays ShelfWorld::CastRays(int c) const {
+  Rays rays;
+  rays.ids = domain_.ObjectsIn(c);
+  for (int id : rays.ids) {
+    rays.boxes.push_back(domain_.objects[static_cast<size_t>(id)].box);
+    rays.ignore.push_back(removed_[static_cast<size_t>(id)]);
   }
-  std::vector<bool> hit(ids.size(), false);
-  for (const RayHit& h : CastFrontRays(GridOf(geometry), boxes, ignore)) {
+  rays.hits = CastFrontRays(GridOf(domain_.containers[static_cast<size_t>(c)]), rays.boxes, rays.ignore);
+  return rays;
+}
+
+std::vector<int> ShelfWorld::ObjectsInView(int c) {
+  const Rays rays = CastRays(c);
+  std::vector<bool> hit(rays.ids.size(), false);
+  for (const RayHit& h : rays.hits) {
     if (h.box >= 0) hit[static_cast<size_t>(h.box)] = true;
   }
   std::vector<int> visible;
-  for (size_t i = 0; i < ids.size(); ++i) {
-    if (hit[i]) visible.push_back(ids[i]);
+  for (size_t i = 0; i < rays.ids.size(); ++i) {
+    if (hit[i]) visible.push_back(rays.ids[i]);
   }
   return visible;
-}
-
-std::vector<int> ShelfWorld::RemovableObjects(int container) const {
-  return domain_.RemovableObjects(container, seen_, removed_);
 }
 
 StepResult ShelfWorld::Step(const Action& action) {
@@ -99,14 +103,11 @@ StepResult ShelfWorld::Step(const Action& action) {
 Observation ShelfWorld::View(int c) {
   const ContainerGeometry& geometry = domain_.containers[static_cast<size_t>(c)];
   const FrontViewGrid grid = GridOf(geometry);
-  const std::vector<int> ids = domain_.ObjectsIn(c);
-  std::vector<Box3> boxes;
-  std::vector<bool> ignore;
-  for (int id : ids) {
-    boxes.push_back(domain_.objects[static_cast<size_t>(id)].box);
-    ignore.push_back(removed_[static_cast<size_t>(id)]);
-  }
-  const std::vector<RayHit> hits = CastFrontRays(grid, boxes, ignore);
+  const Rays rays = CastRays(c);
+  const std::vector<int>& ids = rays.ids;
+  const std::vector<Box3>& boxes = rays.boxes;
+  const std::vector<bool>& ignore = rays.ignore;
+  const std::vector<RayHit>& hits = rays.hits;
   Observation observation;
   for (const RayHit& hit : hits) {
     if (hit.box < 0) continue;

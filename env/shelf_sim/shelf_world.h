@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/front_view.h"
 #include "env/cost_model.h"
 #include "env/domain.h"
 #include "env/world.h"
@@ -40,6 +41,14 @@ class ShelfWorld final : public World {
 
  private:
   Observation View(int container);
+  // The lines of sight into container c through the objects not yet removed.
+  struct Rays {
+    std::vector<int> ids;      // the container's objects
+    std::vector<Box3> boxes;   // theirs, in the same order
+    std::vector<bool> ignore;  // removed
+    std::vector<RayHit> hits;  // per line of sight, an index into boxes
+  };
+  Rays CastRays(int container) const;
 
   const Domain& domain_;
   ShelfWorldOptions options_;
