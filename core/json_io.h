@@ -48,8 +48,8 @@ class JsonField {
   double AsFiniteDouble() const;
   double AsPositiveDouble() const;
   int64_t AsNonNegativeInt() const;
-  int AsNonNegativeInt32() const;
-  uint64_t AsUint64() const;       // any non-negative integer up to 2^64 - 1 (seeds)  // a non-negative integer that fits in an int (bounds are the options' IsValid's)
+  int AsNonNegativeInt32() const;  // a non-negative integer that fits in an int (bounds: the options' IsValid)
+  uint64_t AsUint64() const;  // any non-negative integer up to 2^64 - 1 (seeds)
   std::vector<double> AsFiniteDoubles(size_t expected_size) const;  // expected_size 0 = any size
 
   [[noreturn]] void Fail(const std::string& problem) const;

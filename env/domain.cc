@@ -75,6 +75,8 @@ Domain Domain::FromJson(const nlohmann::json& json, const Catalog& catalog, cons
   containers.ExpectArray();
   if (containers.Size() > kMaxContainers) containers.Fail("more than " + std::to_string(kMaxContainers) + " containers");
   for (size_t c = 0; c < containers.Size(); ++c) {
+    // What a container file may say beyond its geometry (known free or occupied space) has no meaning in a domain.
+    containers[c].ExpectOnlyKeys({"name", "interior", "resolution"});
     const ContainerDescription description = ContainerDescription::FromJson(containers[c]);
     domain.containers.push_back(description.geometry);
   }

@@ -22,7 +22,7 @@ namespace rummage {
 // What a suite gives a world kind to configure itself from.
 struct WorldConfig {
   std::string suite_path;            // for errors and for paths relative to the suite file
-  const nlohmann::json* options;     // the suite's block named after the world (e.g. "mujoco"); nullptr if absent
+  const nlohmann::json* options = nullptr;  // the suite's block named after the world (e.g. "mujoco"); nullptr if absent
   CostModel cost_model = CostModel::kUnit;
   const Catalog* catalog = nullptr;
   std::string catalog_path;          // the catalog file, for assets named relative to it

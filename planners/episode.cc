@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <set>
 
 namespace rummage {
 namespace {
@@ -48,12 +47,6 @@ bool EpisodeOptions::IsValid(std::string* error) const {
   return false;
 }
 
-int EpisodeResult::containers_visited() const {
-  std::set<int> visited;
-  for (const Removal& r : removals) visited.insert(r.container);
-  return static_cast<int>(visited.size());
-}
-
 EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, const SearchTask& task, Rng& rng,
                          const EpisodeOptions& options, EpisodeObserver* observer) {
   EpisodeObserver silent;
@@ -92,9 +85,23 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
 
   watch.OnEpisodeStart(context);
   for (int c = 0; c < world.num_containers(); ++c) look(c);
-  policy.Reset(context);
+  // A policy that throws (from Reset or Choose) fails its episode, not the program.
+  const auto policy_threw = [&](const std::string& what) {
+    result.status = EpisodeStatus::kPolicyFailure;
+    result.detail = "the policy threw: " + what;
+  };
+  bool failed = false;
+  try {
+    policy.Reset(context);
+  } catch (const std::exception& e) {
+    policy_threw(e.what());
+    failed = true;
+  } catch (...) {
+    policy_threw("something that is not a std::exception");
+    failed = true;
+  }
   int empty_looks = 0, relooks = 0, refused_in_a_row = 0;
-  while (!reported && !unstable) {
+  while (!failed && !reported && !unstable) {
     if (static_cast<int>(result.removals.size()) >= options.max_removals) {
       result.status = EpisodeStatus::kBudget;
       break;
@@ -104,12 +111,10 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
     try {
       decision = policy.Choose(context);
     } catch (const std::exception& e) {
-      result.status = EpisodeStatus::kPolicyFailure;
-      result.detail = std::string("the policy threw: ") + e.what();
+      policy_threw(e.what());
       break;
     } catch (...) {
-      result.status = EpisodeStatus::kPolicyFailure;
-      result.detail = "the policy threw something that is not a std::exception";
+      policy_threw("something that is not a std::exception");
       break;
     }
     result.planning_ms.push_back(

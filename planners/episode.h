@@ -55,15 +55,14 @@ struct EpisodeResult {
   double sim_time = 0.0;  // simulated seconds at the end (0 in worlds without time)
   std::map<std::string, int> physics_warnings;
   std::vector<double> planning_ms;  // wall-clock per decision (the policy's Choose only)
-
-  int containers_visited() const;
 };
 
 // Stop an episode whose policy keeps asking for refused actions (kMaxRefusals in a row), or keeps looking without
 // seeing anything new.
 constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
 
-// The world must be freshly Reset and the belief new. observer may be nullptr. Throws only what the world throws.
+// The world must be freshly Reset and the belief new. observer may be nullptr. A policy that throws ends its episode
+// as kPolicyFailure; only what the world throws leaves RunEpisode.
 EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, const SearchTask& task, Rng& rng,
                          const EpisodeOptions& options, EpisodeObserver* observer = nullptr);
 

@@ -34,6 +34,7 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
   try {
     info = reinterpret_cast<EntryPoint>(symbol)();
   } catch (...) {
+    ::dlclose(handle);
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, "the plugin's entry point threw");
   }
   if (info == nullptr || info->register_policies == nullptr) {

@@ -8,10 +8,8 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 build=${2:-build/asan}
 bin=$build/bin
-[ -x "$bin/catalog_fuzzer" ] || { echo "fuzz: no harnesses in $bin (cmake --preset asan && cmake --build --preset fuzz)" >&2; exit 2; }
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp}
+[ -x "$bin/catalog_fuzzer" ] || { echo "fuzz: no harnesses in $bin (cmake --preset asan && cmake --build --preset asan)" >&2; exit 2; }
+source scripts/sanitizer-env.sh
 seeds=$build/fuzz-seeds
 rm -rf "$seeds"
 mkdir -p "$seeds"

@@ -17,8 +17,7 @@ ctest --preset default -j "$(nproc)" "$@"
 start=$SECONDS
 cmake --preset asan
 cmake --build --preset asan -j "$(nproc)"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
+source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs and the installed-package
 # plugin build, which the default build covers and which take minutes under the sanitizers).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
@@ -26,6 +25,6 @@ rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest"
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection.
-ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest --preset asan -j "$(nproc)" -R "$rendering" -E "$excluded"
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --preset asan -j "$(nproc)" -R "$rendering" -E "$excluded"
 bash scripts/fuzz.sh 20 build/asan
 echo "sanitizers and fuzzing: $((SECONDS - start)) s"

@@ -146,6 +146,21 @@ TEST(EpisodeTest, APolicyThatThrowsEndsItsEpisodeNotTheProgram) {
   EXPECT_NE(b.result.detail.find("not a std::exception"), std::string::npos);
 }
 
+// A policy whose Reset throws fails its episode the same way.
+class ThrowingReset final : public Policy {
+ public:
+  void Reset(SearchContext&) override { throw std::runtime_error("cannot start"); }
+  Decision Choose(SearchContext&) override { return Decision::GiveUp("unreachable"); }
+};
+
+TEST(EpisodeTest, APolicyWhoseResetThrowsFailsItsEpisode) {
+  ThrowingReset policy;
+  const Outcome run = RunScripted(policy, CupBehindCarton());
+  EXPECT_EQ(run.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(run.result.detail.find("cannot start"), std::string::npos);
+  EXPECT_TRUE(run.result.planning_ms.empty());
+}
+
 TEST(EpisodeTest, StatusNamesRoundTrip) {
   for (int i = 0; i <= static_cast<int>(EpisodeStatus::kPhysicsUnstable); ++i) {
     EpisodeStatus parsed{};

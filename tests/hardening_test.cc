@@ -86,10 +86,8 @@ TEST(HardeningTest, WrongTypesAndNonsenseValuesExitTwo) {
       "policies": [{"name": "sim"}], "targets": [{"type": "cup", "label": "x"}, {"type": "pot", "label": "x"}],
       "trials": 1, "seed": 1})");
   ExpectCleanError(RunRummage("bench run " + labels + " -o " + labels + ".out"), {labels, "targets[1]", "label 'x'"});
-  const std::string width = SourcePath("benchmark/suites/mujoco-pr2.json");
   ExpectCleanError(RunRummage("render --catalog " + kCatalog + " --generate 0 --width 4294967312 -o x.png"),
                    {"--width"});
-  (void)width;
 }
 
 TEST(HardeningTest, NothingIsWrittenBeforeEverythingIsValidated) {

@@ -6,7 +6,7 @@ set -euo pipefail
 rummage=$1
 source_dir=$2
 work=$(mktemp -d)
-cleanup() { mountpoint -q "$work/full" 2>/dev/null && umount "$work/full"; rm -rf "$work"; }
+cleanup() { if mountpoint -q "$work/full" 2>/dev/null; then umount "$work/full" || true; fi; rm -rf "$work"; }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 

@@ -107,8 +107,8 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     const std::string where = "line " + std::to_string(line_number);
     nlohmann::json json;
     try {
-      json = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
+      json = ParseJsonText(line, trials_path);  // with the nesting limit
+    } catch (const InputError&) {
       if (in.peek() == EOF) break;  // a torn last line of a killed run
       throw InputError(trials_path, where, "malformed trial record");
     }

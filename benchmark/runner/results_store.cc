@@ -64,8 +64,8 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
     const std::string where = "line " + std::to_string(line_number);
     nlohmann::json json;
     try {
-      json = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
+      json = ParseJsonText(line, trials_path);  // with the nesting limit
+    } catch (const InputError&) {
       throw InputError(trials_path, where, "not a trial record; refusing to append");
     }
     const size_t trial = TrialRecord::FromJson(json, trials_path, where).trial;

@@ -316,8 +316,22 @@ double MujocoWorld::CarryOut(int o) {
 }
 
 StepResult MujocoWorld::Step(const Action& action) {
-  StepResult result;
   WarningCounter warnings(data_.get());
+  try {
+    return StepUnguarded(action, warnings);
+  } catch (const PhysicsError& e) {
+    // MuJoCo gave up on this state (mju_error): the step's physics are void, which ends the episode as unstable.
+    StepResult result;
+    result.info.physics_unstable = true;
+    result.info.physics_warnings = warnings.Take();
+    ++result.info.physics_warnings["error"];
+    result.info.sim_time = data_->time;
+    return result;
+  }
+}
+
+StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warnings) {
+  StepResult result;
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
       return StepResult::Refused(Refusal::kNoSuchContainer, "look: no such container");

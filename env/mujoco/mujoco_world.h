@@ -17,8 +17,8 @@
 // looked at again, so the rendering shows what the removal uncovered. The space the object took is reported free.
 // Every physics step is handed to the frame listener, if any.
 //
-// Sightings report an object's box where the object stands now (its domain box moved with its body), so a
-// neighbour a removal pushed is reported where it went. Step's info: visible_objects (in view of the look, detected
+// Sightings report an object's box where the object stands when it is first detected (its domain box moved with its
+// body), e.g. after an earlier removal pushed it; an object already seen is not reported again. Step's info: visible_objects (in view of the look, detected
 // or not), missed_detections (visible, not yet seen, missed by the noisy detector this time), sim_time (s), for a
 // removal disturbance_m (the largest displacement of any object left in the cupboards), and MuJoCo's warnings of the
 // step per kind; a bad qpos/qvel/qacc marks the step physics_unstable. A missed object still blocks removals behind
@@ -41,6 +41,8 @@
 #include "inference/catalog.h"
 
 namespace rummage {
+
+class WarningCounter;  // env/mujoco/physics_health.h
 
 struct MujocoWorldOptions {
   int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)
@@ -94,6 +96,7 @@ class MujocoWorld final : public World {
 
  private:
   Observation Look(int container, StepInfo* info);
+  StepResult StepUnguarded(const Action& action, WarningCounter& warnings);
   void StepPhysics();
   // Object o's domain box moved with its body since the scene was built.
   Box3 CurrentBox(int o) const;

@@ -31,6 +31,7 @@ const char* MujocoWarningName(int kind) {
 WarningCounter::WarningCounter(const mjData* data) : data_(data) {
   InstallMujocoHandlers();
   for (int k = 0; k < mjNWARNING; ++k) before_[static_cast<size_t>(k)] = data_->warning[k].number;
+  time_before_ = data_->time;
   messages_before_ = t_warning_messages;
 }
 
@@ -38,24 +39,27 @@ std::map<std::string, int> WarningCounter::Take() {
   std::map<std::string, int> counts;
   long with_kind = 0;
   for (int k = 0; k < mjNWARNING; ++k) {
-    // mj_resetData clears the statistics, so a count below the start means the reset happened in between.
+    // After MuJoCo's own reset the statistics start again from 0 (1 for the kind that caused it).
     const int now = data_->warning[k].number, was = before_[static_cast<size_t>(k)];
-    const int n = now >= was ? now - was : now;
+    const int n = WasReset() || now < was ? now : now - was;
     if (n > 0) counts[MujocoWarningName(k)] += n;
     with_kind += n;
     before_[static_cast<size_t>(k)] = now;
   }
-  // MuJoCo calls the handler once per warning kind's first occurrence in a step at most; messages beyond the
-  // counted kinds have none.
+  // MuJoCo calls the handler only for a kind's first occurrence since the data was last reset; messages beyond the
+  // counted kinds have no kind.
   const long messages = t_warning_messages - messages_before_;
   if (messages > with_kind) counts["other"] += static_cast<int>(messages - with_kind);
   messages_before_ = t_warning_messages;
+  time_before_ = data_->time;
   return counts;
 }
 
 bool WarningCounter::Unstable() const {
   for (int k : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
-    if (data_->warning[k].number != before_[static_cast<size_t>(k)]) return true;
+    if (data_->warning[k].number != before_[static_cast<size_t>(k)] || (WasReset() && data_->warning[k].number > 0)) {
+      return true;
+    }
   }
   return false;
 }

@@ -36,8 +36,13 @@ class WarningCounter {
   bool Unstable() const;
 
  private:
+  // MuJoCo resets a diverged simulation itself (mj_resetData, time back to 0) and then sets that warning's count to
+  // 1, so a divergence shows as a count that changed or as time that went back.
+  bool WasReset() const { return data_->time < time_before_; }
+
   const mjData* data_;
   std::array<int, mjNWARNING> before_{};
+  double time_before_ = 0.0;
   long messages_before_ = 0;
 };
 

@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -19,7 +21,12 @@ inline std::string ScratchDir() {
   static const std::string dir = [] {
     const std::string base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
     std::string d = base + "/rummage-fuzz-" + std::to_string(getpid());
-    (void)!system(("mkdir -p " + d).c_str());
+    std::filesystem::create_directories(d);
+    static const std::string removed_at_exit = d;
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(removed_at_exit, ec);
+    });
     return d;
   }();
   return dir;
