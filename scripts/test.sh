@@ -18,8 +18,9 @@ start=$SECONDS
 cmake --preset asan
 cmake --build --preset asan -j "$(nproc)"
 source scripts/sanitizer-env.sh
-# The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs and the installed-package
-# plugin build, which the default build covers and which take minutes under the sanitizers).
+# The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
+# plugin build and the packing brute-force property test, which the default build covers and which take minutes
+# under the sanitizers: the property test alone ran into ctest's 300 s limit on a fresh machine).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest"
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
