@@ -52,8 +52,14 @@ for harness in catalog prior training container suite domain results_line urdf o
   corpus=$build/fuzz-corpus/$harness
   mkdir -p "$corpus"
   log=$build/fuzz-$harness.log
-  if "$bin/${harness}_fuzzer" "$corpus" "$seeds/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/fuzz-$harness-" >"$log" 2>&1; then
+  "$bin/${harness}_fuzzer" "$corpus" "$seeds/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/fuzz-$harness-" >"$log" 2>&1 &
+  pid=$!
+  status=0
+  wait "$pid" || status=$?
+  # libFuzzer ends without running exit handlers: remove the harness's scratch folder (tests/fuzz/fuzz_input.h).
+  rm -rf "/dev/shm/rummage-fuzz-$pid" "/tmp/rummage-fuzz-$pid"
+  if [ "$status" -eq 0 ]; then
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
     echo "fuzz: $harness: ${execs:-?} executions in ${seconds} s, no crash"
   else

@@ -16,7 +16,8 @@ namespace rummage::fuzz {
 
 inline std::string Text(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
 
-// A scratch folder of this process (tmpfs when there is one): inputs are written there for file loaders.
+// A scratch folder of this process (tmpfs when there is one): inputs are written there for file loaders. Removed at
+// exit, and by scripts/fuzz.sh after a run (libFuzzer may end without running exit handlers).
 inline std::string ScratchDir() {
   static const std::string dir = [] {
     const std::string base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
