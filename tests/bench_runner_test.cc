@@ -122,6 +122,13 @@ TEST(BenchRunnerTest, RefusesResultsOfADifferentSuite) {
   EXPECT_EQ(Records(dir).size(), 6u);
 }
 
+// A one-trial suite with the first occurrence of `from` replaced by `to`.
+std::string Edited(const std::string& from, const std::string& to) {
+  std::string s = SuiteText(1);
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
 TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
   struct Case {
     std::string text, fragment;
@@ -129,17 +136,9 @@ TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
   const std::vector<Case> cases = {
       {SuiteText(1, 1, R"([{"name": "telepathy"}])"), "unknown policy 'telepathy'"},
       {SuiteText(1, 1, R"([{"name": "sim", "params": {"samples": -3}}])"), "policies[0].params.samples"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"pot\""), 5, "\"unicorn\"");
-         return s;
-       }(),
+      {Edited("\"pot\"", "\"unicorn\""),
        "targets[1].type: unknown object type 'unicorn'"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"trials\""), 8, "\"trails\"");
-         return s;
-       }(),
+      {Edited("\"trials\"", "\"trails\""),
        "unknown field 'trails'"},
       {R"({"name": "x", "world": "shelf"})", "catalog: missing field"},
       {SuiteText(1, 1, R"([{"name": "sim", "parmas": {"samples": 50}}])"), "policies[0]: unknown field 'parmas'"},
@@ -147,29 +146,13 @@ TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
       {SuiteText(1, 1, R"([{"name": "sim"}, {"name": "sim", "label": "Sim 50", "params": {"samples": 5}}])"),
        "policies[1].params.samples"},
       {"{\"name\": ", "malformed JSON"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"trials\""), 8, "\"mujoco\": {\"width\": 64}, \"trials\"");
-         return s;
-       }(),
+      {Edited("\"trials\"", "\"mujoco\": {\"width\": 64}, \"trials\""),
        "mujoco: options for world 'mujoco', but the suite's world is 'shelf', which does not honour them"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"world\": \"shelf\""), 16, "\"world\": \"mujoco\", \"mujoco\": {\"width\": 8}");
-         return s;
-       }(),
+      {Edited("\"world\": \"shelf\"", "\"world\": \"mujoco\", \"mujoco\": {\"width\": 8}"),
        "mujoco.width: camera width must be in [16, 1920]"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"world\": \"shelf\""), 16, "\"world\": \"holodeck\"");
-         return s;
-       }(),
+      {Edited("\"world\": \"shelf\"", "\"world\": \"holodeck\""),
        "world: unknown world 'holodeck' (known: shelf, mujoco)"},
-      {[] {
-         std::string s = SuiteText(1);
-         s.replace(s.find("\"trials\""), 8, "\"shelf\": {\"look_cost\": -1}, \"trials\"");
-         return s;
-       }(),
+      {Edited("\"trials\"", "\"shelf\": {\"look_cost\": -1}, \"trials\""),
        "shelf.look_cost: look_cost must be in [0, 1000]"},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
