@@ -22,6 +22,7 @@ add_library(rummage_bench_runner
   runner/suite.cc
   runner/trial.cc
   runner/trial_record.cc
+  runner/trial_selection.cc
   runner/results_store.cc
   runner/progress_bar.cc
   runner/suite_runner.cc
@@ -34,6 +35,8 @@ target_link_libraries(rummage_bench_runner
 target_compile_definitions(rummage_bench_runner PRIVATE
   RUMMAGE_GIT_REVISION="${rummage_git_revision}" RUMMAGE_OCTOMAP_VERSION="${OCTOMAP_VERSION}")
 rummage_set_warnings(rummage_bench_runner)
+
+add_subdirectory(video)
 
 if(RUMMAGE_BUILD_BENCHMARKS)
   add_subdirectory(micro)

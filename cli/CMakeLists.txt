@@ -7,7 +7,9 @@ add_executable(rummage
   command_demo.cc
   command_bench.cc
   command_urdf.cc
-  command_scene.cc)
-target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco CLI11::CLI11 fmt::fmt)
+  command_scene.cc
+  command_episode.cc
+  video_args.cc)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::video CLI11::CLI11 fmt::fmt)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION bin)

@@ -1,4 +1,4 @@
-// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]...   and   rummage bench report DIR
+// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--video TRIALS]   and   rummage bench report DIR
 #include <fmt/format.h>
 
 #include <iostream>
@@ -6,7 +6,11 @@
 #include "benchmark/runner/report.h"
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/suite_runner.h"
+#include "benchmark/runner/trial_selection.h"
+#include "benchmark/video/trial_videos.h"
 #include "cli/command_common.h"
+#include "cli/registries.h"
+#include "cli/video_args.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "env/mujoco/mujoco_world.h"
@@ -38,6 +42,8 @@ void RegisterBenchCommand(CLI::App& app) {
     std::string suite;
     RunOptions options;
     std::vector<std::string> plugins;
+    std::string video;
+    VideoArgs video_args;
     bool json = false, no_progress = false;
   };
   auto run_args = std::make_shared<RunArgs>();
@@ -48,12 +54,20 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_option("--stop-after", run_args->options.stop_after, "Stop after this many new trials (0 = all)");
   run->add_flag("--no-progress", run_args->no_progress, "No progress bar");
   run->add_flag("--json", run_args->json, "Print a JSON summary");
+  run->add_option("--video", run_args->video,
+                  "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
+  run_args->video_args.AddTo(run);
   run->callback([run_args] {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
     const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
     run_args->options.progress = !run_args->no_progress;
     std::string error;
     if (!run_args->options.IsValid(&error)) throw InputError("--threads", "", error);
+    if (!run_args->video.empty()) {
+      run_args->options.observe =
+          MakeTrialVideos(suite, TrialSelection::Parse(run_args->video, suite.num_trials(), "--video"),
+                          run_args->video_args.Options(), run_args->options.output_dir);
+    }
     const RunSummary summary = RunSuite(suite, registry, run_args->options);
     const size_t done = summary.already_done + summary.ran;
     if (run_args->json) {

@@ -13,5 +13,6 @@ void RegisterBenchCommand(CLI::App& app);      // rummage bench run / report
 void RegisterPoliciesCommand(CLI::App& app);   // rummage policies
 void RegisterUrdfCommand(CLI::App& app);       // rummage urdf2mjcf
 void RegisterSceneCommand(CLI::App& app);      // rummage scene / render
+void RegisterEpisodeCommand(CLI::App& app);    // rummage episode
 
 }  // namespace rummage::cli

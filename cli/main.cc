@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   rummage::cli::RegisterPoliciesCommand(app);
   rummage::cli::RegisterUrdfCommand(app);
   rummage::cli::RegisterSceneCommand(app);
+  rummage::cli::RegisterEpisodeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

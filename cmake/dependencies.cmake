@@ -32,6 +32,6 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(urdfdom REQUIRED)
 # urdfdom reports problems through console_bridge; the URDF converter captures them (third_party_notes/urdfdom.md).
 find_package(console_bridge REQUIRED)
-# FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images now, videos later.
+# FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images and MP4 videos.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)

@@ -60,10 +60,12 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
   // Per container: whether its latest look missed something in view (a noisy detector); looking again may catch it.
   std::vector<int> missed(static_cast<size_t>(world.num_containers()), 0);
   const auto take_in = [&](const Action& action, const StepResult& step, int container) {
-    watch.OnStep(action, step);
     for (const auto& [kind, n] : step.info.physics_warnings) result.physics_warnings[kind] += n;
     unstable |= step.info.physics_unstable;
-    if (!step.ok) return;
+    if (!step.ok) {
+      watch.OnStep(action, step);
+      return;
+    }
     result.cost += step.cost;
     result.max_disturbance_m = std::max(result.max_disturbance_m, step.info.disturbance_m);
     result.sim_time = step.info.sim_time;
@@ -74,6 +76,7 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
       reported = true;
       real |= task.ReportsRealTarget(step.observation);
     }
+    watch.OnStep(action, step);  // once the belief has taken the step in, so observers can show what it revealed
   };
   const auto look = [&](int c) {
     const Action action = Action::Look(c);

@@ -19,7 +19,7 @@ class EpisodeObserver : public FrameListener {
   virtual void OnEpisodeStart(const SearchContext& context) { (void)context; }
   // After the policy decided (context.belief is what it decided on), before the world acts on it.
   virtual void OnDecision(const SearchContext& context, const Decision& decision) { (void)context, (void)decision; }
-  // After every step, the initial looks and refused actions included (before the belief takes it in).
+  // After every step, the initial looks and refused actions included, once the belief has taken it in.
   virtual void OnStep(const Action& action, const StepResult& result) { (void)action, (void)result; }
   void OnPhysicsFrame(const PhysicsFrame& frame) override { (void)frame; }
   virtual void OnEpisodeEnd(const EpisodeResult& result) { (void)result; }

@@ -122,7 +122,7 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
       const size_t slot = next.fetch_add(1);
       if (slot >= limit) return;
       try {
-        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot])).ToJson());
+        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot]), options.observe).ToJson());
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

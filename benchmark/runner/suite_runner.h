@@ -4,6 +4,7 @@
 #include <string>
 
 #include "benchmark/runner/suite.h"
+#include "benchmark/runner/trial.h"
 #include "planners/policy_registry.h"
 
 namespace rummage {
@@ -14,6 +15,7 @@ struct RunOptions {
   int threads = 0;            // worker threads, [0, kMaxThreads]; 0 = all cores
   bool progress = true;       // progress bar on stderr
   size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
+  TrialObserverFactory observe;  // watches the trials it chooses (videos); empty = none
   bool IsValid(std::string* error) const;
 };
 

@@ -138,7 +138,7 @@ uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
              static_cast<uint64_t>(key.target) * 1000003ULL + static_cast<uint64_t>(key.policy));
 }
 
-TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, EpisodeObserver* observer) {
+TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe) {
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
@@ -161,7 +161,8 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, EpisodeObserv
   options.planning_budget_s = suite.planning_budget_s;
   options.ground_truth = &domain;
   CalibrationRecorder calibration(domain, target.type, record);
-  ObserverList observers({&calibration, observer});
+  const std::unique_ptr<EpisodeObserver> watcher = observe ? observe(key, *trial_world.world, domain) : nullptr;
+  ObserverList observers({&calibration, watcher.get()});
   const EpisodeResult episode =
       RunEpisode(*trial_world.world, *policy, belief, SearchTask(target.type, &domain), rng, options, &observers);
 

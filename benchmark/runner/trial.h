@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -56,8 +57,12 @@ struct SuiteSetup {
   mutable std::map<std::pair<int, int>, std::shared_future<uint64_t>> hidden_attempts_;
 };
 
-// Runs one trial. observer (may be nullptr) watches the episode, e.g. to record a video; it changes nothing in
-// the record.
-TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, EpisodeObserver* observer = nullptr);
+// Makes the observer of one trial's episode (e.g. a video recorder) once its world is built, or nullptr to leave
+// the trial unwatched. Observers change nothing in the record.
+using TrialObserverFactory =
+    std::function<std::unique_ptr<EpisodeObserver>(const TrialKey& key, World& world, const Domain& domain)>;
+
+// Runs one trial; observe (may be empty) is asked for an observer.
+TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe = {});
 
 }  // namespace rummage

@@ -9,7 +9,8 @@ add_library(rummage_mujoco
   mujoco_world.cc
   object_library.cc
   scene_mjcf.cc
-  urdf_to_mjcf.cc)
+  urdf_to_mjcf.cc
+  video_writer.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco
   PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt urdfdom::urdfdom_model console_bridge::console_bridge PkgConfig::FFMPEG)

@@ -95,4 +95,10 @@ EglContext::~EglContext() {
   }
 }
 
+void EnsureThreadEglContext() {
+  if (eglGetCurrentContext() != EGL_NO_CONTEXT) return;
+  thread_local std::unique_ptr<EglContext> context;
+  context = EglContext::Create();
+}
+
 }  // namespace rummage

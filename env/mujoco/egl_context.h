@@ -27,4 +27,9 @@ class EglContext {
   std::string platform_, renderer_;
 };
 
+// Makes sure an OpenGL context is current on this thread: the current one if there is one (e.g. a caller's own
+// EglContext), otherwise a context made on first use and kept for the thread's life (contexts are slow to make,
+// and MuJoCo's renderers on a thread share it).
+void EnsureThreadEglContext();
+
 }  // namespace rummage

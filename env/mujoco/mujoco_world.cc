@@ -124,8 +124,6 @@ void MujocoWorld::SetJoint(const char* name, double value) {
   if (actuator >= 0) data_->ctrl[actuator] = value;  // the position servo holds it there
 }
 
-// The scripted removal's speeds, metres per second.
-constexpr double kLiftSpeed = 0.1, kSlideSpeed = 0.5;
 // Looking into a low shelf: how much farther back than strictly needed the robot stands, and how far it may go.
 constexpr double kViewMargin = 0.05, kMaxStandOff = 3.0;
 
@@ -293,7 +291,7 @@ double MujocoWorld::CarryOut(int o) {
     }
     data_->qpos[q + 6] = quat[3];
   };
-  for (const auto& [from, to, speed] : {std::tuple{p0, p1, kLiftSpeed}, std::tuple{p1, p2, kSlideSpeed}}) {
+  for (const auto& [from, to, speed] : {std::tuple{p0, p1, kScriptedLiftSpeed}, std::tuple{p1, p2, kScriptedSlideSpeed}}) {
     const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / speed / dt)));
     const Eigen::Vector3d velocity = (to - from) / (steps * dt);
     for (int k = 1; k <= steps; ++k) {
@@ -344,6 +342,9 @@ StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warn
     if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
     const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
     const Box3 was = CurrentBox(o);
+    // The robot stands at the cupboard it takes from (it may have looked elsewhere last), so its head camera
+    // watches the removal.
+    camera_ = PoseRobotToLookAt(object.container);
     result.info.disturbance_m = CarryOut(o);
     removed_[static_cast<size_t>(o)] = true;
     ++removed_count_;
@@ -367,9 +368,7 @@ class MujocoWorldFactory final : public WorldFactory {
 
   const std::string& name() const override { return name_; }
   std::unique_ptr<World> Create(const Domain& domain) const override {
-    // Rendering needs an OpenGL context current on this thread: one per thread, made on first use, kept for the
-    // thread's life.
-    thread_local std::unique_ptr<EglContext> egl = EglContext::Create();
+    EnsureThreadEglContext();  // rendering needs an OpenGL context current on this thread
     return std::make_unique<MujocoWorld>(domain, catalog_, objects_, options_);
   }
   std::string DependencyText() const override { return dependency_text_; }

@@ -14,7 +14,8 @@
 // motion of its free joint then lifts it up to 1 cm (within the headroom) and slides it straight out of the opening,
 // upright, at 0.5 m/s, with the physics running, so anything it touches reacts; once clear of the cupboard it is
 // put down on the side table (the carry through free air is not simulated), the scene settles, and the cupboard is
-// looked at again, so the rendering shows what the removal uncovered. The space the object took is reported free.
+// looked at again, so the rendering shows what the removal uncovered. With a robot, it first stands and looks at
+// the cupboard it takes from. The space the object took is reported free.
 // Every physics step is handed to the frame listener, if any.
 //
 // Sightings report an object's box where the object stands when it is first detected (its domain box moved with its
@@ -43,6 +44,9 @@
 namespace rummage {
 
 class WarningCounter;  // env/mujoco/physics_health.h
+
+// The scripted removal's speeds (metres per second): up by at most 1 cm, then straight out of the opening.
+constexpr double kScriptedLiftSpeed = 0.1, kScriptedSlideSpeed = 0.5;
 
 struct MujocoWorldOptions {
   int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)
@@ -89,6 +93,9 @@ class MujocoWorld final : public World {
   const mjModel* model() const { return model_.get(); }
   const Frame& last_frame() const { return frame_; }  // what the last look rendered
   const mjData* data() const { return data_.get(); }
+  // The camera that shows container c: the robot's head camera (where the world last posed the robot), or the
+  // fixed camera of c without a robot.
+  int ViewCamera(int container) const { return robot_camera_ >= 0 ? robot_camera_ : container; }
   // For tests that break the physics on purpose (e.g. a NaN velocity).
   mjData* mutable_data() { return data_.get(); }
   // Advances the physics by n steps, handing each to the frame listener.

@@ -6,6 +6,15 @@
 
 namespace rummage {
 
+int SceneCapacity(const mjModel* model) { return std::max(2000, 2 * (model->ngeom + model->nsite) + 100); }
+
+void RequireCompleteScene(const mjvScene& scene) {
+  if (scene.ngeom >= scene.maxgeom) {
+    throw InputError("mujoco scene", "geoms", "more visual geoms than the renderer's buffer of " +
+                                                  std::to_string(scene.maxgeom) + ": the view would be incomplete");
+  }
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height)
     : model_(model), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width > model->vis.global.offwidth || height > model->vis.global.offheight) {
@@ -21,8 +30,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
-  // Room for every geom and site of the model (and decorations), so no object is silently left out of a view.
-  mjv_makeScene(model, &scene_, std::max(2000, 2 * (model->ngeom + model->nsite) + 100));
+  mjv_makeScene(model, &scene_, SceneCapacity(model));
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) {
@@ -43,13 +51,12 @@ void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation) 
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  if (scene_.ngeom >= scene_.maxgeom) {
-    throw InputError("mujoco scene", "geoms", "more visual geoms than the renderer's buffer of " +
-                                                  std::to_string(scene_.maxgeom) + ": the view would be incomplete");
-  }
+  RequireCompleteScene(scene_);
   scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
   scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
   const mjrRect viewport = {0, 0, width_, height_};
+  // Other renderers on this thread (a video's) bind their own framebuffers: bind ours for every frame.
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
 }
 

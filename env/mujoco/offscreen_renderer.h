@@ -15,6 +15,11 @@ struct Frame {
   std::vector<int32_t> segmentation; // MuJoCo geom id per pixel, -1 for background and non-geom elements
 };
 
+// Room for every geom and site of the model (and decorations), so no object is silently left out of a view.
+int SceneCapacity(const mjModel* model);
+// Throws InputError if mjv_updateScene filled the scene's buffer: the view would be incomplete.
+void RequireCompleteScene(const mjvScene& scene);
+
 class OffscreenRenderer {
  public:
   // width x height must fit in the model's offscreen buffer (<visual><global offwidth offheight/>); throws

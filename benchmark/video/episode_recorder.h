@@ -1,0 +1,114 @@
+// Records an episode as an MP4 video (an EpisodeObserver): camera views of the scene above a belief panel drawn as
+// in the paper's Fig. 6, one column per container with a bar of the policy's P(target in c) (the chosen container
+// highlighted) and a top view of the belief (unobserved space grey, observed-free space light, detected objects as
+// their footprints in their catalog colours), and text saying what the robot does.
+//
+// Time: a frame every 1/fps of episode time. Physics frames advance it by the simulated time they cover, so a
+// removal's motion is visible; a kinematic replay advances it while it animates a removal; a look takes no
+// simulated time and is shown for look_hold_s; the end is shown for end_hold_s. A frame is rendered only when
+// something changed since the last one (held frames are encoded again, not rendered again).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "benchmark/video/frame_canvas.h"
+#include "benchmark/video/video_scene.h"
+#include "env/mujoco/png_image.h"
+#include "env/mujoco/video_writer.h"
+#include "inference/catalog.h"
+#include "planners/episode.h"
+#include "planners/episode_observer.h"
+
+namespace rummage {
+
+enum class RecorderCameras { kHead, kOverview, kBoth };
+// "head", "overview", "both"; false for another name.
+bool ParseRecorderCameras(const std::string& name, RecorderCameras* cameras);
+
+struct RecorderOptions {
+  VideoOptions video;  // the whole frame's size, frame rate and quality
+  RecorderCameras cameras = RecorderCameras::kBoth;
+  double look_hold_s = 0.5;  // how long each look is shown, in [0, 10]
+  double end_hold_s = 1.0;   // how long the end is shown, in [0, 10]
+  bool keep_strip = false;   // keep a half-size frame per step for Strip() (memory grows with the episode)
+  bool IsValid(std::string* error, std::string* field = nullptr) const;
+};
+
+// Where the frame's parts are (pixels, origin bottom left, as OpenGL draws).
+struct RecorderLayout {
+  std::vector<mjrRect> views;   // one or two camera views, left to right
+  mjrRect panel{};              // the belief panel under the views
+  std::vector<mjrRect> bars;    // container c's bar slot: P = 1 fills it, from its bottom
+  std::vector<mjrRect> maps;    // container c's top view (x across, depth upwards, the opening at the bottom)
+  std::vector<mjrRect> columns; // container c's column (the highlight frames it)
+  static RecorderLayout Make(int width, int height, RecorderCameras cameras,
+                             const std::vector<ContainerGeometry>& containers);
+};
+
+// The panel's colours.
+constexpr Rgb kBarColour{0.25f, 0.60f, 1.00f}, kChosenBarColour{1.00f, 0.60f, 0.10f};
+constexpr Rgb kPanelColour{0.10f, 0.10f, 0.12f}, kBarSlotColour{0.22f, 0.22f, 0.25f};
+constexpr Rgb kUnobservedColour{0.45f, 0.45f, 0.45f}, kObservedFreeColour{0.88f, 0.88f, 0.85f};
+
+class EpisodeRecorder final : public EpisodeObserver {
+ public:
+  // Writes to path (through its temporary name, see VideoWriter). final_name, if given, names the finished file
+  // from the episode's result (e.g. by its status); otherwise the video is finished as path. The scene and catalog
+  // must outlive the recorder. Throws InputError for invalid options or an unwritable path, before any frame.
+  EpisodeRecorder(VideoScene& scene, const Catalog& catalog, const RecorderOptions& options, const std::string& path,
+                  std::function<std::string(const EpisodeResult&)> final_name = {});
+  // The same, owning its scene.
+  EpisodeRecorder(std::unique_ptr<VideoScene> scene, const Catalog& catalog, const RecorderOptions& options,
+                  const std::string& path, std::function<std::string(const EpisodeResult&)> final_name = {});
+  ~EpisodeRecorder() override;
+
+  void OnEpisodeStart(const SearchContext& context) override;
+  void OnDecision(const SearchContext& context, const Decision& decision) override;
+  void OnStep(const Action& action, const StepResult& result) override;
+  void OnPhysicsFrame(const PhysicsFrame& frame) override;
+  void OnEpisodeEnd(const EpisodeResult& result) override;
+
+  const RecorderLayout& layout() const { return layout_; }
+  const VideoWriter& writer() const { return *writer_; }
+  // The last rendered frame, RGB24 bottom row first.
+  const std::vector<uint8_t>& last_frame() const { return canvas_->pixels(); }
+  // Called with every rendered frame (tests look at frames during a removal).
+  void set_frame_hook(std::function<void(const std::vector<uint8_t>&)> hook) { frame_hook_ = std::move(hook); }
+  // Up to n frames of the episode side by side (one kept after each step, then evenly picked, the last included),
+  // each at half the video's size: the README's strip.
+  RgbImage Strip(int n) const;
+
+ private:
+  struct ContainerView;  // a container's top view and its P, as last drawn
+  void Advance(double seconds);
+  void EmitDue();
+  void Render();
+  void KeepForStrip();  // a half-size copy of the last rendered frame
+  void DrawPanel();
+  void UpdateMap(SearchBelief& belief, int c);
+  std::string ContainerName(int c) const;
+
+  std::unique_ptr<VideoScene> owned_scene_;
+  VideoScene& scene_;
+  const Catalog& catalog_;
+  RecorderOptions options_;
+  std::function<std::string(const EpisodeResult&)> final_name_;
+  std::unique_ptr<FrameCanvas> canvas_;
+  std::unique_ptr<VideoWriter> writer_;
+  std::function<void(const std::vector<uint8_t>&)> frame_hook_;
+  RecorderLayout layout_;
+  mjvCamera overview_{};
+  std::vector<ContainerView> containers_;
+  std::vector<ContainerGeometry> geometry_;
+  SearchBelief* belief_ = nullptr;  // the episode's, from its start to its end
+  double clock_ = 0.0, last_sim_time_ = 0.0;
+  bool dirty_ = true, started_ = false;
+  int looks_ = 0, moved_ = 0, chosen_ = -1, view_container_ = 0;
+  std::string action_text_, end_text_;
+  std::vector<RgbImage> strip_;
+};
+
+}  // namespace rummage

@@ -1,0 +1,64 @@
+#include "benchmark/video/trial_videos.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "core/error.h"
+#include "env/mujoco/egl_context.h"
+#include "env/mujoco/object_library.h"
+
+namespace rummage {
+namespace {
+
+std::string FileLabel(const std::string& label) {
+  std::string out = label;
+  for (char& ch : out) {
+    const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' ||
+                      ch == '+' || ch == '-';
+    if (!keep) ch = '_';
+  }
+  return out.empty() ? "_" : out;
+}
+
+}  // namespace
+
+std::string TrialVideoStem(const Suite& suite, const TrialKey& key) {
+  const size_t last = suite.num_trials() == 0 ? 0 : suite.num_trials() - 1;
+  std::string index = std::to_string(key.Index(suite));
+  index.insert(0, std::to_string(last).size() - std::min(index.size(), std::to_string(last).size()), '0');
+  return index + "-" + FileLabel(suite.policies[static_cast<size_t>(key.policy)].label) + "-" +
+         FileLabel(suite.targets[static_cast<size_t>(key.target)].label);
+}
+
+TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
+                                     const RecorderOptions& options, const std::string& dir) {
+  std::string error, field;
+  if (!options.IsValid(&error, &field)) throw InputError("--video-" + field, "", error);
+  const std::string folder = (std::filesystem::path(dir) / "videos").string();
+  // Replays need the catalog's assets: loaded once, shared by the trials' threads (read only).
+  std::shared_ptr<const ObjectLibrary> objects;
+  if (suite.world->name() != "mujoco") {
+    objects = std::make_shared<const ObjectLibrary>(ObjectLibrary::Load(suite.catalog, suite.catalog_path));
+  }
+  return [&suite, selection, options, folder, objects](const TrialKey& key, World& world,
+                                                         const Domain& domain) -> std::unique_ptr<EpisodeObserver> {
+    if (!selection.Contains(key.Index(suite))) return nullptr;
+    // Made with the first video, not before: nothing is written until the suite's run has validated everything.
+    std::error_code made;
+    std::filesystem::create_directories(folder, made);
+    if (made) throw InputError(folder, "", "cannot make the videos folder: " + made.message());
+    EnsureThreadEglContext();
+    std::unique_ptr<VideoScene> scene;
+    if (const auto* simulated = dynamic_cast<const MujocoWorld*>(&world)) {
+      scene = std::make_unique<MujocoWorldScene>(*simulated);
+    } else {
+      scene = std::make_unique<KinematicReplayScene>(domain, *objects, options.video.width, options.video.height);
+    }
+    const std::string stem = (std::filesystem::path(folder) / TrialVideoStem(suite, key)).string();
+    return std::make_unique<EpisodeRecorder>(
+        std::move(scene), suite.catalog, options, stem + ".mp4",
+        [stem](const EpisodeResult& result) { return stem + "-" + EpisodeStatusName(result.status) + ".mp4"; });
+  };
+}
+
+}  // namespace rummage

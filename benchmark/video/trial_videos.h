@@ -1,0 +1,25 @@
+// Videos of a suite's trials: a TrialObserverFactory that records each selected trial to
+// DIR/videos/<trial>-<policy label>-<target label>-<status>.mp4. MuJoCo worlds are filmed as they simulate; other
+// worlds (the shelf simulator) are replayed kinematically in the MuJoCo scene of their domain.
+#pragma once
+
+#include <string>
+
+#include "benchmark/runner/suite.h"
+#include "benchmark/runner/trial.h"
+#include "benchmark/runner/trial_selection.h"
+#include "benchmark/video/episode_recorder.h"
+
+namespace rummage {
+
+// The file name of trial `trial`'s video without its status, e.g. "017-Sim_Geom-small" (labels keep letters,
+// digits and ".+-"; anything else becomes '_'; the index is padded so names sort in trial order).
+std::string TrialVideoStem(const Suite& suite, const TrialKey& key);
+
+// The suite must outlive the factory. DIR/videos is made with the first video. Throws InputError for invalid
+// options or a catalog type without an MJCF asset (a replayed domain needs one per type); a recorder throws it for
+// a folder or file that cannot be written.
+TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
+                                     const RecorderOptions& options, const std::string& dir);
+
+}  // namespace rummage

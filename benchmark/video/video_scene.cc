@@ -1,0 +1,59 @@
+#include "benchmark/video/video_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "env/mujoco/scene_mjcf.h"
+
+namespace rummage {
+
+KinematicReplayScene::KinematicReplayScene(const Domain& domain, const ObjectLibrary& objects, int width, int height)
+    : domain_(domain), layout_(LayoutScene(domain)) {
+  SceneOptions options;
+  options.offscreen_width = width;
+  options.offscreen_height = height;
+  model_ = LoadMjcfString(DomainToMjcf(domain, objects, options), "replay scene");
+  data_.reset(mj_makeData(model_.get()));
+  for (size_t i = 0; i < domain.objects.size(); ++i) {
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
+    qpos_of_object_.push_back(model_->jnt_qposadr[model_->body_jntadr[body]]);
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+int KinematicReplayScene::ViewCamera(int container) const {
+  return mj_name2id(model_.get(), mjOBJ_CAMERA, ("look_" + std::to_string(container)).c_str());
+}
+
+void KinematicReplayScene::Replay(const Action& action, const StepResult& result, double frame_dt,
+                                  const std::function<void(double)>& advance) {
+  if (action.kind != Action::Kind::kRemove || !result.ok) return;
+  const DomainObject& object = domain_.objects[static_cast<size_t>(action.object)];
+  double* q = data_->qpos + qpos_of_object_[static_cast<size_t>(action.object)];
+  const Eigen::Vector3d origin = layout_.container_origins[static_cast<size_t>(object.container)];
+  const double depth = object.box.max[1] - object.box.min[1];
+  const double headroom =
+      domain_.containers[static_cast<size_t>(object.container)].interior[2] - object.box.max[2];
+  // The MuJoCo world's scripted path: up by at most 1 cm, straight out until 3 cm clear of the opening.
+  const Eigen::Vector3d p0(q[0], q[1], q[2]);
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
+  const Eigen::Vector3d p2(p1.x(), origin.y() - 0.03 - 0.5 * depth, p1.z());
+  const auto show = [&](const Eigen::Vector3d& p) {
+    for (int a = 0; a < 3; ++a) q[a] = p[a];
+    mj_kinematics(model_.get(), data_.get());
+    mj_camlight(model_.get(), data_.get());
+  };
+  for (const auto& [from, to, speed] : {std::tuple{p0, p1, kScriptedLiftSpeed}, std::tuple{p1, p2, kScriptedSlideSpeed}}) {
+    const int frames = std::max(1, static_cast<int>(std::ceil((to - from).norm() / speed / frame_dt)));
+    for (int k = 1; k <= frames; ++k) {
+      show(from + (to - from) * (static_cast<double>(k) / frames));
+      data_->time += frame_dt;
+      advance(frame_dt);
+    }
+  }
+  const Eigen::Vector3d slot = SideTableSlot(removed_++);
+  show(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - origin.z())));  // as high above the table as it stood
+}
+
+}  // namespace rummage

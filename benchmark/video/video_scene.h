@@ -1,0 +1,68 @@
+// What an episode video shows: a MuJoCo model and its state, and which camera looks into each container. Two
+// sources: a MuJoCo world's own scene (its physics frames drive the video), and a kinematic replay of a world
+// without physics (the shelf simulator), whose domain is instantiated as the same MuJoCo scene and whose removals
+// are animated here, so a paper-suite trial can be watched too.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include <mujoco/mujoco.h>
+
+#include "env/domain.h"
+#include "env/mujoco/mjcf_model.h"
+#include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/object_library.h"
+#include "env/world.h"
+
+namespace rummage {
+
+class VideoScene {
+ public:
+  virtual ~VideoScene() = default;
+  virtual const mjModel* model() const = 0;
+  virtual const mjData* data() const = 0;
+  // The camera that shows container c (model camera id).
+  virtual int ViewCamera(int container) const = 0;
+  // After the world carried out an action. A replay animates it here, calling advance(frame_dt) after each
+  // animation frame's state is set; a simulated world already showed its motion through physics frames.
+  virtual void Replay(const Action& action, const StepResult& result, double frame_dt,
+                      const std::function<void(double)>& advance) {
+    (void)action, (void)result, (void)frame_dt, (void)advance;
+  }
+};
+
+// The MuJoCo world as it simulates (read only: the video never changes the world).
+class MujocoWorldScene final : public VideoScene {
+ public:
+  explicit MujocoWorldScene(const MujocoWorld& world) : world_(world) {}
+  const mjModel* model() const override { return world_.model(); }
+  const mjData* data() const override { return world_.data(); }
+  int ViewCamera(int container) const override { return world_.ViewCamera(container); }
+
+ private:
+  const MujocoWorld& world_;
+};
+
+// A domain as the MuJoCo world would build it (fixed cameras, no robot), never simulated: a removal slides the
+// object out of its opening at the MuJoCo world's scripted speeds and puts it on the side table.
+class KinematicReplayScene final : public VideoScene {
+ public:
+  // The domain and library must outlive the scene. width x height sizes the model's offscreen buffer.
+  KinematicReplayScene(const Domain& domain, const ObjectLibrary& objects, int width, int height);
+  const mjModel* model() const override { return model_.get(); }
+  const mjData* data() const override { return data_.get(); }
+  int ViewCamera(int container) const override;
+  void Replay(const Action& action, const StepResult& result, double frame_dt,
+              const std::function<void(double)>& advance) override;
+
+ private:
+  const Domain& domain_;
+  SceneLayout layout_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::vector<int> qpos_of_object_;
+  int removed_ = 0;
+};
+
+}  // namespace rummage

@@ -1,0 +1,34 @@
+#include "cli/video_args.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace rummage::cli {
+
+void VideoArgs::AddTo(CLI::App* cmd) {
+  cmd->add_option("--video-width", options.video.width, "Video frame width (even)")->capture_default_str();
+  cmd->add_option("--video-height", options.video.height, "Video frame height (even)")->capture_default_str();
+  cmd->add_option("--video-fps", options.video.fps, "Frames per second of episode time")->capture_default_str();
+  cmd->add_option("--video-crf", options.video.crf, "Quality: 0 (lossless) to 51 (worst)")->capture_default_str();
+  cmd->add_option("--video-codec", options.video.codec, "auto (H.264, else MPEG-4), h264 or mpeg4")
+      ->capture_default_str();
+  cmd->add_option("--video-camera", cameras, "head, overview, or both side by side")->capture_default_str();
+  cmd->add_option("--video-look-hold", options.look_hold_s, "Seconds each look is shown")->capture_default_str();
+}
+
+RecorderOptions VideoArgs::Options() const {
+  RecorderOptions out = options;
+  if (!ParseRecorderCameras(cameras, &out.cameras)) {
+    throw InputError("--video-camera", "", "must be head, overview or both (not '" + cameras + "')");
+  }
+  std::string error, field;
+  if (!out.IsValid(&error, &field)) {
+    std::string flag = field == "look_hold_s" ? "look-hold" : field;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    throw InputError("--video-" + flag, "", error);
+  }
+  return out;
+}
+
+}  // namespace rummage::cli
