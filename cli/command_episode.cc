@@ -102,8 +102,8 @@ void RunDomainEpisode(const EpisodeArgs& args, const RecorderOptions& options) {
   const PolicyRegistry registry = MakeRegistry(args.plugins);
   const Catalog catalog = Catalog::Load(args.catalog);
   const ObjectLibrary objects = ObjectLibrary::Load(catalog, args.catalog);
-  const Domain domain = Domain::FromJson(ReadJsonFile(args.domain), catalog, args.domain);
   const CompositionPrior prior = CompositionPrior::Load(args.prior);
+  const Domain domain = Domain::FromJson(ReadJsonFile(args.domain), catalog, args.domain);
   const int target = static_cast<int>(catalog.IndexOf(args.target, "--target", ""));
   if (registry.Find(args.policy) == nullptr) throw InputError("--policy", "", "no policy '" + args.policy + "' (see rummage policies)");
   const std::unique_ptr<Policy> policy =

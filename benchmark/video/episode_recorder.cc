@@ -32,17 +32,17 @@ bool RecorderOptions::IsValid(std::string* error, std::string* field) const {
 
 namespace {
 
-// The panel's height: a third of the frame, even.
-int PanelHeight(int height) { return std::max(48, 2 * (height * 3 / 20)); }
-// Room under each column for its label.
-int LabelHeight(int height) { return height >= 720 ? 30 : 20; }
+// The panel's height: 30 % of the frame, even, and room for a label and a bar above it.
+int PanelHeight(int height, int label_h) { return std::max(2 * ((label_h + 25) / 2 + 1), 2 * (height * 3 / 20)); }
 
 }  // namespace
 
 RecorderLayout RecorderLayout::Make(int width, int height, RecorderCameras cameras,
-                                    const std::vector<ContainerGeometry>& containers) {
+                                    const std::vector<ContainerGeometry>& containers, int text_height) {
   RecorderLayout layout;
-  const int panel_h = PanelHeight(height), view_h = height - panel_h;
+  // mjr_overlay pads its text block by about half a line above and below.
+  const int label_h = 2 * text_height;
+  const int panel_h = PanelHeight(height, label_h), view_h = height - panel_h;
   if (cameras == RecorderCameras::kBoth) {
     layout.views = {{0, panel_h, width / 2, view_h}, {width / 2, panel_h, width - width / 2, view_h}};
   } else {
@@ -50,10 +50,11 @@ RecorderLayout RecorderLayout::Make(int width, int height, RecorderCameras camer
   }
   layout.panel = {0, 0, width, panel_h};
   const int n = std::max<int>(1, static_cast<int>(containers.size()));
-  const int column_w = width / n, margin = 3, label_h = LabelHeight(height);
+  const int column_w = width / n, margin = 3;
   for (int c = 0; c < static_cast<int>(containers.size()); ++c) {
     const int x0 = c * column_w, w = c + 1 == n ? width - x0 : column_w;
     layout.columns.push_back({x0, 0, w, panel_h});
+    layout.labels.push_back({x0, 0, w, label_h});
     const int bar_w = std::max(3, w / 6), top = panel_h - margin, bottom = label_h;
     layout.bars.push_back({x0 + margin, bottom, bar_w, top - bottom});
     // The top view fills the rest of the column, its aspect kept.
@@ -126,7 +127,8 @@ void EpisodeRecorder::UpdateMap(SearchBelief& belief, int c) {
 void EpisodeRecorder::OnEpisodeStart(const SearchContext& context) {
   geometry_.clear();
   for (int c = 0; c < context.world.num_containers(); ++c) geometry_.push_back(context.world.container(c));
-  layout_ = RecorderLayout::Make(options_.video.width, options_.video.height, options_.cameras, geometry_);
+  layout_ = RecorderLayout::Make(options_.video.width, options_.video.height, options_.cameras, geometry_,
+                                 canvas_->text_height());
   containers_.assign(geometry_.size(), ContainerView{});
   for (int c = 0; c < static_cast<int>(geometry_.size()); ++c) UpdateMap(context.belief, c);
   const mjrRect& last = layout_.views.back();
@@ -305,7 +307,7 @@ void EpisodeRecorder::DrawPanel() {
       canvas_->Rectangle({x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0)}, colour);
     }
     if (column.width >= label_min_width) {
-      canvas_->Text(column, mjGRID_BOTTOMLEFT, view.p >= 0.0 ? fmt::format("{:.2f}", view.p) : "-");
+      canvas_->Text(layout_.labels[c], mjGRID_BOTTOMLEFT, view.p >= 0.0 ? fmt::format("{:.2f}", view.p) : "-");
     }
   }
 }

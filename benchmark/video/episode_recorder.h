@@ -44,8 +44,10 @@ struct RecorderLayout {
   std::vector<mjrRect> bars;    // container c's bar slot: P = 1 fills it, from its bottom
   std::vector<mjrRect> maps;    // container c's top view (x across, depth upwards, the opening at the bottom)
   std::vector<mjrRect> columns; // container c's column (the highlight frames it)
+  std::vector<mjrRect> labels;  // where container c's P is written, under its bar and map
+  // text_height: the labels' font height in pixels (FrameCanvas::text_height()); each column keeps room for one.
   static RecorderLayout Make(int width, int height, RecorderCameras cameras,
-                             const std::vector<ContainerGeometry>& containers);
+                             const std::vector<ContainerGeometry>& containers, int text_height);
 };
 
 // The panel's colours.

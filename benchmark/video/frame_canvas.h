@@ -29,6 +29,7 @@ class FrameCanvas {
   int width() const { return width_; }
   int height() const { return height_; }
   const mjModel* model() const { return model_.get(); }
+  int text_height() const { return context_.charHeight; }  // of the normal font, pixels
 
   // Renders the scene's state through camera into rect (pixels, origin bottom left). Throws InputError if the scene
   // has more visual geoms than the buffer (the view would be incomplete).

@@ -170,6 +170,7 @@ void VideoWriter::Drain(bool flush) {
     const int got = avcodec_receive_packet(ff_->codec, ff_->packet);
     if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
     if (got < 0) throw InputError(path_, "", "the video encoder failed: " + Reason(got));
+    ff_->packet->duration = 1;  // one frame: without it the muxer gives the last frame no time
     av_packet_rescale_ts(ff_->packet, ff_->codec->time_base, ff_->stream->time_base);
     ff_->packet->stream_index = ff_->stream->index;
     const int written = av_interleaved_write_frame(ff_->format, ff_->packet);  // takes the packet's data
