@@ -90,6 +90,51 @@ TEST(HardeningTest, WrongTypesAndNonsenseValuesExitTwo) {
                    {"--width"});
 }
 
+// The shipped catalog with the cup's asset replaced by `cup_mjcf` (every other asset by its absolute path).
+std::string CatalogWithCup(const std::string& cup_mjcf) {
+  nlohmann::json catalog = nlohmann::json::parse(std::ifstream(kCatalog));
+  for (auto& type : catalog["types"]) {
+    type["mjcf"] = type["name"] == "cup" ? WriteTempFile("cup.xml", cup_mjcf)
+                                         : SourcePath("models/objects/" + type["mjcf"].get<std::string>());
+  }
+  return WriteTempFile("catalog.json", catalog.dump());
+}
+
+const char kOneCup[] = R"({"target": "cup", "containers": [{"name": "c", "interior": [0.40, 0.34, 0.30],
+    "resolution": 0.02}], "objects": [{"type": "cup", "container": 0, "box": [0.1, 0.1, 0.0, 0.18, 0.18, 0.10]}]})";
+
+TEST(HardeningTest, RenderJsonStaysJsonForHeavyAndBrokenAssets) {
+  // A cup of 10 000 geoms: the scene's buffer is sized from the model, so the view is complete, the cup is
+  // detected, and stdout carries only the JSON.
+  std::string geoms = "<geom type='cylinder' size='0.04 0.05' mass='0.2'/>";
+  for (int i = 0; i < 9999; ++i) {
+    geoms += "<geom type='box' size='0.001 0.001 0.001' pos='" + std::to_string((i % 20 - 10) * 0.002) + " " +
+             std::to_string((i / 20 % 20 - 10) * 0.002) + " " + std::to_string((i / 400 - 12) * 0.002) +
+             "' mass='0.00001'/>";
+  }
+  const std::string heavy =
+      CatalogWithCup("<mujoco><worldbody><body name='cup'><freejoint/>" + geoms + "</body></worldbody></mujoco>");
+  const std::string domain = WriteTempFile("one-cup.json", kOneCup);
+  const auto run = RunRummage("render --catalog " + heavy + " --domain " + domain + " -o " +
+                              WriteTempFile("heavy.png", "") + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(run.out);  // nothing but the JSON on stdout
+  ASSERT_EQ(out.at("detections").size(), 1u);
+  EXPECT_EQ(out["detections"][0]["type"], "cup");
+  // A zero quaternion made MuJoCo draw the cup nowhere (0 detections, exit 0); NaN gravity made it warn on stdout.
+  ExpectCleanError(RunRummage("render --catalog " +
+                              CatalogWithCup("<mujoco><worldbody><body name='cup'><freejoint/><geom type='cylinder' "
+                                             "size='0.04 0.05' mass='0.3' quat='0 0 0 0'/></body></worldbody></mujoco>") +
+                              " --domain " + domain + " -o x.png --json"),
+                   {"cup.xml", "quat", "zero quaternion"});
+  ExpectCleanError(RunRummage("render --catalog " +
+                              CatalogWithCup("<mujoco><option gravity='nan 0 0'/><worldbody><body name='cup'><freejoint/>"
+                                             "<geom type='cylinder' size='0.04 0.05' mass='0.3'/></body></worldbody>"
+                                             "</mujoco>") +
+                              " --domain " + domain + " -o x.png --json"),
+                   {"cup.xml", "gravity", "non-finite"});
+}
+
 TEST(HardeningTest, NothingIsWrittenBeforeEverythingIsValidated) {
   // The prior fit is validated with the rest: a refused suite leaves no results directory (which would then refuse
   // the corrected suite as a different one).

@@ -191,6 +191,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "implausible"},
         BadAsset{"NanMass", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='nan'/>"), "mass",
                  "non-finite number (nan)"},
+        BadAsset{"ZeroQuat", CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='0.3' quat='0 0 0 0'/>"),
+                 "quat", "zero quaternion"},
         BadAsset{"TooSlippery",
                  CUP_BODY("<freejoint/>", "<geom type='cylinder' size='0.04 0.05' mass='0.3' friction='0.01'/>"),
                  "geom 0.friction", "implausible"},

@@ -452,5 +452,32 @@ TEST(VideoCliErrorTest, EpisodeCommandWritesOneTrialAndRefusesBadInput) {
       {"/nonexistent.json"});
 }
 
+TEST(EpisodeCommandTest, ADomainFileIsSearchedAndFilmedInEitherWorld) {
+  const std::string catalog = testing::SourcePath("models/objects/catalog.json");
+  const std::string domain = testing::WriteTempFile("domain.json", TwoCupboards().ToJson(KitchenCatalog()).dump());
+  const std::string prior = TempPath("prior.json");
+  ASSERT_EQ(testing::RunRummage("prior fit --catalog " + catalog + " --training " +
+                                testing::SourcePath("models/training/kitchen-example.json") + " -o " + prior)
+                .exit_code,
+            0);
+  for (const std::string world : {"shelf", "mujoco"}) {
+    const std::string video = TempPath(world + ".mp4");
+    const auto run = testing::RunRummage("episode --domain " + domain + " --catalog " + catalog + " --prior " + prior +
+                                         " --policy systematic --target cup --world " + world + " -o " + video +
+                                         " --video-width 128 --video-height 96 --video-fps 10 --json");
+    ASSERT_EQ(run.exit_code, 0) << world << ": " << run.err;
+    const nlohmann::json summary = nlohmann::json::parse(run.out);
+    EXPECT_EQ(summary.at("status"), "found") << world;
+    EXPECT_GE(summary.at("items_moved").get<int>(), 1) << world;  // the plate stack hides the cup
+    EXPECT_EQ(DecodeVideo(video).frame_hashes.size(), summary.at("frames").get<size_t>()) << world;
+  }
+  testing::ExpectCleanError(testing::RunRummage("episode --domain " + domain + " --catalog " + catalog + " --prior " +
+                                                prior + " --policy nonesuch -o " + TempPath("z.mp4")),
+                            {"--policy", "nonesuch"});
+  testing::ExpectCleanError(testing::RunRummage("episode --domain " + domain + " --catalog " + catalog + " --prior " +
+                                                prior + " --world moon -o " + TempPath("z.mp4")),
+                            {"--world", "moon"});
+}
+
 }  // namespace
 }  // namespace rummage

@@ -58,14 +58,19 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
        ++it) {
     std::istringstream tokens((*it)[3].str());
     std::string token;
-    bool numeric = true, finite = true;
+    bool numeric = true, finite = true, zero = true;
     while (numeric && tokens >> token) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
       numeric = end != token.c_str() && *end == '\0';
       finite &= std::isfinite(v);
+      zero &= v == 0.0;
     }
     if (numeric && !finite) throw InputError(file, (*it)[1].str(), "a non-finite number (" + (*it)[3].str() + ")");
+    // MuJoCo renders a geom with a zero quaternion nowhere (it is never detected) instead of refusing it.
+    if (numeric && zero && (*it)[1].str() == "quat") {
+      throw InputError(file, "quat", "a zero quaternion (" + (*it)[3].str() + ") has no orientation");
+    }
   }
   char error[1024] = {};
   InstallMujocoHandlers();
