@@ -17,7 +17,7 @@ set(rummage_plugin_api_headers
   env/world.h env/world_registry.h env/domain.h env/search_task.h env/cost_model.h
   inference/catalog.h inference/composition_prior.h inference/container.h inference/container_belief.h
   inference/contents_estimate.h inference/occupancy_grid.h inference/packing.h inference/posterior_mode.h
-  inference/posterior_sampler.h inference/unobserved_space.h
+  inference/posterior_sampler.h inference/unobserved_space.h inference/limits.h
   core/box.h core/error.h core/json_io.h core/random.h)
 foreach(header ${rummage_plugin_api_headers})
   get_filename_component(dir ${header} DIRECTORY)

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "inference/limits.h"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -30,7 +32,7 @@ struct ObjectType {
 class Catalog {
  public:
   // Documented limits (docs/formats.md): a catalog beyond them is refused.
-  static constexpr size_t kMaxTypes = 200;   // the prior's covariance is types x types
+  static constexpr size_t kMaxTypes = kMaxObjectTypes;  // inference/limits.h
   static constexpr double kMaxSize = 5.0;    // metres, per side
 
   Catalog() = default;

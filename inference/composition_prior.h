@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "inference/limits.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +19,7 @@ namespace rummage {
 class CompositionPrior {
  public:
   // Documented limits (docs/formats.md): beyond them a prior file is refused.
-  static constexpr size_t kMaxTypes = 200;  // the covariance is (types - 1)^2
+  static constexpr size_t kMaxTypes = kMaxObjectTypes;  // inference/limits.h
   static constexpr double kMaxMu = 1e3, kMaxSigma = 1e4;
   // Validates sizes, finiteness, symmetry and positive definiteness; throws InputError(source, field, ...).
   static CompositionPrior Create(std::vector<std::string> types, Eigen::VectorXd mu, Eigen::MatrixXd sigma,

@@ -246,6 +246,29 @@ TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
     EXPECT_EQ(result.exit_code, 2) << command;
     EXPECT_NE(result.err.find("recorded twice"), std::string::npos) << result.err;
   }
+  // Resume and the report read trial records through one reader: the same rules for both.
+  nlohmann::json foreign = nlohmann::json::parse(first);
+  foreign["trial"] = 999;
+  rewrite(first + "\n" + foreign.dump() + "\n");
+  for (const std::string& command : {"bench run " + suite + " -o " + dir + " --no-progress", "bench report " + dir}) {
+    const auto result = RunRummage(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.err.find("trials.jsonl: line 2.trial: trial 999 is not in this suite"), std::string::npos)
+        << result.err;
+  }
+  rewrite(first + "\n{\"broken\n" + first + "\n");
+  for (const std::string& command : {"bench run " + suite + " -o " + dir + " --no-progress", "bench report " + dir}) {
+    const auto result = RunRummage(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.err.find("trials.jsonl: line 2: not a trial record"), std::string::npos) << result.err;
+  }
+  rewrite(first + "\n" + first.substr(0, first.size() / 2));  // a torn last line: both leave it out
+  const auto report = RunRummage("bench report " + dir + " --no-plots --json");
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_EQ(nlohmann::json::parse(report.out).at("trials"), 1);
+  const auto resumed = RunRummage("bench run " + suite + " -o " + dir + " --no-progress --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(nlohmann::json::parse(resumed.out).at("already_done"), 1);
   std::filesystem::remove(dir + "/context.json");
   rewrite(first + "\n");
   const auto orphan = RunRummage("bench run " + suite + " -o " + dir + " --no-progress");

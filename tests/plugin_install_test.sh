@@ -2,6 +2,7 @@
 # Installs this build into a scratch prefix, builds planners/plugin_example against it with find_package(rummage),
 # then loads and runs the plugin with the installed rummage; also checks the plugin errors.
 set -euo pipefail
+trap 'echo "plugin_install_test: line $LINENO failed (exit $?)" >&2' ERR
 build_dir=$1
 source_dir=$2
 work=$(mktemp -d)

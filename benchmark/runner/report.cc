@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -95,31 +96,13 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     for (size_t i = 0; i < suite["tags"].Size(); ++i) tags.push_back(suite["tags"][i].AsString());
   }
 
-  std::ifstream in(trials_path);
-  if (!in) throw InputError(trials_path, "", "cannot open trial records");
+  if (!std::filesystem::exists(trials_path)) throw InputError(trials_path, "", "cannot open trial records");
   std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
-  std::set<size_t> seen_trials;
-  std::string line;
-  size_t trials = 0, line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty()) continue;
-    const std::string where = "line " + std::to_string(line_number);
-    nlohmann::json json;
-    try {
-      json = ParseJsonText(line, trials_path);  // with the nesting limit
-    } catch (const InputError&) {
-      if (in.peek() == EOF) break;  // a torn last line of a killed run
-      throw InputError(trials_path, where, "malformed trial record");
-    }
-    const TrialRecord record = TrialRecord::FromJson(json, trials_path, where);
-    if (record.trial >= trials_total) {
-      throw InputError(trials_path, where + ".trial", "trial " + std::to_string(record.trial) + " is not in this suite (" +
-                                                          std::to_string(trials_total) + " trials)");
-    }
-    if (!seen_trials.insert(record.trial).second) {
-      throw InputError(trials_path, where + ".trial", "trial " + std::to_string(record.trial) + " is recorded twice");
-    }
+  size_t trials = 0;
+  const TrialRecordsFile file = ReadTrialRecords(trials_path, trials_total);
+  for (size_t i = 0; i < file.records.size(); ++i) {
+    const TrialRecord& record = file.records[i];
+    const std::string where = "line " + std::to_string(file.lines[i]);
     const auto known = [](const std::vector<Entry>& list, const std::string& name, const std::string& label) {
       return std::any_of(list.begin(), list.end(), [&](const Entry& e) { return e.name == name && e.label == label; });
     };

@@ -13,7 +13,6 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "benchmark/runner/trial_record.h"
 #include "core/json_io.h"
 
 namespace rummage {
@@ -24,6 +23,47 @@ double Now() {
 }
 
 }  // namespace
+
+TrialRecordsFile ReadTrialRecords(const std::string& path, size_t trials_total) {
+  TrialRecordsFile file;
+  std::string text;
+  if (std::ifstream in{path, std::ios::binary}) {
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  } else if (std::filesystem::exists(path)) {
+    throw InputError(path, "", "cannot read the trial records");
+  }
+  const size_t last_newline = text.rfind('\n');
+  file.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
+  std::set<size_t> seen;
+  std::stringstream lines(text.substr(0, file.complete_bytes));
+  std::string line;
+  size_t line_number = 0;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    const std::string where = "line " + std::to_string(line_number);
+    nlohmann::json json;
+    try {
+      json = ParseJsonText(line, path);  // with the nesting limit
+    } catch (const InputError&) {
+      throw InputError(path, where, "not a trial record");
+    }
+    TrialRecord record = TrialRecord::FromJson(json, path, where);
+    if (record.trial >= trials_total) {
+      throw InputError(path, where + ".trial",
+                       "trial " + std::to_string(record.trial) + " is not in this suite (" + std::to_string(trials_total) +
+                           " trials)");
+    }
+    if (!seen.insert(record.trial).second) {
+      throw InputError(path, where + ".trial", "trial " + std::to_string(record.trial) + " is recorded twice");
+    }
+    file.records.push_back(std::move(record));
+    file.lines.push_back(line_number);
+  }
+  return file;
+}
 
 ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context, const std::string& suite_hash)
     : dir_(dir) {
@@ -47,32 +87,8 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
     WriteFileAtomically(context_path, context.dump(2) + "\n");
   }
   const std::string trials_path = TrialsPath(dir);
-  // Keep every complete line; cut a torn last line (a run killed mid-write).
-  std::string text;
-  if (std::ifstream in{trials_path, std::ios::binary}) {
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-  }
-  const size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  std::stringstream lines(text.substr(0, keep));
-  std::string line;
-  size_t line_number = 0;
-  while (std::getline(lines, line)) {
-    ++line_number;
-    if (line.empty()) continue;
-    const std::string where = "line " + std::to_string(line_number);
-    nlohmann::json json;
-    try {
-      json = ParseJsonText(line, trials_path);  // with the nesting limit
-    } catch (const InputError&) {
-      throw InputError(trials_path, where, "not a trial record; refusing to append");
-    }
-    const size_t trial = TrialRecord::FromJson(json, trials_path, where).trial;
-    if (!completed_.insert(trial).second) {
-      throw InputError(trials_path, where, "trial " + std::to_string(trial) + " is recorded twice; refusing to append");
-    }
-  }
+  const TrialRecordsFile existing = ReadTrialRecords(trials_path, JsonField(context, "context")["trials_total"].AsNonNegativeInt());
+  for (const TrialRecord& record : existing.records) completed_.insert(record.trial);
   fd_ = ::open(trials_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(trials_path, "", std::string("cannot open for appending: ") + std::strerror(errno));
   // One writer per results directory: a second run would append duplicates.
@@ -81,7 +97,10 @@ ResultsStore::ResultsStore(const std::string& dir, const nlohmann::json& context
     fd_ = -1;
     throw InputError(trials_path, "", "another `rummage bench run` is writing these results");
   }
-  if (keep < text.size() && ::ftruncate(fd_, static_cast<off_t>(keep)) != 0) {
+  // Keep every complete line; cut a torn last line (a run killed mid-write).
+  const off_t size = ::lseek(fd_, 0, SEEK_END);
+  if (size > static_cast<off_t>(existing.complete_bytes) &&
+      ::ftruncate(fd_, static_cast<off_t>(existing.complete_bytes)) != 0) {
     const std::string reason = std::strerror(errno);
     ::close(fd_);
     fd_ = -1;

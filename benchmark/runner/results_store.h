@@ -7,8 +7,22 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "benchmark/runner/trial_record.h"
 
 namespace rummage {
+
+// trials.jsonl as resume and the report read it (one reader, one set of rules).
+struct TrialRecordsFile {
+  std::vector<TrialRecord> records;  // the complete lines' records, in file order
+  std::vector<size_t> lines;         // each record's line number (from 1), for errors
+  size_t complete_bytes = 0;         // where a torn last line starts (the file's size if there is none)
+};
+// Every complete line must be a trial record (of this schema, within the JSON nesting limit) with an index below
+// trials_total, recorded once. A last line without its newline is a killed writer's: it is left out. A missing
+// file has no records. Throws InputError(path, "line N...", ...).
+TrialRecordsFile ReadTrialRecords(const std::string& path, size_t trials_total);
 
 class ResultsStore {
  public:
