@@ -11,6 +11,7 @@
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/trial.h"
 #include "benchmark/video/episode_recorder.h"
+#include "benchmark/video/trial_videos.h"
 #include "cli/command_common.h"
 #include "cli/commands.h"
 #include "cli/registries.h"
@@ -62,13 +63,6 @@ void Report(const EpisodeArgs& args, const EpisodeRecorder& recorder, const std:
   }
 }
 
-// The scene a world is filmed in: its own, or a kinematic replay of its domain.
-std::unique_ptr<VideoScene> SceneFor(World& world, const Domain& domain, const ObjectLibrary* objects,
-                                     const RecorderOptions& options) {
-  if (const auto* simulated = dynamic_cast<const MujocoWorld*>(&world)) return std::make_unique<MujocoWorldScene>(*simulated);
-  return std::make_unique<KinematicReplayScene>(domain, *objects, options.video.width, options.video.height);
-}
-
 // A suite's trial, exactly as `bench run` runs it, with the recorder watching.
 void RunSuiteTrial(const EpisodeArgs& args, const RecorderOptions& options) {
   const PolicyRegistry registry = MakeRegistry(args.plugins);
@@ -77,17 +71,15 @@ void RunSuiteTrial(const EpisodeArgs& args, const RecorderOptions& options) {
     throw InputError("--trial", "", fmt::format("the suite has trials 0-{}", suite.num_trials() - 1));
   }
   const SuiteSetup setup(suite, registry);
-  std::unique_ptr<ObjectLibrary> objects;
-  if (suite.world->name() != "mujoco") {
-    objects = std::make_unique<ObjectLibrary>(ObjectLibrary::Load(suite.catalog, suite.catalog_path));
-  }
+  const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);
   // The recorder is kept here so that its file and strip can be read after the trial; only the world and domain it
   // films end with the trial, and nothing reads them after.
   std::unique_ptr<EpisodeRecorder> recorder;
   const TrialObserverFactory observe = [&](const TrialKey&, World& world, const Domain& domain) {
     EnsureThreadEglContext();
-    recorder = std::make_unique<EpisodeRecorder>(SceneFor(world, domain, objects.get(), options), suite.catalog,
-                                                 options, args.output);
+    recorder = std::make_unique<EpisodeRecorder>(
+        SceneToFilm(world, domain, objects.get(), options.video.width, options.video.height), suite.catalog, options,
+        args.output);
     return std::unique_ptr<EpisodeObserver>(new ObserverList({recorder.get()}));
   };
   const TrialRecord record = RunTrial(setup, TrialKey::FromIndex(suite, static_cast<size_t>(args.trial)), observe);
@@ -122,7 +114,8 @@ void RunDomainEpisode(const EpisodeArgs& args, const RecorderOptions& options) {
   }
   world->Reset(args.seed);
   SearchBelief belief(prior, catalog, domain.containers, policy->posterior_options());
-  EpisodeRecorder recorder(SceneFor(*world, domain, &objects, options), catalog, options, args.output);
+  EpisodeRecorder recorder(SceneToFilm(*world, domain, &objects, options.video.width, options.video.height), catalog,
+                           options, args.output);
   Rng rng(args.seed);
   EpisodeOptions episode_options;
   episode_options.ground_truth = &domain;

@@ -30,16 +30,17 @@ std::string TrialVideoStem(const Suite& suite, const TrialKey& key) {
          FileLabel(suite.targets[static_cast<size_t>(key.target)].label);
 }
 
+std::shared_ptr<const ObjectLibrary> ReplayObjects(const Suite& suite) {
+  if (suite.world->name() == "mujoco") return nullptr;
+  return std::make_shared<const ObjectLibrary>(ObjectLibrary::Load(suite.catalog, suite.catalog_path));
+}
+
 TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
                                      const RecorderOptions& options, const std::string& dir) {
   std::string error, field;
   if (!options.IsValid(&error, &field)) throw InputError("--video-" + field, "", error);
   const std::string folder = (std::filesystem::path(dir) / "videos").string();
-  // Replays need the catalog's assets: loaded once, shared by the trials' threads (read only).
-  std::shared_ptr<const ObjectLibrary> objects;
-  if (suite.world->name() != "mujoco") {
-    objects = std::make_shared<const ObjectLibrary>(ObjectLibrary::Load(suite.catalog, suite.catalog_path));
-  }
+  const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);  // shared by the trials' threads
   return [&suite, selection, options, folder, objects](const TrialKey& key, World& world,
                                                          const Domain& domain) -> std::unique_ptr<EpisodeObserver> {
     if (!selection.Contains(key.Index(suite))) return nullptr;
@@ -48,12 +49,8 @@ TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& s
     std::filesystem::create_directories(folder, made);
     if (made) throw InputError(folder, "", "cannot make the videos folder: " + made.message());
     EnsureThreadEglContext();
-    std::unique_ptr<VideoScene> scene;
-    if (const auto* simulated = dynamic_cast<const MujocoWorld*>(&world)) {
-      scene = std::make_unique<MujocoWorldScene>(*simulated);
-    } else {
-      scene = std::make_unique<KinematicReplayScene>(domain, *objects, options.video.width, options.video.height);
-    }
+    std::unique_ptr<VideoScene> scene =
+        SceneToFilm(world, domain, objects.get(), options.video.width, options.video.height);
     const std::string stem = (std::filesystem::path(folder) / TrialVideoStem(suite, key)).string();
     return std::make_unique<EpisodeRecorder>(
         std::move(scene), suite.catalog, options, stem + ".mp4",

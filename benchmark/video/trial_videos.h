@@ -3,6 +3,7 @@
 // worlds (the shelf simulator) are replayed kinematically in the MuJoCo scene of their domain.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "benchmark/runner/suite.h"
@@ -15,6 +16,10 @@ namespace rummage {
 // The file name of trial `trial`'s video without its status, e.g. "017-Sim_Geom-small" (labels keep letters,
 // digits and ".+-"; anything else becomes '_'; the index is padded so names sort in trial order).
 std::string TrialVideoStem(const Suite& suite, const TrialKey& key);
+
+// The object library a suite's replays need; null for MuJoCo suites, which are filmed in their own scenes. Throws
+// InputError for a catalog type without an MJCF asset.
+std::shared_ptr<const ObjectLibrary> ReplayObjects(const Suite& suite);
 
 // The suite must outlive the factory. DIR/videos is made with the first video. Throws InputError for invalid
 // options or a catalog type without an MJCF asset (a replayed domain needs one per type); a recorder throws it for

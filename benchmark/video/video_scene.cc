@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 #include "env/mujoco/scene_mjcf.h"
@@ -54,6 +55,15 @@ void KinematicReplayScene::Replay(const Action& action, const StepResult& result
   }
   const Eigen::Vector3d slot = SideTableSlot(removed_++);
   show(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - origin.z())));  // as high above the table as it stood
+}
+
+std::unique_ptr<VideoScene> SceneToFilm(World& world, const Domain& domain, const ObjectLibrary* objects, int width,
+                                        int height) {
+  if (const auto* simulated = dynamic_cast<const MujocoWorld*>(&world)) {
+    return std::make_unique<MujocoWorldScene>(*simulated);
+  }
+  if (objects == nullptr) throw std::logic_error("a replayed world needs its catalog's object library");
+  return std::make_unique<KinematicReplayScene>(domain, *objects, width, height);
 }
 
 }  // namespace rummage

@@ -65,4 +65,9 @@ class KinematicReplayScene final : public VideoScene {
   int removed_ = 0;
 };
 
+// The scene a world is filmed in: a MuJoCo world's own, otherwise a kinematic replay of its domain (objects is then
+// required; width x height is the video's size). The world, domain and objects must outlive the scene.
+std::unique_ptr<VideoScene> SceneToFilm(World& world, const Domain& domain, const ObjectLibrary* objects, int width,
+                                        int height);
+
 }  // namespace rummage
