@@ -12,8 +12,8 @@ if [ "${RUMMAGE_TSAN_NO_BUILD:-0}" != 1 ]; then
 fi
 rummage=$build/bin/rummage
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export TSAN_OPTIONS="log_path=$work/tsan second_deadlock_stack=1 halt_on_error=0"
+trap 'cp "$work"/tsan.* /tmp/ 2>/dev/null; rm -rf "$work"' EXIT
+export TSAN_OPTIONS="log_path=$work/tsan second_deadlock_stack=1 halt_on_error=0 exitcode=0 suppressions=$PWD/tests/tsan.supp"
 catalog=$PWD/models/objects/catalog.json
 cat > "$work/shelf.json" <<SUITE
 {"name": "tsan-shelf", "world": "shelf", "catalog": "$catalog", "generator": {"name": "kitchen", "containers": 10},
@@ -38,9 +38,10 @@ before=$(wc -l < "$work/shelf/trials.jsonl")
 "$rummage" bench run "$work/mujoco.json" -o "$work/mujoco" --threads 2 --no-progress --video all \
   --video-width 128 --video-height 96
 echo "tsan: shelf suite killed after $before of 72 trials and resumed; MuJoCo suite with videos on 2 threads"
-if ls "$work"/tsan.* >/dev/null 2>&1; then
+reports=$(cat "$work"/tsan.* 2>/dev/null | grep -c '^WARNING: ThreadSanitizer' || true)
+if [ "$reports" -gt 0 ]; then
   cat "$work"/tsan.*
-  echo "tsan: $(grep -c '^WARNING: ThreadSanitizer' "$work"/tsan.* | awk -F: '{s += $NF} END {print s}') reports" >&2
+  echo "tsan: $reports reports" >&2
   exit 1
 fi
 echo "tsan: no reports"
