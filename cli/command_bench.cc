@@ -54,9 +54,9 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_option("--stop-after", run_args->options.stop_after, "Stop after this many new trials (0 = all)");
   run->add_flag("--no-progress", run_args->no_progress, "No progress bar");
   run->add_flag("--json", run_args->json, "Print a JSON summary");
-  run->add_option("--video", run_args->video,
-                  "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
-  run_args->video_args.AddTo(run);
+  CLI::Option* video = run->add_option(
+      "--video", run_args->video, "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
+  run_args->video_args.AddTo(run, video);
   run->callback([run_args] {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
     const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write

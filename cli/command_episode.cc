@@ -103,6 +103,7 @@ void RunDomainEpisode(const EpisodeArgs& args, const RecorderOptions& options) {
   EnsureThreadEglContext();
   std::unique_ptr<World> world;
   if (args.world == "shelf") {
+    if (!args.robot_urdf.empty()) throw InputError("--robot-urdf", "", "a robot needs --world mujoco");
     world = std::make_unique<ShelfWorld>(domain, ShelfWorldOptions{});
   } else if (args.world == "mujoco") {
     MujocoWorldOptions world_options;

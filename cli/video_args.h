@@ -14,7 +14,8 @@ struct VideoArgs {
   RecorderOptions options;
   std::string cameras = "both";
 
-  void AddTo(CLI::App* cmd);
+  // needs (may be null): the option the video flags go with (bench run's --video); they are refused without it.
+  void AddTo(CLI::App* cmd, CLI::Option* needs = nullptr);
   RecorderOptions Options() const;  // throws InputError("--video-<flag>", ...)
 };
 

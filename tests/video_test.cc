@@ -423,6 +423,7 @@ TEST(VideoCliErrorTest, BadTrialListsAndVideoOptionsAreOneLine) {
       {"--video all --video-fps 0", {"--video-fps"}},
       {"--video all --video-camera side", {"--video-camera", "side"}},
       {"--video all --video-look-hold -1", {"--video-look-hold"}},
+      {"--video-fps 10", {"--video-fps", "--video"}},  // a video flag without --video would be ignored
   };
   for (const Case& c : cases) {
     testing::ExpectCleanError(testing::RunRummage("bench run " + suite + " -o " + out + " --no-progress " + c.flags),
