@@ -57,13 +57,13 @@ void RegisterBenchCommand(CLI::App& app) {
   CLI::Option* video = run->add_option(
       "--video", run_args->video, "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
   run_args->video_args.AddTo(run, video);
-  run->callback([run_args] {
+  run->callback([run_args, video] {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
     const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
     run_args->options.progress = !run_args->no_progress;
     std::string error;
     if (!run_args->options.IsValid(&error)) throw InputError("--threads", "", error);
-    if (!run_args->video.empty()) {
+    if (video->count() > 0) {  // given, even empty: an empty list is refused, not ignored
       run_args->options.observe =
           MakeTrialVideos(suite, TrialSelection::Parse(run_args->video, suite.num_trials(), "--video"),
                           run_args->video_args.Options(), run_args->options.output_dir);

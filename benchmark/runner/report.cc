@@ -50,6 +50,14 @@ struct Group {
 
 }  // namespace
 
+std::string FileLabel(const std::string& label) {
+  std::string out = label;
+  for (char& c : out) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '_';
+  }
+  return out;
+}
+
 double ExpectedCalibrationError(const std::vector<double>& predicted, const std::vector<int>& truth) {
   constexpr int kBins = 10;
   std::vector<double> sum_p(kBins, 0.0), sum_y(kBins, 0.0), count(kBins, 0.0);
@@ -96,7 +104,8 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     for (size_t i = 0; i < suite["tags"].Size(); ++i) tags.push_back(suite["tags"][i].AsString());
   }
 
-  if (!std::filesystem::exists(trials_path)) throw InputError(trials_path, "", "cannot open trial records");
+  std::error_code missing;
+  if (!std::filesystem::exists(trials_path, missing)) throw InputError(trials_path, "", "cannot open trial records");
   std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
   size_t trials = 0;
   const TrialRecordsFile file = ReadTrialRecords(trials_path, trials_total);
@@ -177,11 +186,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   if (options.plots) {
     report += "\n";
     for (const Entry& target : targets) {
-      std::string label = target.label;
-      for (char& c : label) {
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '_';
-      }
-      report += fmt::format("![{0}](fig4_{0}.png) ", label);
+      report += fmt::format("![{0}](fig4_{0}.png) ", FileLabel(target.label));
     }
     report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png)\n";
     RunPythonScript("bench_report.py", kBenchReportPlotScript, {trials_path, context_path, options.dir});

@@ -17,6 +17,10 @@ struct ReportOptions {
 nlohmann::json WriteReport(const ReportOptions& options);
 
 // Expected calibration error over 10 equal bins of the predicted probability.
+// A label as part of a file name: letters, digits and "_.-" kept, anything else '_' (the plot script's file_stem
+// follows the same rule for the figures' names).
+std::string FileLabel(const std::string& label);
+
 double ExpectedCalibrationError(const std::vector<double>& predicted, const std::vector<int>& truth);
 
 }  // namespace rummage

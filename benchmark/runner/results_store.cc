@@ -31,7 +31,7 @@ TrialRecordsFile ReadTrialRecords(const std::string& path, size_t trials_total) 
     std::stringstream buffer;
     buffer << in.rdbuf();
     text = buffer.str();
-  } else if (std::filesystem::exists(path)) {
+  } else if (std::error_code error; std::filesystem::exists(path, error) || error) {
     throw InputError(path, "", "cannot read the trial records");
   }
   const size_t last_newline = text.rfind('\n');

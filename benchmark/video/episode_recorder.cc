@@ -24,7 +24,9 @@ bool RecorderOptions::IsValid(std::string* error, std::string* field) const {
     if (field != nullptr) *field = name;
     return false;
   };
-  if (video.width < 64 || video.height < 64) return fail("width", "video frames must be at least 64 x 64 pixels");
+  // Room for the camera views above the belief panel and its labels.
+  if (video.width < 64) return fail("width", "video frames must be at least 64 pixels wide");
+  if (video.height < 96) return fail("height", "video frames must be at least 96 pixels high");
   if (!(look_hold_s >= 0.0 && look_hold_s <= 10.0)) return fail("look_hold_s", "look hold must be in [0, 10] s");
   if (!(end_hold_s >= 0.0 && end_hold_s <= 10.0)) return fail("end_hold_s", "end hold must be in [0, 10] s");
   return true;

@@ -19,13 +19,18 @@ FrameCanvas::FrameCanvas(const mjModel* model, int width, int height)
   mjr_defaultContext(&context_);
   mjv_makeScene(model_.get(), &scene_, SceneCapacity(model_.get()));
   // Labels stay readable on large frames.
-  mjr_makeContext(model_.get(), &context_, height >= 720 ? mjFONTSCALE_150 : mjFONTSCALE_100);
+  try {
+    mjr_makeContext(model_.get(), &context_, height >= 720 ? mjFONTSCALE_150 : mjFONTSCALE_100);
+  } catch (...) {  // MuJoCo's errors throw (env/mujoco/physics_health.h)
+    mjv_freeScene(&scene_);
+    throw;
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width || context_.offHeight < height) {
     const std::string size = std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight);
     mjr_freeContext(&context_);
     mjv_freeScene(&scene_);
-    throw InputError("video", "width", "OpenGL gave an offscreen buffer of " + size + ", smaller than the frame");
+    throw InputError("--video-width", "", "OpenGL gave an offscreen buffer of " + size + ", smaller than the frame");
   }
   pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
 }

@@ -3,25 +3,12 @@
 #include <filesystem>
 #include <memory>
 
+#include "benchmark/runner/report.h"
 #include "core/error.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/object_library.h"
 
 namespace rummage {
-namespace {
-
-std::string FileLabel(const std::string& label) {
-  std::string out = label;
-  for (char& ch : out) {
-    const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '.' ||
-                      ch == '+' || ch == '-';
-    if (!keep) ch = '_';
-  }
-  return out.empty() ? "_" : out;
-}
-
-}  // namespace
-
 std::string TrialVideoStem(const Suite& suite, const TrialKey& key) {
   const size_t last = suite.num_trials() == 0 ? 0 : suite.num_trials() - 1;
   std::string index = std::to_string(key.Index(suite));
@@ -38,7 +25,7 @@ std::shared_ptr<const ObjectLibrary> ReplayObjects(const Suite& suite) {
 TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
                                      const RecorderOptions& options, const std::string& dir) {
   std::string error, field;
-  if (!options.IsValid(&error, &field)) throw InputError("--video-" + field, "", error);
+  if (!options.IsValid(&error, &field)) throw InputError("video options", field, error);
   const std::string folder = (std::filesystem::path(dir) / "videos").string();
   const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);  // shared by the trials' threads
   return [&suite, selection, options, folder, objects](const TrialKey& key, World& world,

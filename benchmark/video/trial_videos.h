@@ -13,8 +13,8 @@
 
 namespace rummage {
 
-// The file name of trial `trial`'s video without its status, e.g. "017-Sim_Geom-small" (labels keep letters,
-// digits and ".+-"; anything else becomes '_'; the index is padded so names sort in trial order).
+// The file name of trial `trial`'s video without its status, e.g. "017-Sim_Geom-small" (labels as FileLabel makes
+// them, benchmark/runner/report.h; the index is padded so names sort in trial order).
 std::string TrialVideoStem(const Suite& suite, const TrialKey& key);
 
 // The object library a suite's replays need; null for MuJoCo suites, which are filmed in their own scenes. Throws

@@ -36,10 +36,8 @@ void KinematicReplayScene::Replay(const Action& action, const StepResult& result
   const double depth = object.box.max[1] - object.box.min[1];
   const double headroom =
       domain_.containers[static_cast<size_t>(object.container)].interior[2] - object.box.max[2];
-  // The MuJoCo world's scripted path: up by at most 1 cm, straight out until 3 cm clear of the opening.
   const Eigen::Vector3d p0(q[0], q[1], q[2]);
-  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
-  const Eigen::Vector3d p2(p1.x(), origin.y() - 0.03 - 0.5 * depth, p1.z());
+  const auto [start, p1, p2] = ScriptedRemovalPath(p0, headroom, depth, origin.y());  // the MuJoCo world's path
   const auto show = [&](const Eigen::Vector3d& p) {
     for (int a = 0; a < 3; ++a) q[a] = p[a];
     mj_kinematics(model_.get(), data_.get());

@@ -95,10 +95,22 @@ EglContext::~EglContext() {
   }
 }
 
+void EglContext::MakeCurrent() const {
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    throw InputError("EGL", platform_, "cannot make the context current again");
+  }
+}
+
 void EnsureThreadEglContext() {
   if (eglGetCurrentContext() != EGL_NO_CONTEXT) return;
+  // Made once per thread and kept: renderers made under it may still be alive, so it is made current again, never
+  // replaced.
   thread_local std::unique_ptr<EglContext> context;
-  context = EglContext::Create();
+  if (context) {
+    context->MakeCurrent();
+  } else {
+    context = EglContext::Create();
+  }
 }
 
 }  // namespace rummage

@@ -17,6 +17,7 @@ class EglContext {
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
 
+  void MakeCurrent() const;  // on the calling thread; throws InputError if EGL refuses
   const std::string& platform() const { return platform_; }
   const std::string& renderer() const { return renderer_; }  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 

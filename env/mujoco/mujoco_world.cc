@@ -266,6 +266,12 @@ Observation MujocoWorld::Look(int c, StepInfo* info) {
   return observation;
 }
 
+std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
+                                                   double opening_y) {
+  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
+  return {p0, p1, Eigen::Vector3d(p1.x(), opening_y - 0.03 - 0.5 * depth, p1.z())};
+}
+
 double MujocoWorld::CarryOut(int o) {
   const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
   const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
@@ -279,8 +285,7 @@ double MujocoWorld::CarryOut(int o) {
   const Eigen::Vector4d quat(data_->qpos + q + 3);
   const double top = p0.z() + 0.5 * (object.box.max[2] - object.box.min[2]);  // at most the scaled body's top
   const double headroom = origin.z() + domain_.containers[static_cast<size_t>(object.container)].interior[2] - top;
-  const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
-  const Eigen::Vector3d p2(p1.x(), origin.y() - 0.03 - 0.5 * (object.box.max[1] - object.box.min[1]), p1.z());
+  const auto [start_point, p1, p2] = ScriptedRemovalPath(p0, headroom, object.box.max[1] - object.box.min[1], origin.y());
   const double dt = model_->opt.timestep;
   const auto hold = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& velocity) {
     for (int a = 0; a < 3; ++a) {

@@ -27,6 +27,7 @@
 // Removal costs follow the suite's cost model, as in the shelf world; looks are free.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,13 @@ class WarningCounter;  // env/mujoco/physics_health.h
 
 // The scripted removal's speeds (metres per second): up by at most 1 cm, then straight out of the opening.
 constexpr double kScriptedLiftSpeed = 0.1, kScriptedSlideSpeed = 0.5;
+
+// The scripted removal's waypoints for an object whose centre stands at p0 (world frame): p0, up by at most 1 cm
+// (2 mm less than the headroom between its top and the board above), then straight out (-y) until its back face
+// (depth deep) is 3 cm in front of the opening at y = opening_y. The world slides objects along it; a video replay
+// animates it.
+std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
+                                                   double opening_y);
 
 struct MujocoWorldOptions {
   int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)

@@ -11,6 +11,7 @@ extern "C" {
 #include <fmt/format.h>
 
 #include <atomic>
+#include <mutex>
 #include <cstdio>
 #include <filesystem>
 
@@ -81,8 +82,12 @@ VideoWriter::VideoWriter(std::string path, const VideoOptions& options)
     : path_(std::move(path)), temporary_(PartialVideoPath(path_)), options_(options), ff_(std::make_unique<Ffmpeg>()) {
   std::string error, field;
   if (!options_.IsValid(&error, &field)) throw InputError(path_, field, error);
-  // libx264 reports its settings and statistics on stderr at FFmpeg's default level; errors are ours to report.
-  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+  // libx264 reports its settings and statistics on stderr at FFmpeg's default level, and FFmpeg its own lines
+  // before ours: errors are ours to report, from the return codes (once per process, as the level is global).
+  static std::once_flag quiet;
+  std::call_once(quiet, [] {
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_QUIET);
+  });
   const auto check = [&](int code, const char* what) {
     if (code < 0) throw InputError(path_, "", std::string(what) + ": " + Reason(code));
   };
@@ -201,11 +206,14 @@ void VideoWriter::FinishAs(const std::string& path) {
   if (trailer < 0) throw InputError(path_, "", "cannot finish the video: " + Reason(trailer));
   avio_closep(&ff_->format->pb);
   ff_->file_open = false;
+  finished_ = true;  // whatever happens next, the encoder and the file are done
   std::error_code error;
   std::filesystem::rename(temporary_, path, error);
-  if (error) throw InputError(path, "", "cannot write the video: " + error.message());
+  if (error) {
+    std::remove(temporary_.c_str());
+    throw InputError(path, "", "cannot write the video: " + error.message());
+  }
   path_ = path;
-  finished_ = true;
 }
 
 }  // namespace rummage
