@@ -23,6 +23,7 @@ add_library(rummage_bench_runner
   runner/trial.cc
   runner/trial_record.cc
   runner/trial_selection.cc
+  runner/shards.cc
   runner/results_store.cc
   runner/progress_bar.cc
   runner/suite_runner.cc

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "benchmark/runner/report.h"
+#include "benchmark/runner/shards.h"
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/suite_runner.h"
 #include "benchmark/runner/trial_selection.h"
@@ -42,7 +43,7 @@ void RegisterBenchCommand(CLI::App& app) {
     std::string suite;
     RunOptions options;
     std::vector<std::string> plugins;
-    std::string video;
+    std::string video, shard;
     VideoArgs video_args;
     bool json = false, no_progress = false;
   };
@@ -57,12 +58,15 @@ void RegisterBenchCommand(CLI::App& app) {
   CLI::Option* video = run->add_option(
       "--video", run_args->video, "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
   run_args->video_args.AddTo(run, video);
+  run->add_option("--shard", run_args->shard,
+                  "Run only shard K of N (K/N, from 0) into DIR/shard-K-of-N; `bench merge DIR` joins the shards");
   run->callback([run_args, video] {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
     const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
     run_args->options.progress = !run_args->no_progress;
     std::string error;
     if (!run_args->options.IsValid(&error)) throw InputError("--threads", "", error);
+    if (!run_args->shard.empty()) run_args->options.shard = ShardSpec::Parse(run_args->shard, "--shard");
     if (video->count() > 0) {  // given, even empty: an empty list is refused, not ignored
       run_args->options.observe =
           MakeTrialVideos(suite, TrialSelection::Parse(run_args->video, suite.num_trials(), "--video"),
@@ -82,6 +86,43 @@ void RegisterBenchCommand(CLI::App& app) {
     if (summary.interrupted) {
       std::cerr << "rummage: interrupted; completed trials are saved, run the same command again to resume\n";
       std::exit(130);
+    }
+  });
+
+  CLI::App* merge = bench->add_subcommand("merge", "Join a sharded run's shards (DIR/shard-K-of-N) into DIR's results");
+  struct MergeArgs {
+    std::string dir;
+    bool json = false;
+  };
+  auto merge_args = std::make_shared<MergeArgs>();
+  merge->add_option("results", merge_args->dir, "Results directory given to every shard's bench run")->required();
+  merge->add_flag("--json", merge_args->json, "Print a JSON summary");
+  merge->callback([merge_args] {
+    const MergeSummary summary = MergeShards(merge_args->dir);
+    if (merge_args->json) {
+      WriteJson({{"output", merge_args->dir}, {"shards", summary.shards}, {"trials", summary.trials}}, "-");
+    } else {
+      std::cout << fmt::format("merged {} shards, {} trials -> {}/trials.jsonl\n", summary.shards, summary.trials,
+                               merge_args->dir);
+    }
+  });
+
+  CLI::App* status = bench->add_subcommand("status", "Progress of a sharded run's shards: done, running, missing");
+  auto status_args = std::make_shared<MergeArgs>();
+  status->add_option("results", status_args->dir, "Results directory given to every shard's bench run")->required();
+  status->add_flag("--json", status_args->json, "Print JSON");
+  status->callback([status_args] {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ShardProgress& p : ShardStatus(status_args->dir)) {
+      out.push_back({{"shard", p.index}, {"done", p.done}, {"total", p.total}, {"state", ShardStateName(p.state)}});
+    }
+    if (status_args->json) {
+      WriteJson(out, "-");
+      return;
+    }
+    for (const auto& p : out) {
+      std::cout << fmt::format("shard {:>4}: {:<8} {}/{}\n", p["shard"].get<int>(), p["state"].get<std::string>(),
+                               p["done"].get<size_t>(), p["total"].get<size_t>());
     }
   });
 

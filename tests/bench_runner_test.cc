@@ -9,6 +9,7 @@
 #include <map>
 #include <thread>
 
+#include "benchmark/runner/shards.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
@@ -274,6 +275,99 @@ TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
   const auto orphan = RunRummage("bench run " + suite + " -o " + dir + " --no-progress");
   EXPECT_EQ(orphan.exit_code, 2);
   EXPECT_NE(orphan.err.find("without a context.json"), std::string::npos) << orphan.err;
+}
+
+TEST(ShardTest, ShardsAreWholeGroupsDisjointAndCoverEveryTrial) {
+  for (const size_t policies : {1u, 3u, 6u}) {
+    const size_t groups = 8, trials = groups * policies;  // e.g. 4 domains x 2 targets
+    for (const int count : {1, 2, 3, 7, 8, 50}) {
+      std::vector<int> owner(trials, -1);
+      for (int k = 0; k < count; ++k) {
+        const ShardSpec shard{k, count};
+        for (size_t t = 0; t < trials; ++t) {
+          if (!shard.Holds(t, policies)) continue;
+          EXPECT_EQ(owner[t], -1) << "trial " << t << " in two shards of " << count;
+          owner[t] = k;
+        }
+      }
+      for (size_t t = 0; t < trials; ++t) {
+        EXPECT_GE(owner[t], 0) << "trial " << t << " in no shard of " << count;
+        EXPECT_EQ(owner[t], owner[t - t % policies]) << "a (domain, target) group split across shards";
+      }
+    }
+  }
+  EXPECT_EQ((ShardSpec{2, 5}.Dir("out")), "out/shard-2-of-5");
+  EXPECT_EQ(ShardSpec{}.Dir("out"), "out");
+  for (const char* bad : {"3", "3/3", "-1/2", "a/b", "1/0", "0/10001", "1/2/3", ""}) {
+    testing::ExpectInputError([&] { ShardSpec::Parse(bad, "--shard"); }, {"--shard"});
+  }
+  EXPECT_EQ(ShardSpec::Parse("3/16", "--shard").index, 3);
+}
+
+TEST(ShardTest, MergedShardsEqualTheSingleMachineRun) {
+  const std::string suite = WriteTempFile("suite.json", SuiteText(4));  // 8 groups of 3 trials
+  const std::string whole = Dir("whole"), sharded = Dir("sharded"), many = Dir("many");
+  for (const std::string& d : {whole, sharded, many}) std::filesystem::remove_all(d);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + whole + " --no-progress").exit_code, 0);
+  for (int k = 0; k < 3; ++k) {
+    const auto run = RunRummage("bench run " + suite + " -o " + sharded + " --shard " + std::to_string(k) +
+                                "/3 --threads 1 --no-progress --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(nlohmann::json::parse(run.out).at("total"), k < 2 ? 9 : 6);  // groups 0,3,6 / 1,4,7 / 2,5
+  }
+  const auto status = RunRummage("bench status " + sharded + " --json");
+  ASSERT_EQ(status.exit_code, 0) << status.err;
+  for (const auto& shard : nlohmann::json::parse(status.out)) EXPECT_EQ(shard.at("state"), "complete");
+  const auto merged = RunRummage("bench merge " + sharded + " --json");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(nlohmann::json::parse(merged.out).at("trials"), 24);
+  EXPECT_EQ(Records(sharded), Records(whole));
+  EXPECT_EQ(RunRummage("bench report " + sharded + " --no-plots").exit_code, 0);
+  // More shards than groups: the last ones hold nothing and still count as complete.
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_EQ(RunRummage("bench run " + suite + " -o " + many + " --shard " + std::to_string(k) + "/10 --no-progress")
+                  .exit_code,
+              0);
+  }
+  ASSERT_EQ(RunRummage("bench merge " + many).exit_code, 0);
+  EXPECT_EQ(Records(many), Records(whole));
+}
+
+TEST(ShardTest, MergeRefusesMissingShardsOtherSuitesAndMisplacedRecords) {
+  const std::string suite = WriteTempFile("suite.json", SuiteText(2)), other = WriteTempFile("other.json", SuiteText(2, 8));
+  const std::string dir = Dir("shards");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --shard 0/3 --no-progress").exit_code, 0);
+  const auto status = RunRummage("bench status " + dir + " --json");
+  ASSERT_EQ(status.exit_code, 0) << status.err;
+  const nlohmann::json shards = nlohmann::json::parse(status.out);
+  ASSERT_EQ(shards.size(), 3u);
+  EXPECT_EQ(shards[0].at("state"), "complete");
+  EXPECT_EQ(shards[1].at("state"), "missing");
+  ExpectCleanError(RunRummage("bench merge " + dir), {dir, "shards missing: 1, 2"});
+  ASSERT_EQ(RunRummage("bench run " + other + " -o " + dir + " --shard 1/3 --no-progress").exit_code, 0);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --shard 2/3 --no-progress").exit_code, 0);
+  ExpectCleanError(RunRummage("bench merge " + dir), {"shard-1-of-3/context.json", "suite_hash", "another suite"});
+  std::filesystem::remove_all(dir + "/shard-1-of-3");
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --shard 1/3 --no-progress").exit_code, 0);
+  ASSERT_EQ(RunRummage("bench merge " + dir).exit_code, 0);
+  const auto lines = [&](int k) {
+    std::ifstream in(dir + "/shard-" + std::to_string(k) + "-of-3/trials.jsonl");
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const auto write = [&](int k, const std::vector<std::string>& text) {
+    std::ofstream out(dir + "/shard-" + std::to_string(k) + "-of-3/trials.jsonl", std::ios::trunc);
+    for (const std::string& line : text) out << line << "\n";
+  };
+  const std::vector<std::string> zero = lines(0), one = lines(1);
+  write(1, {one[0], zero[0]});  // a record in the wrong shard
+  ExpectCleanError(RunRummage("bench merge " + dir), {"shard-1-of-3/trials.jsonl", "line 2.trial", "does not belong to shard 1"});
+  write(1, {one[0]});  // trials missing
+  ExpectCleanError(RunRummage("bench merge " + dir), {dir, "have not run yet", "(shard 1)"});
+  write(1, {one[0], one[0]});  // recorded twice
+  ExpectCleanError(RunRummage("bench merge " + dir), {"shard-1-of-3/trials.jsonl", "recorded twice"});
 }
 
 }  // namespace

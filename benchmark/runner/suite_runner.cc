@@ -101,13 +101,16 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // The prior is fitted (and so validated) before the results directory is touched.
   const SuiteSetup setup(suite, registry);
-  ResultsStore store(options.output_dir, RunContext(suite, threads), suite.Hash());
+  nlohmann::json context = RunContext(suite, threads);
+  if (options.shard.count > 1) context["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
+  ResultsStore store(options.shard.Dir(options.output_dir), context, suite.Hash());
   std::vector<size_t> pending;
+  RunSummary summary;
   for (size_t i = 0; i < suite.num_trials(); ++i) {
+    if (!options.shard.Holds(i, suite.policies.size())) continue;
+    ++summary.total;
     if (!store.completed().count(i)) pending.push_back(i);
   }
-  RunSummary summary;
-  summary.total = suite.num_trials();
   summary.already_done = summary.total - pending.size();
   const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, pending.size()) : pending.size();
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "benchmark/runner/shards.h"
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/trial.h"
 #include "planners/policy_registry.h"
@@ -16,11 +17,12 @@ struct RunOptions {
   bool progress = true;       // progress bar on stderr
   size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
   TrialObserverFactory observe;  // watches the trials it chooses (videos); empty = none
+  ShardSpec shard;               // run only this shard, into output_dir/shard-K-of-N (benchmark/runner/shards.h)
   bool IsValid(std::string* error) const;
 };
 
 struct RunSummary {
-  size_t total = 0, already_done = 0, ran = 0;
+  size_t total = 0, already_done = 0, ran = 0;  // of the shard's trials when sharded
   bool interrupted = false;   // Ctrl-C / SIGTERM: completed trials are kept, rerun to resume
   double seconds = 0.0;
 };

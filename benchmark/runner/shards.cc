@@ -1,0 +1,202 @@
+#include "benchmark/runner/shards.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "benchmark/runner/results_store.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_io.h"
+
+namespace rummage {
+namespace {
+
+// The number written in text, or -1 if text is not a plain decimal number of at most 9 digits.
+int Number(const std::string& text) {
+  if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), ::isdigit)) return -1;
+  return std::stoi(text);
+}
+
+struct ShardDir {
+  int index = 0, count = 0;
+  std::string path;
+};
+
+std::vector<ShardDir> FindShards(const std::string& dir) {
+  static const std::regex kName(R"(shard-(\d{1,5})-of-(\d{1,5}))");
+  std::vector<ShardDir> shards;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && std::regex_match(name, m, kName)) {
+      shards.push_back({std::stoi(m[1]), std::stoi(m[2]), entry.path().string()});
+    }
+  }
+  if (error) throw InputError(dir, "", "cannot read the results directory: " + error.message());
+  if (shards.empty()) throw InputError(dir, "", "no shard directories (shard-K-of-N) here");
+  for (const ShardDir& s : shards) {
+    if (s.count != shards.front().count) {
+      throw InputError(dir, "", "shards of different splits (" + std::to_string(s.count) + " and " +
+                                    std::to_string(shards.front().count) + "); keep one split per directory");
+    }
+  }
+  std::sort(shards.begin(), shards.end(), [](const ShardDir& a, const ShardDir& b) { return a.index < b.index; });
+  return shards;
+}
+
+// Whether a run holds the shard's results lock right now.
+bool Running(const std::string& trials_path) {
+  const int fd = ::open(trials_path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool locked = ::flock(fd, LOCK_SH | LOCK_NB) != 0;
+  ::close(fd);
+  return locked;
+}
+
+size_t ShardSize(const ShardSpec& shard, size_t trials_total, size_t policies) {
+  size_t n = 0;
+  for (size_t t = 0; t < trials_total; ++t) n += shard.Holds(t, policies) ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+ShardSpec ShardSpec::Parse(const std::string& text, const std::string& source) {
+  const size_t slash = text.find('/');
+  ShardSpec spec;
+  spec.index = slash == std::string::npos ? -1 : Number(text.substr(0, slash));
+  spec.count = slash == std::string::npos ? -1 : Number(text.substr(slash + 1));
+  if (spec.index < 0 || spec.count < 1) throw InputError(source, "", "'" + text + "' is not K/N (e.g. 3/16)");
+  if (spec.count > kMaxShards) throw InputError(source, "", "at most " + std::to_string(kMaxShards) + " shards");
+  if (spec.index >= spec.count) {
+    throw InputError(source, "", "shard " + std::to_string(spec.index) + " of " + std::to_string(spec.count) +
+                                     ": shards are numbered 0 to " + std::to_string(spec.count - 1));
+  }
+  return spec;
+}
+
+bool ShardSpec::Holds(size_t trial, size_t policies) const {
+  return (trial / policies) % static_cast<size_t>(count) == static_cast<size_t>(index);
+}
+
+std::string ShardSpec::Dir(const std::string& dir) const {
+  if (count == 1) return dir;
+  return dir + "/shard-" + std::to_string(index) + "-of-" + std::to_string(count);
+}
+
+const char* ShardStateName(ShardProgress::State state) {
+  switch (state) {
+    case ShardProgress::State::kMissing: return "missing";
+    case ShardProgress::State::kRunning: return "running";
+    case ShardProgress::State::kPartial: return "partial";
+    case ShardProgress::State::kComplete: return "complete";
+  }
+  return "?";
+}
+
+std::vector<ShardProgress> ShardStatus(const std::string& dir) {
+  const std::vector<ShardDir> found = FindShards(dir);
+  const int count = found.front().count;
+  std::vector<ShardProgress> out(static_cast<size_t>(count));
+  for (int k = 0; k < count; ++k) out[static_cast<size_t>(k)].index = k;
+  for (const ShardDir& s : found) {
+    if (s.index >= count) continue;
+    ShardProgress& p = out[static_cast<size_t>(s.index)];
+    const std::string context_path = ResultsStore::ContextPath(s.path);
+    std::error_code error;
+    if (!std::filesystem::exists(context_path, error)) continue;  // made, nothing run yet
+    const nlohmann::json context = ReadJsonFile(context_path);
+    const JsonField root(context, context_path);
+    const size_t total = static_cast<size_t>(root["trials_total"].AsNonNegativeInt());
+    const size_t policies = root["suite"]["policies"].Size();
+    p.total = ShardSize(ShardSpec{s.index, count}, total, std::max<size_t>(policies, 1));
+    const std::string trials_path = ResultsStore::TrialsPath(s.path);
+    p.done = ReadTrialRecords(trials_path, total).records.size();
+    p.state = Running(trials_path) ? ShardProgress::State::kRunning
+              : p.done >= p.total   ? ShardProgress::State::kComplete
+                                    : ShardProgress::State::kPartial;
+  }
+  return out;
+}
+
+MergeSummary MergeShards(const std::string& dir) {
+  const std::vector<ShardDir> found = FindShards(dir);
+  const int count = found.front().count;
+  std::vector<const ShardDir*> by_index(static_cast<size_t>(count), nullptr);
+  for (const ShardDir& s : found) {
+    if (s.index < count) by_index[static_cast<size_t>(s.index)] = &s;
+  }
+  std::string missing;
+  for (int k = 0; k < count; ++k) {
+    const ShardDir* s = by_index[static_cast<size_t>(k)];
+    std::error_code error;
+    if (s == nullptr || !std::filesystem::exists(ResultsStore::ContextPath(s->path), error)) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    }
+  }
+  if (!missing.empty()) throw InputError(dir, "", "shards missing: " + missing + " (of 0-" + std::to_string(count - 1) + ")");
+
+  nlohmann::json context;
+  std::string hash;
+  size_t total = 0, policies = 1;
+  std::map<size_t, nlohmann::json> records;  // trial -> record, in trial order
+  for (int k = 0; k < count; ++k) {
+    const ShardDir& s = *by_index[static_cast<size_t>(k)];
+    const std::string context_path = ResultsStore::ContextPath(s.path);
+    const nlohmann::json shard_context = ReadJsonFile(context_path);
+    const JsonField root(shard_context, context_path);
+    if (k == 0) {
+      context = shard_context;
+      hash = root["suite_hash"].AsString();
+      total = static_cast<size_t>(root["trials_total"].AsNonNegativeInt());
+      policies = std::max<size_t>(root["suite"]["policies"].Size(), 1);
+    } else if (root["suite_hash"].AsString() != hash) {
+      throw InputError(context_path, "suite_hash",
+                       "shard " + std::to_string(k) + " ran another suite (" + root["suite_hash"].AsString() +
+                           ", shard 0 ran " + hash + ")");
+    }
+    const std::string trials_path = ResultsStore::TrialsPath(s.path);
+    const TrialRecordsFile file = ReadTrialRecords(trials_path, total);
+    const ShardSpec spec{k, count};
+    for (size_t i = 0; i < file.records.size(); ++i) {
+      const TrialRecord& r = file.records[i];
+      const std::string where = "line " + std::to_string(file.lines[i]) + ".trial";
+      if (!spec.Holds(r.trial, policies)) {
+        throw InputError(trials_path, where, "trial " + std::to_string(r.trial) + " does not belong to shard " +
+                                                 std::to_string(k) + " of " + std::to_string(count));
+      }
+      if (!records.emplace(r.trial, r.ToJson()).second) {
+        throw InputError(trials_path, where, "trial " + std::to_string(r.trial) + " is recorded twice");
+      }
+    }
+  }
+  if (records.size() != total) {
+    std::string first;
+    size_t shown = 0;
+    for (size_t t = 0; t < total && shown < 5; ++t) {
+      if (!records.count(t)) {
+        first += (shown++ ? ", " : "") + std::to_string(t) + " (shard " +
+                 std::to_string((t / policies) % static_cast<size_t>(count)) + ")";
+      }
+    }
+    throw InputError(dir, "", std::to_string(total - records.size()) + " of " + std::to_string(total) +
+                                  " trials have not run yet, e.g. " + first + "; resume those shards first");
+  }
+  // The merged directory reads as one run's: the shards' context without the shard, then every record in order.
+  context.erase("shard");
+  context["merged_shards"] = count;
+  std::string lines;
+  for (const auto& [trial, record] : records) lines += record.dump() + "\n";
+  WriteFileAtomically(ResultsStore::TrialsPath(dir), lines);
+  WriteFileAtomically(ResultsStore::ContextPath(dir), context.dump(2) + "\n");
+  return {count, records.size()};
+}
+
+}  // namespace rummage
