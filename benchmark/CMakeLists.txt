@@ -24,6 +24,7 @@ add_library(rummage_bench_runner
   runner/trial_record.cc
   runner/trial_selection.cc
   runner/shards.cc
+  runner/slurm.cc
   runner/results_store.cc
   runner/progress_bar.cc
   runner/suite_runner.cc

@@ -1,10 +1,18 @@
 // rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--video TRIALS]   and   rummage bench report DIR
 #include <fmt/format.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "benchmark/runner/report.h"
 #include "benchmark/runner/shards.h"
+#include "benchmark/runner/slurm.h"
+#include "core/atomic_file.h"
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/suite_runner.h"
 #include "benchmark/runner/trial_selection.h"
@@ -105,6 +113,70 @@ void RegisterBenchCommand(CLI::App& app) {
       std::cout << fmt::format("merged {} shards, {} trials -> {}/trials.jsonl\n", summary.shards, summary.trials,
                                merge_args->dir);
     }
+  });
+
+  CLI::App* slurm = bench->add_subcommand("slurm", "Submit a suite's shards not yet complete as a Slurm job array");
+  struct SlurmArgs {
+    std::string suite, dir;
+    SlurmOptions options;
+    bool dry_run = false;
+  };
+  auto slurm_args = std::make_shared<SlurmArgs>();
+  slurm->add_option("suite", slurm_args->suite, "Suite file")->required();
+  slurm->add_option("-o,--output", slurm_args->dir, "Results directory (shared by the nodes)")->required();
+  slurm->add_option("--shards", slurm_args->options.shards, "Number of shards N (array tasks)")->required();
+  slurm->add_option("--partition", slurm_args->options.partition, "Slurm partition");
+  slurm->add_option("--time", slurm_args->options.time, "Time limit per task, e.g. 02:00:00");
+  slurm->add_option("--cpus-per-task", slurm_args->options.cpus_per_task, "CPUs (and threads) per shard")
+      ->capture_default_str();
+  slurm->add_option("--gpus-per-task", slurm_args->options.gpus_per_task, "GPUs per shard")->capture_default_str();
+  slurm->add_option("--max-running", slurm_args->options.max_running, "At most this many shards at once (0 = no limit)");
+  slurm->add_option("--plugin", slurm_args->options.plugins, "Policy plugin shared library (repeatable)");
+  slurm->add_flag("--dry-run", slurm_args->dry_run, "Print the job script; submit nothing");
+  slurm->callback([slurm_args] {
+    SlurmArgs& a = *slurm_args;
+    const PolicyRegistry registry = MakeRegistry(a.options.plugins);
+    LoadSuite(a.suite, registry, MakeWorldRegistry());  // a bad suite fails here, not on every node
+    std::string error, field;
+    if (!a.options.IsValid(&error, &field)) throw InputError("--" + field, "", error);
+    const auto absolute = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); };
+    const std::string dir = absolute(a.dir), suite = absolute(a.suite);
+    if (dir.find_first_of(" \t\n%'\"") != std::string::npos) {
+      throw InputError("--output", "", "the results path goes into #SBATCH lines: no spaces, quotes or %");
+    }
+    for (std::string& plugin : a.options.plugins) plugin = absolute(plugin);
+    const std::vector<int> left = IncompleteShards(dir, a.options.shards);
+    if (left.empty()) {
+      std::cout << fmt::format("all {} shards are complete: rummage bench merge {}\n", a.options.shards, a.dir);
+      return;
+    }
+    const std::string script = SlurmScript(std::filesystem::read_symlink("/proc/self/exe").string(), suite, dir,
+                                           "rummage-" + std::filesystem::path(a.suite).stem().string(), a.options, left);
+    if (a.dry_run) {
+      std::cout << script;
+      return;
+    }
+    const std::string script_path = dir + "/slurm/array.sbatch";
+    std::error_code made;
+    std::filesystem::create_directories(dir + "/slurm", made);
+    if (made) throw InputError(dir + "/slurm", "", "cannot make the folder: " + made.message());
+    WriteFileAtomically(script_path, script);
+    FILE* pipe = ::popen(("sbatch --parsable '" + script_path + "' 2>&1").c_str(), "r");
+    if (pipe == nullptr) throw InputError("sbatch", "", "cannot run it");
+    std::string output;
+    char buffer[256];
+    while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+    const int status = ::pclose(pipe);
+    while (!output.empty() && std::isspace(static_cast<unsigned char>(output.back()))) output.pop_back();
+    if (status != 0) {
+      std::replace(output.begin(), output.end(), '\n', ' ');
+      throw InputError("sbatch", "", WIFEXITED(status) && WEXITSTATUS(status) == 127
+                                         ? "not found: is Slurm installed here? (--dry-run prints the script)"
+                                         : "refused the job: " + output);
+    }
+    const std::string job = output.substr(output.find_last_of('\n') == std::string::npos ? 0 : output.find_last_of('\n') + 1);
+    std::cout << fmt::format("submitted job {} ({} of {} shards; script {}); `rummage bench status {}` shows progress\n",
+                             job, left.size(), a.options.shards, script_path, a.dir);
   });
 
   CLI::App* status = bench->add_subcommand("status", "Progress of a sharded run's shards: done, running, missing");

@@ -370,5 +370,57 @@ TEST(ShardTest, MergeRefusesMissingShardsOtherSuitesAndMisplacedRecords) {
   ExpectCleanError(RunRummage("bench merge " + dir), {"shard-1-of-3/trials.jsonl", "recorded twice"});
 }
 
+TEST(SlurmTest, TheJobArrayHoldsTheShardsLeftAndItsTasksCompleteTheRun) {
+  const std::string suite = WriteTempFile("suite.json", SuiteText(2));  // 4 groups
+  const std::string whole = Dir("whole"), dir = Dir("slurm-run"), bin = Dir("bin");
+  for (const std::string& d : {whole, dir, bin}) std::filesystem::remove_all(d);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + whole + " --no-progress").exit_code, 0);
+  const auto dry = RunRummage("bench slurm " + suite + " -o " + dir + " --shards 3 --cpus-per-task 2 --max-running 2 "
+                              "--partition short --time 00:10:00 --dry-run");
+  ASSERT_EQ(dry.exit_code, 0) << dry.err;
+  for (const std::string& line : {std::string("#SBATCH --array=0-2%2"), std::string("#SBATCH --cpus-per-task=2"),
+                                  std::string("#SBATCH --partition=short"), std::string("#SBATCH --time=00:10:00"),
+                                  std::string("--shard \"${SLURM_ARRAY_TASK_ID}/3\""), std::string("'" + suite + "'")}) {
+    EXPECT_NE(dry.out.find(line), std::string::npos) << line << " in\n" << dry.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir)) << "a dry run writes nothing";
+  // Shards 0 and 2 ran elsewhere: only shard 1 is submitted, through sbatch (a stand-in that records its call).
+  for (const char* shard : {"0/3", "2/3"}) {
+    ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --shard " + shard + " --no-progress").exit_code, 0);
+  }
+  std::filesystem::create_directories(bin);
+  std::ofstream(bin + "/sbatch") << "#!/bin/sh\necho \"$@\" > \"$(dirname \"$0\")/args\"\necho 4242\n";
+  std::filesystem::permissions(bin + "/sbatch", std::filesystem::perms::owner_all);
+  const std::string path = getenv("PATH");
+  setenv("PATH", (bin + ":" + path).c_str(), 1);
+  const auto submitted = RunRummage("bench slurm " + suite + " -o " + dir + " --shards 3");
+  setenv("PATH", path.c_str(), 1);
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  EXPECT_NE(submitted.out.find("submitted job 4242 (1 of 3 shards"), std::string::npos) << submitted.out;
+  std::ifstream args_in(bin + "/args");
+  const std::string args((std::istreambuf_iterator<char>(args_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(args, "--parsable " + dir + "/slurm/array.sbatch\n");
+  std::ifstream script_in(dir + "/slurm/array.sbatch");
+  const std::string script((std::istreambuf_iterator<char>(script_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("#SBATCH --array=1\n"), std::string::npos) << script;
+  // The array task, as Slurm would start it.
+  ASSERT_EQ(std::system(("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=2 bash " + dir + "/slurm/array.sbatch >/dev/null 2>&1").c_str()), 0);
+  const auto done = RunRummage("bench slurm " + suite + " -o " + dir + " --shards 3");
+  ASSERT_EQ(done.exit_code, 0) << done.err;
+  EXPECT_NE(done.out.find("all 3 shards are complete"), std::string::npos) << done.out;
+  ASSERT_EQ(RunRummage("bench merge " + dir).exit_code, 0);
+  EXPECT_EQ(Records(dir), Records(whole));
+  // Bad requests: one line each, nothing submitted.
+  ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + dir + " --shards 4"), {dir, "3-way split"});
+  ExpectCleanError(RunRummage("bench run " + suite + " -o " + dir + " --shard 0/4"), {dir, "3-way split"});
+  ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 0"), {"--shards"});
+  ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 2 --partition 'a b'"), {"--partition"});
+  ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 2 --time '1;2'"), {"--time"});
+  setenv("PATH", "/nonexistent", 1);
+  const auto missing = RunRummage("bench slurm " + suite + " -o " + Dir("y") + " --shards 2");
+  setenv("PATH", path.c_str(), 1);
+  ExpectCleanError(missing, {"sbatch", "not found"});
+}
+
 }  // namespace
 }  // namespace rummage

@@ -28,7 +28,7 @@ struct ShardDir {
   std::string path;
 };
 
-std::vector<ShardDir> FindShards(const std::string& dir) {
+std::vector<ShardDir> FindShards(const std::string& dir, bool none_ok = false) {
   static const std::regex kName(R"(shard-(\d{1,5})-of-(\d{1,5}))");
   std::vector<ShardDir> shards;
   std::error_code error;
@@ -39,7 +39,10 @@ std::vector<ShardDir> FindShards(const std::string& dir) {
       shards.push_back({std::stoi(m[1]), std::stoi(m[2]), entry.path().string()});
     }
   }
-  if (error) throw InputError(dir, "", "cannot read the results directory: " + error.message());
+  if (error && !(none_ok && error == std::errc::no_such_file_or_directory)) {
+    throw InputError(dir, "", "cannot read the results directory: " + error.message());
+  }
+  if (shards.empty() && none_ok) return shards;
   if (shards.empty()) throw InputError(dir, "", "no shard directories (shard-K-of-N) here");
   for (const ShardDir& s : shards) {
     if (s.count != shards.front().count) {
@@ -89,6 +92,11 @@ bool ShardSpec::Holds(size_t trial, size_t policies) const {
 std::string ShardSpec::Dir(const std::string& dir) const {
   if (count == 1) return dir;
   return dir + "/shard-" + std::to_string(index) + "-of-" + std::to_string(count);
+}
+
+int ShardCount(const std::string& dir) {
+  const std::vector<ShardDir> shards = FindShards(dir, true);
+  return shards.empty() ? 0 : shards.front().count;
 }
 
 const char* ShardStateName(ShardProgress::State state) {

@@ -28,6 +28,10 @@ struct ShardProgress {
 };
 const char* ShardStateName(ShardProgress::State state);  // "missing", "running", "partial", "complete"
 
+// N of the shard directories in DIR (DIR/shard-K-of-N), 0 if there are none (or no DIR); throws InputError if
+// their N differ.
+int ShardCount(const std::string& dir);
+
 // The shards of DIR (DIR/shard-K-of-N), all of one N; throws InputError if there are none or their N differ.
 std::vector<ShardProgress> ShardStatus(const std::string& dir);
 

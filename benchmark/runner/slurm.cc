@@ -1,0 +1,89 @@
+#include "benchmark/runner/slurm.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "benchmark/runner/shards.h"
+#include "core/error.h"
+
+namespace rummage {
+namespace {
+
+// A word for the shell, in single quotes.
+std::string Quote(const std::string& word) {
+  std::string out = "'";
+  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// "0-3,5,7-8" for sorted indices.
+std::string ArraySpec(const std::vector<int>& shards) {
+  std::string spec;
+  for (size_t i = 0; i < shards.size();) {
+    size_t j = i;
+    while (j + 1 < shards.size() && shards[j + 1] == shards[j] + 1) ++j;
+    spec += (spec.empty() ? "" : ",") + std::to_string(shards[i]) + (j > i ? "-" + std::to_string(shards[j]) : "");
+    i = j + 1;
+  }
+  return spec;
+}
+
+}  // namespace
+
+bool SlurmOptions::IsValid(std::string* error, std::string* field) const {
+  const auto fail = [&](const char* name, const std::string& problem) {
+    *error = problem;
+    if (field != nullptr) *field = name;
+    return false;
+  };
+  if (shards < 1 || shards > ShardSpec::kMaxShards) {
+    return fail("shards", "shards must be in [1, " + std::to_string(ShardSpec::kMaxShards) + "]");
+  }
+  if (cpus_per_task < 1 || cpus_per_task > 256) return fail("cpus-per-task", "cpus per task must be in [1, 256]");
+  if (gpus_per_task < 0 || gpus_per_task > 16) return fail("gpus-per-task", "gpus per task must be in [0, 16]");
+  if (max_running < 0) return fail("max-running", "max running must be 0 (no limit) or more");
+  // Written into #SBATCH lines: no spaces, quotes or newlines.
+  static const std::regex kWord(R"([A-Za-z0-9_.,:+-]*)");
+  if (!std::regex_match(partition, kWord)) return fail("partition", "partition names letters, digits and _.,:+- only");
+  if (!std::regex_match(time, kWord)) return fail("time", "time is Slurm's format, e.g. 02:00:00 or 1-00:00:00");
+  return true;
+}
+
+std::vector<int> IncompleteShards(const std::string& dir, int shards) {
+  std::vector<int> left;
+  const int found = ShardCount(dir);  // refuses a directory of mixed splits
+  if (found == 0) {
+    for (int k = 0; k < shards; ++k) left.push_back(k);
+    return left;
+  }
+  if (found != shards) {
+    throw InputError(dir, "", fmt::format("holds the shards of a {}-way split, not {}; use another directory", found,
+                                          shards));
+  }
+  for (const ShardProgress& p : ShardStatus(dir)) {
+    if (p.state != ShardProgress::State::kComplete) left.push_back(p.index);
+  }
+  return left;
+}
+
+std::string SlurmScript(const std::string& rummage, const std::string& suite, const std::string& dir,
+                        const std::string& job_name, const SlurmOptions& options, const std::vector<int>& shards) {
+  std::string script = "#!/bin/bash\n# Written by `rummage bench slurm`: one array task per shard not yet complete.\n";
+  script += "#SBATCH --job-name=" + std::regex_replace(job_name, std::regex("[^A-Za-z0-9_.-]"), "_") + "\n";
+  script += "#SBATCH --array=" + ArraySpec(shards) +
+            (options.max_running > 0 ? "%" + std::to_string(options.max_running) : "") + "\n";
+  script += "#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n";
+  script += "#SBATCH --output=" + dir + "/slurm/shard-%a.log\n";
+  if (!options.partition.empty()) script += "#SBATCH --partition=" + options.partition + "\n";
+  if (!options.time.empty()) script += "#SBATCH --time=" + options.time + "\n";
+  if (options.gpus_per_task > 0) script += "#SBATCH --gpus-per-task=" + std::to_string(options.gpus_per_task) + "\n";
+  script += "set -euo pipefail\n";
+  script += "exec " + Quote(rummage) + " bench run " + Quote(suite) + " -o " + Quote(dir) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
+            std::to_string(options.shards) + "\" --threads \"${SLURM_CPUS_PER_TASK:-1}\" --no-progress";
+  for (const std::string& plugin : options.plugins) script += " --plugin " + Quote(plugin);
+  return script + "\n";
+}
+
+}  // namespace rummage
