@@ -22,7 +22,8 @@ source scripts/sanitizer-env.sh
 # plugin build and the packing brute-force property test, which the default build covers and which take minutes
 # under the sanitizers: the property test alone ran into ctest's 300 s limit on a fresh machine).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
-rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest"
+# Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render).
+rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson"
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection.
