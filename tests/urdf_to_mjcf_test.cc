@@ -116,6 +116,15 @@ TEST(UrdfToMjcfTest, BadInputNamesTheFileAndField) {
 TEST(UrdfToMjcfTest, FuzzerFindingsAreCleanErrors) {
   const std::string truncated = testing::SourcePath("tests/fuzz/regressions/urdf-truncated-tag.urdf");
   testing::ExpectInputError([&] { UrdfToMjcf(truncated, kExtras); }, {truncated, "robot", "urdfdom"});
+  // Joints that do not form a tree made urdfdom leak its model (a cycle of shared_ptrs): refused before it parses.
+  const std::string own_parent = testing::SourcePath("tests/fuzz/regressions/urdf-joint-own-parent.urdf");
+  testing::ExpectInputError([&] { UrdfToMjcf(own_parent, kExtras); }, {own_parent, "joint j", "'a' is also its parent"});
+  const std::string loop = testing::SourcePath("tests/fuzz/regressions/urdf-joint-loop.urdf");
+  testing::ExpectInputError([&] { UrdfToMjcf(loop, kExtras); }, {loop, "joint cb", "'b' is already the child of joint ab"});
+  const std::string cycle = testing::WriteTempFile("cycle.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+      <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+      <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)");
+  testing::ExpectInputError([&] { UrdfToMjcf(cycle, kExtras); }, {cycle, "joint", "the joints form a loop"});
 }
 
 }  // namespace

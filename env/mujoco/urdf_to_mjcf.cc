@@ -2,9 +2,11 @@
 
 #include <console_bridge/console.h>
 #include <fmt/format.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -219,6 +221,47 @@ std::string OneLine(std::string text) {
   return text;
 }
 
+// urdfdom links a joint's child into its parent's child list before it checks that the joints form a tree, so a
+// joint whose child is its parent, or a loop of joints, leaves a cycle of shared_ptrs that is never freed (found by
+// tests/fuzz/urdf_fuzzer.cc). Check the joint graph first, with the XML parser urdfdom itself uses; everything else
+// about the file is left to urdfdom.
+void CheckJointTree(const std::string& padded_text, const std::string& path) {
+  TiXmlDocument document;
+  document.Parse(padded_text.c_str());
+  const TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
+  if (!robot) return;  // urdfdom refuses it with its own reason
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  std::map<std::string, std::string> joint_of;   // child link -> the joint that names it
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+    const char* name_attribute = joint->Attribute("name");
+    const std::string name = name_attribute ? name_attribute : "";
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!parent_link || !child_link) continue;  // urdfdom refuses it
+    if (std::string(parent_link) == child_link) {
+      throw InputError(path, "joint " + name, std::string("its child link '") + child_link + "' is also its parent");
+    }
+    if (const auto [at, inserted] = parent_of.emplace(child_link, parent_link); !inserted) {
+      throw InputError(path, "joint " + name,
+                       std::string("link '") + child_link + "' is already the child of joint " + joint_of[child_link] +
+                           " (a URDF's joints form a tree)");
+    }
+    joint_of[child_link] = name;
+  }
+  // Each link has at most one parent now, so a loop shows as a walk up the parents that never ends.
+  for (const auto& [start, unused] : parent_of) {
+    std::string link = start;
+    for (size_t steps = 0; parent_of.count(link); ++steps) {
+      if (steps > parent_of.size()) {
+        throw InputError(path, "joint " + joint_of[start], "the joints form a loop through link '" + start + "'");
+      }
+      link = parent_of[link];
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& text, const std::string& path) {
   // Counted before urdfdom sees it: urdfdom recurses per link and long chains exhaust its stack.
   size_t links = 0;
@@ -226,15 +269,17 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& text, const std::stri
   if (links > kMaxUrdfLinks) {
     throw InputError(path, "robot", "more than " + std::to_string(kMaxUrdfLinks) + " links (" + std::to_string(links) + ")");
   }
+  // TinyXML 2.6 (urdfdom's parser) reads past the end of truncated input; NULs after the text keep its reads
+  // inside the buffer (found by tests/fuzz/urdf_fuzzer.cc).
+  const std::string padded = text + std::string(256, '\0');
+  CheckJointTree(padded, path);
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   const std::lock_guard<std::mutex> lock(mutex);
   CapturedConsole console;
   console_bridge::useOutputHandler(&console);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    // TinyXML 2.6 (urdfdom's parser) reads past the end of truncated input; NULs after the text keep its reads
-    // inside the buffer (found by tests/fuzz/urdf_fuzzer.cc).
-    model = urdf::parseURDF(text + std::string(256, '\0'));
+    model = urdf::parseURDF(padded);
   } catch (...) {
     console_bridge::restorePreviousOutputHandler();
     throw;
