@@ -16,6 +16,8 @@ PACKAGES=(
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # MuJoCo world, headless EGL rendering (Mesa llvmpipe on CPU-only machines), robot models, planning
   libmujoco-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 liburdfdom-dev libconsole-bridge-dev libompl-dev
+  # the real single-node Slurm test of sharded suites (tests/slurm/run.sh)
+  slurm-wlm munge
   # videos
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # plots

@@ -297,7 +297,7 @@ TEST(ShardTest, ShardsAreWholeGroupsDisjointAndCoverEveryTrial) {
     }
   }
   EXPECT_EQ((ShardSpec{2, 5}.Dir("out")), "out/shard-2-of-5");
-  EXPECT_EQ(ShardSpec{}.Dir("out"), "out");
+  EXPECT_EQ(ShardSpec{}.Dir("out"), "out/shard-0-of-1");  // one shard is still a shard: merge and status work
   for (const char* bad : {"3", "3/3", "-1/2", "a/b", "1/0", "0/10001", "1/2/3", ""}) {
     testing::ExpectInputError([&] { ShardSpec::Parse(bad, "--shard"); }, {"--shard"});
   }

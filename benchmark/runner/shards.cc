@@ -90,7 +90,6 @@ bool ShardSpec::Holds(size_t trial, size_t policies) const {
 }
 
 std::string ShardSpec::Dir(const std::string& dir) const {
-  if (count == 1) return dir;
   return dir + "/shard-" + std::to_string(index) + "-of-" + std::to_string(count);
 }
 

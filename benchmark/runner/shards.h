@@ -12,12 +12,12 @@ namespace rummage {
 
 struct ShardSpec {
   static constexpr int kMaxShards = 10000;
-  int index = 0, count = 1;  // shard `index` of `count`; count 1 = the whole suite
+  int index = 0, count = 1;  // shard `index` of `count` (0/1 is the whole suite, in a shard directory all the same)
   // "K/N" with 0 <= K < N <= kMaxShards. Throws InputError(source, "", ...).
   static ShardSpec Parse(const std::string& text, const std::string& source);
   // Whether trial `trial` (suite order, domain-major) of a suite with `policies` policies belongs to this shard.
   bool Holds(size_t trial, size_t policies) const;
-  // Where this shard's results go inside the run's directory (dir itself for the whole suite).
+  // Where this shard's results go inside the run's directory.
   std::string Dir(const std::string& dir) const;
 };
 

@@ -102,19 +102,19 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   // The prior is fitted (and so validated) before the results directory is touched.
   const SuiteSetup setup(suite, registry);
   nlohmann::json context = RunContext(suite, threads);
-  if (options.shard.count > 1) {
-    context["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
+  if (options.shard) {
+    context["shard"] = {{"index", options.shard->index}, {"count", options.shard->count}};
     const int existing = ShardCount(options.output_dir);
-    if (existing != 0 && existing != options.shard.count) {
+    if (existing != 0 && existing != options.shard->count) {
       throw InputError(options.output_dir, "", fmt::format("holds the shards of a {}-way split, not {}; use another "
-                                                           "directory", existing, options.shard.count));
+                                                           "directory", existing, options.shard->count));
     }
   }
-  ResultsStore store(options.shard.Dir(options.output_dir), context, suite.Hash());
+  ResultsStore store(options.shard ? options.shard->Dir(options.output_dir) : options.output_dir, context, suite.Hash());
   std::vector<size_t> pending;
   RunSummary summary;
   for (size_t i = 0; i < suite.num_trials(); ++i) {
-    if (!options.shard.Holds(i, suite.policies.size())) continue;
+    if (options.shard && !options.shard->Holds(i, suite.policies.size())) continue;
     ++summary.total;
     if (!store.completed().count(i)) pending.push_back(i);
   }

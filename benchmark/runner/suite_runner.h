@@ -1,6 +1,7 @@
 // Runs a suite's trials on several threads into a results directory, resuming where an earlier run stopped.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "benchmark/runner/shards.h"
@@ -17,7 +18,7 @@ struct RunOptions {
   bool progress = true;       // progress bar on stderr
   size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
   TrialObserverFactory observe;  // watches the trials it chooses (videos); empty = none
-  ShardSpec shard;               // run only this shard, into output_dir/shard-K-of-N (benchmark/runner/shards.h)
+  std::optional<ShardSpec> shard;  // run only this shard, into output_dir/shard-K-of-N (benchmark/runner/shards.h)
   bool IsValid(std::string* error) const;
 };
 
