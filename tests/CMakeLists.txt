@@ -23,6 +23,7 @@ add_executable(rummage_tests
   object_library_test.cc
   png_image_test.cc
   urdf_to_mjcf_test.cc
+  egl_device_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)
@@ -48,11 +49,11 @@ endforeach()
 rummage_set_warnings(rummage_tests)
 gtest_discover_tests(rummage_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED no_mujoco_log)
 
-# bench report's plotting child dies with rummage; a full disk is one line (needs root for the tmpfs case).
 # A real one-node Slurm cluster (root only; skipped with the reason otherwise): 4 shards, one killed and resubmitted.
 add_test(NAME SlurmClusterShardedRunEqualsSingleMachine
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.sh $<TARGET_FILE:rummage> ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmClusterShardedRunEqualsSingleMachine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# bench report's plotting child dies with rummage; a full disk is one line (needs root for the tmpfs case).
 add_test(NAME ReportProcessLifetimeAndFullDisk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_process_test.sh $<TARGET_FILE:rummage> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ReportProcessLifetimeAndFullDisk PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED no_mujoco_log)

@@ -17,6 +17,10 @@ for program in munged slurmctld slurmd sbatch squeue sinfo; do
     fail "$program is missing: scripts/install-deps.sh installs slurm-wlm and munge"
 done
 id munge >/dev/null 2>&1 || fail "no user munge: scripts/install-deps.sh installs munge"
+# slurmd reads the CPUs from sysfs (hwloc) and will not start without a cgroup file system (22.05 initialises its
+# cgroup plugin whatever the task and process tracking plugins): neither is there in a bare chroot.
+[ -d /sys/devices/system/cpu ] || skip "no sysfs CPU topology at /sys/devices/system/cpu (a chroot?): slurmd cannot see the CPUs"
+[ -n "$(ls -A /sys/fs/cgroup 2>/dev/null)" ] || skip "no cgroup file system at /sys/fs/cgroup (a chroot?): slurmd 22.05 will not start"
 export PATH="/usr/sbin:$PATH"
 
 work=$(mktemp -d /tmp/rummage-slurm.XXXXXX)
@@ -77,6 +81,7 @@ SchedulerType=sched/backfill
 MpiDefault=none
 ReturnToService=2
 JobCompType=jobcomp/none
+MailProg=/bin/true
 AccountingStorageType=accounting_storage/none
 StateSaveLocation=$work/state
 SlurmdSpoolDir=$work/spool
