@@ -58,8 +58,75 @@ void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied) {
   }
 }
 
+namespace {
+
+octomap::point3d ToPoint(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+}
+
+// Whether the segment a-b meets the axis-aligned box [lo, hi] (slab test).
+bool SegmentMeetsBox(const octomap::point3d& a, const octomap::point3d& b, const std::array<double, 3>& lo,
+                     const std::array<double, 3>& hi) {
+  double enter = 0.0, leave = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double from = a(k), delta = b(k) - a(k);
+    if (std::abs(delta) < 1e-12) {
+      if (from < lo[k] || from > hi[k]) return false;
+      continue;
+    }
+    double t0 = (lo[k] - from) / delta, t1 = (hi[k] - from) / delta;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                                        double max_range) {
+  // The interior's keys, one cell wider on every side (so rounding at its faces cannot lose a key), and a box two
+  // cells wider still for the cheap test of whether a ray comes near at all.
+  const double r = geometry_.resolution;
+  std::array<double, 3> lo{}, hi{};
+  octomap::OcTreeKey key_lo, key_hi;
+  for (int k = 0; k < 3; ++k) {
+    key_lo[k] = tree_->coordToKey(-0.5 * r);
+    key_hi[k] = tree_->coordToKey((cells_[k] + 0.5) * r);
+    lo[k] = -3.0 * r;
+    hi[k] = (cells_[k] + 3.0) * r;
+  }
+  const auto near = [&](const octomap::OcTreeKey& key) {
+    return key[0] >= key_lo[0] && key[0] <= key_hi[0] && key[1] >= key_lo[1] && key[1] <= key_hi[1] &&
+           key[2] >= key_lo[2] && key[2] <= key_hi[2];
+  };
+  // As OctoMap's computeUpdate (no bounding box, no discretisation), float arithmetic included.
+  const octomap::point3d sensor = ToPoint(origin);
+  octomap::KeySet free_cells, occupied_cells;
+  octomap::KeyRay ray;
+  for (const Eigen::Vector3d& point : points) {
+    const octomap::point3d p = ToPoint(point);
+    const bool hit = max_range < 0.0 || (p - sensor).norm() <= max_range;
+    const octomap::point3d end = hit ? p : sensor + (p - sensor).normalized() * static_cast<float>(max_range);
+    if (!SegmentMeetsBox(sensor, end, lo, hi)) continue;
+    if (tree_->computeRayKeys(sensor, end, ray)) {
+      for (const octomap::OcTreeKey& key : ray) {
+        if (near(key)) free_cells.insert(key);
+      }
+    }
+    octomap::OcTreeKey key;
+    if (hit && tree_->coordToKeyChecked(p, key) && near(key)) occupied_cells.insert(key);
+  }
+  for (const octomap::OcTreeKey& key : free_cells) {
+    if (!occupied_cells.count(key)) tree_->updateNode(key, false);
+  }
+  for (const octomap::OcTreeKey& key : occupied_cells) tree_->updateNode(key, true);
+}
+
+void UnobservedSpace::InsertPointCloudUnclipped(const std::vector<Eigen::Vector3d>& points,
+                                                const Eigen::Vector3d& origin, double max_range) {
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());
   for (const Eigen::Vector3d& p : points) {

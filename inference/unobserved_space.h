@@ -37,8 +37,14 @@ class UnobservedSpace {
   void MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied);
 
   // Sensor update for rendering worlds: rays from origin (container frame) to each point mark free space, the
-  // end points are occupied; rays longer than max_range mark only free space up to max_range.
+  // end points are occupied; rays longer than max_range mark only free space up to max_range. Exactly OctoMap's
+  // insertPointCloud for the interior's cells (the same rays, the same keys, occupied winning over free), but only
+  // the keys in or next to the interior are collected and updated: most of a ray runs outside the container, and
+  // collecting its keys was most of an observation's time.
   void InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin, double max_range);
+  // OctoMap's own insertPointCloud over the whole ray, the reference the one above is tested against.
+  void InsertPointCloudUnclipped(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
+                                 double max_range);
 
   // State of every cell of the interior, built by visiting only the octree's known leaves.
   OccupancyGrid ToGrid() const;

@@ -1,6 +1,7 @@
 #include "inference/unobserved_space.h"
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include "core/random.h"
 #include "tests/test_helpers.h"
@@ -79,6 +80,52 @@ TEST(UnobservedSpaceTest, PointCloudRaysClearFreeSpaceAndLeaveSpaceBehindUnknown
   EXPECT_EQ(grid.at(15, 2, 5), CellState::kFree);
   EXPECT_EQ(grid.at(15, 10, 5), CellState::kOccupied);
   EXPECT_EQ(grid.at(15, 15, 5), CellState::kUnknown);
+}
+
+// The clipped insertion must leave every interior cell exactly as OctoMap's own insertPointCloud does (state and
+// log-odds), over several looks in a row, on random containers, sensors and clouds: hits inside the interior, on
+// its walls, beyond its back, far outside it, and rays longer than the maximum range.
+TEST(UnobservedSpaceTest, ClippedPointCloudInsertionEqualsOctomapsOnEveryInteriorCell) {
+  Rng rng(2013);
+  size_t known = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const double resolution = trial % 2 == 0 ? 0.02 : 0.01;
+    const ContainerGeometry geometry{"random", {0.2 + 0.4 * rng.Uniform(), 0.2 + 0.2 * rng.Uniform(),
+                                                0.1 + 0.25 * rng.Uniform()}, resolution};
+    UnobservedSpace clipped(geometry), reference(geometry);
+    for (int look = 0; look < 3; ++look) {
+      const Eigen::Vector3d origin(geometry.interior[0] * (rng.Uniform() * 2.0 - 0.5), -0.3 - 1.5 * rng.Uniform(),
+                                   geometry.interior[2] * (rng.Uniform() * 4.0 - 1.0));
+      std::vector<Eigen::Vector3d> points;
+      for (int n = 0; n < 3000; ++n) {
+        Eigen::Vector3d p;
+        for (int k = 0; k < 3; ++k) p[k] = geometry.interior[k] * (rng.Uniform() * 1.6 - 0.3);
+        if (n % 5 == 0) p.y() = geometry.interior[1] * (1.0 + 2.0 * rng.Uniform());  // behind the back wall
+        if (n % 7 == 0) p = origin + (p - origin) * 10.0;                              // beyond max_range
+        points.push_back(p);
+      }
+      const double max_range = 0.5 + 2.0 * rng.Uniform();
+      clipped.InsertPointCloud(points, origin, max_range);
+      reference.InsertPointCloudUnclipped(points, origin, max_range);
+      const auto cells = geometry.Cells();
+      const OccupancyGrid clipped_grid = clipped.ToGrid(), reference_grid = reference.ToGrid();
+      for (int k = 0; k < cells[2]; ++k) {
+        for (int j = 0; j < cells[1]; ++j) {
+          for (int i = 0; i < cells[0]; ++i) {
+            const CellState state = reference.CellAt(i, j, k);
+            ASSERT_EQ(clipped_grid.at(i, j, k), reference_grid.at(i, j, k));
+            ASSERT_EQ(clipped.CellAt(i, j, k), state) << "trial " << trial << " look " << look << " cell " << i << ","
+                                                      << j << "," << k;
+            if (state == CellState::kUnknown) continue;
+            ++known;
+            const double x = (i + 0.5) * resolution, y = (j + 0.5) * resolution, z = (k + 0.5) * resolution;
+            ASSERT_EQ(clipped.octree().search(x, y, z)->getLogOdds(), reference.octree().search(x, y, z)->getLogOdds());
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(known, 10000u) << "the random clouds must reach into the interiors for the comparison to mean much";
 }
 
 TEST(UnobservedSpaceTest, RejectsImpossibleGeometry) {
