@@ -1,6 +1,7 @@
 # MuJoCo scenes from domains, headless EGL rendering and perception, and the "mujoco" world kind.
 add_library(rummage_mujoco
   egl_context.cc
+  egl_device.cc
   mjcf_model.cc
   offscreen_renderer.cc
   perception.cc

@@ -8,40 +8,67 @@
 #include <vector>
 
 #include "core/error.h"
+#include "env/mujoco/egl_device.h"
 
 namespace rummage {
 namespace {
 
-EGLDisplay OpenDisplay(const std::string& platform, std::string* why) {
-  const auto get_platform_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+template <typename Function>
+Function Extension(const char* name) {
+  return reinterpret_cast<Function>(eglGetProcAddress(name));
+}
+
+// The EGL devices (eglQueryDevicesEXT) and what each is; empty where EGL cannot list devices.
+std::vector<EGLDeviceEXT> QueryDevices(std::vector<EglDeviceInfo>* infos) {
+  const auto query_devices = Extension<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
+  const auto query_string = Extension<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
+  EGLint count = 0;
+  if (query_devices == nullptr || !query_devices(0, nullptr, &count) || count <= 0) return {};
+  std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
+  if (!query_devices(count, devices.data(), &count)) return {};
+  devices.resize(static_cast<size_t>(std::max(count, 0)));
+  for (EGLDeviceEXT device : devices) {
+    EglDeviceInfo info;
+    const char* extensions = query_string ? query_string(device, EGL_EXTENSIONS) : nullptr;
+    const std::string list = extensions ? extensions : "";
+    info.software = list.find("EGL_MESA_device_software") != std::string::npos;
+    if (list.find("EGL_EXT_device_drm") != std::string::npos && query_string) {
+      const char* file = query_string(device, EGL_DRM_DEVICE_FILE_EXT);
+      info.drm_file = file ? file : "";
+    }
+    infos->push_back(info);
+  }
+  return devices;
+}
+
+EGLDisplay OpenDisplay(const std::string& platform, EGLDeviceEXT device, std::string* why) {
+  const auto get_platform_display = Extension<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   if (get_platform_display == nullptr) {
     *why = "eglGetPlatformDisplayEXT is not available";
     return EGL_NO_DISPLAY;
   }
-  if (platform == "surfaceless") {
-    return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  }
-  // Device platform: the first device that initialises.
-  const auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  if (query_devices == nullptr) {
-    *why = "eglQueryDevicesEXT is not available";
-    return EGL_NO_DISPLAY;
-  }
-  EGLint count = 0;
-  query_devices(0, nullptr, &count);
-  std::vector<EGLDeviceEXT> devices(static_cast<size_t>(std::max(count, 0)));
-  if (count <= 0 || !query_devices(count, devices.data(), &count)) {
+  if (platform == "surfaceless") return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (device == nullptr) {
     *why = "no EGL devices";
     return EGL_NO_DISPLAY;
   }
-  return get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
+  return get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+}
+
+std::string GlString(GLenum name) {
+  const GLubyte* text = glGetString(name);
+  return text ? reinterpret_cast<const char*>(text) : "unknown";
 }
 
 }  // namespace
 
 std::unique_ptr<EglContext> EglContext::Create() {
-  std::vector<std::string> platforms = {"surfaceless", "device"};
+  std::vector<EglDeviceInfo> infos;
+  const std::vector<EGLDeviceEXT> devices = QueryDevices(&infos);
+  const EglDeviceChoice choice = ChooseEglDevice(infos, [](const char* name) { return std::getenv(name); });
+  // A hardware device first when there is one (surfaceless Mesa would render on the CPU even on a GPU node).
+  std::vector<std::string> platforms =
+      choice.device >= 0 ? std::vector<std::string>{"device", "surfaceless"} : std::vector<std::string>{"surfaceless", "device"};
   if (const char* chosen = std::getenv("RUMMAGE_EGL_PLATFORM"); chosen != nullptr && *chosen != '\0') {
     if (std::string(chosen) != "surfaceless" && std::string(chosen) != "device") {
       throw InputError("EGL", "RUMMAGE_EGL_PLATFORM", std::string("unknown platform '") + chosen +
@@ -49,10 +76,13 @@ std::unique_ptr<EglContext> EglContext::Create() {
     }
     platforms = {chosen};
   }
+  const int device_index = choice.device >= 0 ? choice.device : devices.empty() ? -1 : 0;
   std::string failures;
   for (const std::string& platform : platforms) {
     std::string why;
-    EGLDisplay display = OpenDisplay(platform, &why);
+    const bool on_device = platform == "device";
+    EGLDisplay display =
+        OpenDisplay(platform, on_device && device_index >= 0 ? devices[static_cast<size_t>(device_index)] : nullptr, &why);
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
       failures += (failures.empty() ? "" : "; ") + platform + ": " + (why.empty() ? "cannot initialise display" : why);
@@ -78,9 +108,14 @@ std::unique_ptr<EglContext> EglContext::Create() {
     std::unique_ptr<EglContext> result(new EglContext());
     result->display_ = display;
     result->context_ = context;
-    result->platform_ = platform;
-    const GLubyte* renderer = glGetString(GL_RENDERER);
-    result->renderer_ = renderer ? reinterpret_cast<const char*>(renderer) : "unknown";
+    RenderingInfo& info = result->info_;
+    info.platform = platform;
+    info.device = on_device ? device_index : -1;
+    info.selection = on_device ? choice.reason : choice.reason + "; Mesa surfaceless";
+    info.vendor = GlString(GL_VENDOR);
+    info.renderer = GlString(GL_RENDERER);
+    info.software = IsSoftwareRenderer(info.renderer) ||
+                    (on_device && device_index >= 0 && infos[static_cast<size_t>(device_index)].software);
     return result;
   }
   throw InputError("EGL", "display", "no headless OpenGL context could be made (" + failures +
@@ -97,20 +132,40 @@ EglContext::~EglContext() {
 
 void EglContext::MakeCurrent() const {
   if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
-    throw InputError("EGL", platform_, "cannot make the context current again");
+    throw InputError("EGL", info_.platform, "cannot make the context current again");
   }
 }
 
+namespace {
+// Made once per thread and kept: renderers made under it may still be alive, so it is made current again, never
+// replaced.
+thread_local std::unique_ptr<EglContext> thread_context;
+}  // namespace
+
 void EnsureThreadEglContext() {
   if (eglGetCurrentContext() != EGL_NO_CONTEXT) return;
-  // Made once per thread and kept: renderers made under it may still be alive, so it is made current again, never
-  // replaced.
-  thread_local std::unique_ptr<EglContext> context;
-  if (context) {
-    context->MakeCurrent();
+  if (thread_context) {
+    thread_context->MakeCurrent();
   } else {
-    context = EglContext::Create();
+    thread_context = EglContext::Create();
   }
+}
+
+RenderingInfo ThreadRenderingInfo() {
+  EnsureThreadEglContext();
+  if (thread_context && eglGetCurrentContext() == thread_context->context_) return thread_context->info();
+  RenderingInfo info;  // a context the caller made
+  info.platform = "caller's context";
+  info.selection = "made by the caller";
+  info.vendor = GlString(GL_VENDOR);
+  info.renderer = GlString(GL_RENDERER);
+  info.software = IsSoftwareRenderer(info.renderer);
+  return info;
+}
+
+nlohmann::json RenderingInfo::ToJson() const {
+  return {{"egl_platform", platform}, {"egl_device", device}, {"egl_selection", selection},
+          {"gl_vendor", vendor},      {"gl_renderer", renderer}, {"software", software}};
 }
 
 }  // namespace rummage

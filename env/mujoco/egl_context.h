@@ -1,13 +1,26 @@
 // A headless OpenGL context through EGL, current on the calling thread, for MuJoCo's offscreen renderer.
-// No X server: the Mesa surfaceless platform works on CPU-only machines (llvmpipe); the EGL device platform is
-// the usual route on GPU machines. RUMMAGE_EGL_PLATFORM=surfaceless|device picks one; by default surfaceless is
-// tried first, then device.
+// No X server. With a hardware EGL device (a GPU), the EGL device platform on the device egl_device.h chooses
+// (RUMMAGE_EGL_DEVICE, CUDA_VISIBLE_DEVICES, SLURM_JOB_GPUS, else the first); without one, Mesa's surfaceless
+// platform (llvmpipe on CPU-only machines). Each is the other's fallback. RUMMAGE_EGL_PLATFORM=surfaceless|device
+// allows only that one.
 #pragma once
+
+#include <nlohmann/json.hpp>
 
 #include <memory>
 #include <string>
 
 namespace rummage {
+
+// What renders: for logs, context.json and --require-gpu.
+struct RenderingInfo {
+  std::string platform;   // "device" or "surfaceless"
+  int device = -1;        // index in EGL's device list on the device platform, else -1
+  std::string selection;  // why this device (egl_device.h)
+  std::string vendor, renderer;  // GL_VENDOR, GL_RENDERER, e.g. "Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"
+  bool software = false;  // a software rasteriser renders
+  nlohmann::json ToJson() const;
+};
 
 class EglContext {
  public:
@@ -18,19 +31,23 @@ class EglContext {
   EglContext& operator=(const EglContext&) = delete;
 
   void MakeCurrent() const;  // on the calling thread; throws InputError if EGL refuses
-  const std::string& platform() const { return platform_; }
-  const std::string& renderer() const { return renderer_; }  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  const RenderingInfo& info() const { return info_; }
+  const std::string& platform() const { return info_.platform; }
+  const std::string& renderer() const { return info_.renderer; }
 
  private:
+  friend RenderingInfo ThreadRenderingInfo();
   EglContext() = default;
   void* display_ = nullptr;
   void* context_ = nullptr;
-  std::string platform_, renderer_;
+  RenderingInfo info_;
 };
 
 // Makes sure an OpenGL context is current on this thread: the current one if there is one (e.g. a caller's own
 // EglContext), otherwise a context made on first use and kept for the thread's life (contexts are slow to make,
 // and MuJoCo's renderers on a thread share it).
 void EnsureThreadEglContext();
+// What renders on this thread (making its context if there is none yet).
+RenderingInfo ThreadRenderingInfo();
 
 }  // namespace rummage
