@@ -62,6 +62,8 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_option("--plugin", run_args->plugins, "Policy plugin shared library (repeatable)");
   run->add_option("--stop-after", run_args->options.stop_after, "Stop after this many new trials (0 = all)");
   run->add_flag("--no-progress", run_args->no_progress, "No progress bar");
+  run->add_flag("--require-gpu", run_args->options.require_gpu,
+                "Refuse to run a rendered world in software (e.g. a GPU node that would fall back to llvmpipe)");
   run->add_flag("--json", run_args->json, "Print a JSON summary");
   CLI::Option* video = run->add_option(
       "--video", run_args->video, "Record these trials (e.g. 0-3,17 or all) to DIR/videos/<trial>-<policy>-<target>-<status>.mp4");
@@ -132,6 +134,7 @@ void RegisterBenchCommand(CLI::App& app) {
   slurm->add_option("--gpus-per-task", slurm_args->options.gpus_per_task, "GPUs per shard")->capture_default_str();
   slurm->add_option("--max-running", slurm_args->options.max_running, "At most this many shards at once (0 = no limit)");
   slurm->add_option("--plugin", slurm_args->options.plugins, "Policy plugin shared library (repeatable)");
+  slurm->add_flag("--require-gpu", slurm_args->options.require_gpu, "Each shard refuses to render in software");
   slurm->add_flag("--dry-run", slurm_args->dry_run, "Print the job script; submit nothing");
   slurm->callback([slurm_args] {
     SlurmArgs& a = *slurm_args;

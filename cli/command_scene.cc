@@ -121,7 +121,7 @@ void RegisterRender(CLI::App& app) {
     const std::unique_ptr<EglContext> egl = EglContext::Create();
     MujocoWorld world(domain, catalog, objects, options);
     const StepResult look = world.Step(Action::Look(args->container));
-    WriteFileAtomically(args->output, EncodePng(FramePanels(world.last_frame(), world.model())));
+    WriteFileAtomically(args->output, EncodePng(FramePanels(world.RenderPicture(), world.model())));
     if (args->json) {
       nlohmann::json detections = nlohmann::json::array();
       for (const ObjectSighting& s : look.observation.objects) {

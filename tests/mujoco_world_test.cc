@@ -7,11 +7,18 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 
 #include "env/kitchen_domains.h"
+#include "benchmark/runner/suite_runner.h"
+#include "benchmark/runner/trial.h"
 #include "env/mujoco/egl_context.h"
+#include "env/mujoco/egl_device.h"
+#include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/perception.h"
+#include "inference/unobserved_space.h"
 #include "env/search_task.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/episode.h"
@@ -176,6 +183,103 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   EXPECT_EQ(twice.info.refusal, Refusal::kAlreadyRemoved);
 }
 
+// The one-pass perception (segmentation pass with its depth, other cupboards' objects and the side table left out,
+// rays clipped to the container) against the old way: a colour pass and a segmentation pass of the whole scene and
+// OctoMap's insertPointCloud over whole rays. On generated domains, with the PR2 at cupboards and shelf units, before
+// and after removals (objects on the side table), after every look: the same objects in view, and every interior
+// cell in the same state, when the old colour pass is not multisampled. With MuJoCo's default 4x multisampling the
+// old pass's depth differs at silhouettes (the resolve keeps one sample, not the pixel centre that the
+// back-projection assumes): those cells are counted and printed, not required equal.
+TEST_F(MujocoWorldTest, OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  int looks = 0;
+  size_t known_cells = 0, known_differ_msaa = 0, state_differ_msaa = 0;
+  for (const int shelves : {1, 2}) {
+    for (const uint64_t index : {static_cast<uint64_t>(shelves)}) {  // a domain each, cupboards and shelf units
+      const Domain domain = generator.Generate(7, index, Type("cup"));
+      MujocoWorldOptions options = Pr2Options(shelves);
+      MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+      MjModelPtr single_sample(mj_copyModel(nullptr, world.model()));
+      single_sample->vis.quality.offsamples = 0;
+      OffscreenRenderer exact(single_sample.get(), options.width, options.height);
+      OffscreenRenderer multisampled(world.model(), options.width, options.height);
+      struct Spaces {
+        std::vector<UnobservedSpace> exact, multisampled, now;
+      } spaces;
+      for (const ContainerGeometry& c : domain.containers) {
+        spaces.exact.emplace_back(c);
+        spaces.multisampled.emplace_back(c);
+        spaces.now.emplace_back(c);
+      }
+      const auto check_look = [&](int c, const StepResult& step) {
+        ASSERT_TRUE(step.ok) << step.info.refusal_text;
+        ASSERT_EQ(step.observation.clouds.size(), 1u);
+        const std::string where = "shelves " + std::to_string(shelves) + " domain " + std::to_string(index) +
+                                  " container " + std::to_string(c);
+        const int camera = world.ViewCamera(c);
+        const PointCloudSighting& cloud = step.observation.clouds.front();
+        const Eigen::Vector3d& container_origin = world.ContainerOrigin(c);
+        const std::vector<int> in_view_now = world.ObjectsInView(c);  // the same pose: the look just posed it
+        spaces.now[static_cast<size_t>(c)].InsertPointCloud(cloud.points, cloud.origin, cloud.max_range);
+        const OccupancyGrid now = spaces.now[static_cast<size_t>(c)].ToGrid();
+        // The old observation through one renderer into its spaces; returns its grid.
+        const auto old_look = [&](OffscreenRenderer& renderer, std::vector<UnobservedSpace>& old_spaces) {
+          Frame frame;
+          renderer.Render(world.data(), camera, &frame);
+          std::vector<int> pixels(domain.objects.size(), 0);
+          for (const GeomDetection& d : DetectGeoms(frame, 1)) {
+            const std::string body = mj_id2name(world.model(), mjOBJ_BODY, world.model()->geom_bodyid[d.geom]);
+            if (body.rfind("object_", 0) == 0) pixels[std::stoul(body.substr(7))] += d.pixels;
+          }
+          std::vector<int> in_view;  // of cupboard c, not removed, with enough pixels in the whole scene's render
+          for (size_t o = 0; o < pixels.size(); ++o) {
+            if (pixels[o] >= options.min_pixels && domain.objects[o].container == c &&
+                !world.IsRemoved(static_cast<int>(o))) {
+              in_view.push_back(static_cast<int>(o));
+            }
+          }
+          EXPECT_EQ(in_view_now, in_view) << where;
+          std::vector<Eigen::Vector3d> points =
+              DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
+          for (Eigen::Vector3d& p : points) p -= container_origin;
+          old_spaces[static_cast<size_t>(c)].InsertPointCloudUnclipped(points, cloud.origin, cloud.max_range);
+          return old_spaces[static_cast<size_t>(c)].ToGrid();
+        };
+        const OccupancyGrid before = old_look(exact, spaces.exact);
+        const OccupancyGrid before_msaa = old_look(multisampled, spaces.multisampled);
+        const auto cells = before.cells();
+        for (int k = 0; k < cells[2]; ++k) {
+          for (int j = 0; j < cells[1]; ++j) {
+            for (int i = 0; i < cells[0]; ++i) {
+              ASSERT_EQ(now.at(i, j, k), before.at(i, j, k)) << where << " cell " << i << "," << j << "," << k;
+              known_cells += before.at(i, j, k) != CellState::kUnknown;
+              known_differ_msaa += (before_msaa.at(i, j, k) == CellState::kUnknown) != (now.at(i, j, k) == CellState::kUnknown);
+              state_differ_msaa += before_msaa.at(i, j, k) != now.at(i, j, k);
+            }
+          }
+        }
+        ++looks;
+      };
+      for (int c = 0; c < world.num_containers(); ++c) check_look(c, world.Step(Action::Look(c)));
+      // Two removals (objects now on the side table), then every container again.
+      for (int removals = 0; removals < 2; ++removals) {
+        for (int c = 0; c < world.num_containers(); ++c) {
+          const std::vector<int> removable = world.RemovableObjects(c);
+          if (removable.empty()) continue;
+          check_look(c, world.Step(Action::Remove(removable.front())));
+          break;
+        }
+      }
+      for (int c = 0; c < world.num_containers(); ++c) check_look(c, world.Step(Action::Look(c)));
+    }
+  }
+  EXPECT_GT(looks, 40);
+  EXPECT_GT(known_cells, 100000u) << "the looks must see into the containers for the comparison to mean much";
+  std::cout << "one-pass perception: " << looks << " looks, " << known_cells << " known cells, all the same as the "
+            << "two-pass without multisampling; against the default 4x multisampled colour pass " << known_differ_msaa
+            << " cells differ in known/unknown and " << state_differ_msaa << " in state\n";
+}
+
 TEST_F(MujocoWorldTest, ThePr2sHeadCameraLooksIntoTheCupboard) {
   // Seen from the PR2's head (about 1.5 m up, looking down), a cup behind a plate stack of its own height would be
   // visible over it; behind a tall cereal box it is not.
@@ -329,6 +433,63 @@ TEST(MujocoCliTest, RenderWritesWhatTheRobotSees) {
 
 // A MuJoCo suite gives the same records on one thread as on two (the redraw search is shared between the policies
 // of a domain, whichever thread gets there first), with the noisy detector on.
+// A (domain, target)'s world reset and reused for the next policy (the runner's TrialWorldCache) gives the records a
+// world built anew for every trial gives; and context.json names what rendered.
+TEST_F(MujocoWorldTest, AReusedWorldGivesTheRecordsOfANewOne) {
+  const std::string path = testing::WriteTempFile("reuse.json", R"({"name": "mujoco-reuse", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 3},
+    "mujoco": {"width": 160, "height": 120, "min_pixels": 8, "miss_rate": 0.2, "robot_urdf": ")" +
+      testing::SourcePath("models/robots/pr2/pr2.urdf") + R"(", "robot_extras": ")" +
+      testing::SourcePath("models/robots/pr2/pr2_mjcf.json") + R"("},
+    "policies": [{"name": "systematic"}, {"name": "sim-geom", "params": {"samples": 60}}, {"name": "oracle"}],
+    "targets": [{"type": "cup"}, {"type": "pot"}], "trials": 1, "seed": 9})");
+  PolicyRegistry policies;
+  RegisterBuiltinPolicies(policies);
+  WorldRegistry worlds;
+  RegisterShelfWorld(worlds);
+  RegisterMujocoWorld(worlds);
+  const Suite suite = LoadSuite(path, policies, worlds);
+  const SuiteSetup setup(suite, policies);
+  TrialWorldCache cache;
+  for (size_t trial = 0; trial < suite.num_trials(); ++trial) {
+    const TrialKey key = TrialKey::FromIndex(suite, trial);
+    nlohmann::json reused = RunTrial(setup, key, {}, &cache).ToJson(), fresh = RunTrial(setup, key).ToJson();
+    reused.erase("timing");
+    fresh.erase("timing");
+    EXPECT_EQ(reused, fresh) << "trial " << trial;
+  }
+  const nlohmann::json rendering = RunContext(suite, 1)["world"]["rendering"];
+  const RenderingInfo here = ThreadRenderingInfo();
+  EXPECT_EQ(rendering["gl_renderer"], here.renderer);
+  EXPECT_EQ(rendering["gl_vendor"], here.vendor);
+  EXPECT_FALSE(here.renderer.empty());
+  EXPECT_EQ(rendering["software"], IsSoftwareRenderer(here.renderer));
+}
+
+// On this CPU-only machine rendering is llvmpipe: --require-gpu refuses before anything is written.
+TEST(MujocoSuiteTest, RequireGpuRefusesSoftwareRendering) {
+  const std::string suite = testing::WriteTempFile("gpu.json", R"({"name": "mujoco-gpu", "world": "mujoco",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 3}, "mujoco": {"width": 160, "height": 120},
+    "policies": [{"name": "systematic"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 9})");
+  const std::string dir = std::filesystem::path(suite).parent_path().string() + "/gpu-run";
+  std::filesystem::remove_all(dir);
+  const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress --require-gpu");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("rummage: error: --require-gpu: rendering is in software (llvmpipe"), std::string::npos)
+      << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  // A world that does not render has nothing to check.
+  const std::string shelf = testing::WriteTempFile("gpu-shelf.json", R"({"name": "shelf-gpu", "world": "shelf",
+    "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
+    "generator": {"name": "kitchen", "containers": 3}, "policies": [{"name": "systematic"}],
+    "targets": [{"type": "cup"}], "trials": 1, "seed": 9})");
+  const auto shelf_run = testing::RunRummage("bench run " + shelf + " -o " + dir + " --no-progress --require-gpu");
+  EXPECT_EQ(shelf_run.exit_code, 0) << shelf_run.err;
+  EXPECT_NE(shelf_run.err.find("does not render; --require-gpu has nothing to check"), std::string::npos);
+}
+
 TEST(MujocoSuiteTest, ResultsDoNotDependOnTheThreadCount) {
   const std::string suite = testing::WriteTempFile("threads.json", R"({"name": "mujoco-threads", "world": "mujoco",
     "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",
@@ -344,6 +505,12 @@ TEST(MujocoSuiteTest, ResultsDoNotDependOnTheThreadCount) {
     const auto result = testing::RunRummage("bench run " + suite + " -o " + dir + " --no-progress --threads " +
                                             std::to_string(threads));
     ASSERT_EQ(result.exit_code, 0) << result.err;
+    // What rendered is printed at the start and kept in context.json.
+    EXPECT_NE(result.err.find("mujoco-threads: rendering on "), std::string::npos) << result.err;
+    std::ifstream context_file(dir + "/context.json");
+    const nlohmann::json context = nlohmann::json::parse(context_file);
+    EXPECT_NE(result.err.find(context["world"]["rendering"]["gl_renderer"].get<std::string>()), std::string::npos);
+    EXPECT_EQ(context["world"]["rendering"]["egl_platform"], "surfaceless");  // this machine has no GPU
     std::ifstream trials(dir + "/trials.jsonl");
     std::string line;
     while (std::getline(trials, line)) {

@@ -1,7 +1,10 @@
 // MuJoCo world throughput, each next to its bare baseline on the same scene:
-//  - observation (render colour + depth + segmentation, point cloud, octree insertion) vs mjr_render + mjr_readPixels;
+//  - observation (one perception pass, detections, point cloud, clipped octree insertion), the old two-pass
+//    observation, and the perception pass alone, vs mjr_render + mjr_readPixels of the same view;
 //  - the world's physics steps vs a bare mj_step loop.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 #include "benchmark/micro/kitchen_fixture.h"
 #include "env/kitchen_domains.h"
@@ -46,6 +49,8 @@ void BM_RenderBare(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderBare)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What a look costs the world, in one pass (segmentation with its depth, the looked-at cupboard's objects only),
+// and the octree update with rays clipped to the container: compare with BM_RenderBare at the same size.
 void BM_Observation(benchmark::State& state) {
   Egl();
   const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
@@ -63,9 +68,92 @@ void BM_Observation(benchmark::State& state) {
     points += cloud.points.size();
   }
   state.counters["points"] = static_cast<double>(points) / static_cast<double>(state.iterations());
-  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " depth+segmentation+cloud+octree");
+  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " one pass+detections+cloud+clipped octree");
 }
 BENCHMARK(BM_Observation)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The observation as it was before: colour pass and segmentation pass of the whole scene, OctoMap's
+// insertPointCloud over whole rays.
+void BM_ObservationTwoPass(benchmark::State& state) {
+  Egl();
+  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
+  MujocoWorldOptions options;
+  options.width = width;
+  options.height = height;
+  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
+  OffscreenRenderer renderer(world.model(), width, height);
+  const int camera = world.ViewCamera(0);
+  const PointCloudSighting sighting = world.Step(Action::Look(0)).observation.clouds.front();  // frame and range
+  const Eigen::Vector3d container_origin = CameraPosition(world.data(), camera) - sighting.origin;
+  Frame frame;
+  for (auto _ : state) {
+    renderer.Render(world.data(), camera, &frame);
+    benchmark::DoNotOptimize(DetectGeoms(frame, options.min_pixels));
+    std::vector<Eigen::Vector3d> points =
+        DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
+    for (Eigen::Vector3d& p : points) p -= container_origin;
+    UnobservedSpace space(world.container(0));
+    space.InsertPointCloudUnclipped(points, sighting.origin, sighting.max_range);
+  }
+  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " colour+segmentation passes+whole rays");
+}
+BENCHMARK(BM_ObservationTwoPass)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The perception pass alone (no read-back conversions beyond depth and segmentation), the looked-at cupboard's
+// objects only: compare with BM_RenderBare, a default-flags colour render of the same view.
+void BM_PerceptionPass(benchmark::State& state) {
+  Egl();
+  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
+  MujocoWorldOptions options;
+  options.width = width;
+  options.height = height;
+  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
+  OffscreenRenderer renderer(world.model(), width, height);
+  const std::vector<uint8_t> hidden = world.GeomsHiddenFromLook(0);
+  Frame frame;
+  for (auto _ : state) renderer.RenderPerception(world.data(), world.ViewCamera(0), &frame, &hidden);
+  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " segmentation pass + depth");
+}
+BENCHMARK(BM_PerceptionPass)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Where an observation's time goes, stage by stage (mean milliseconds per look as counters).
+void BM_ObservationStages(benchmark::State& state) {
+  Egl();
+  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
+  MujocoWorldOptions options;
+  options.width = width;
+  options.height = height;
+  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
+  OffscreenRenderer renderer(world.model(), width, height);
+  const std::vector<uint8_t> hidden = world.GeomsHiddenFromLook(0);
+  const int camera = world.ViewCamera(0);
+  const PointCloudSighting sighting = world.Step(Action::Look(0)).observation.clouds.front();  // frame and range
+  const Eigen::Vector3d container_origin = CameraPosition(world.data(), camera) - sighting.origin;
+  Frame frame;
+  double stage_ms[4] = {0, 0, 0, 0};
+  const auto timed = [&](int stage, const auto& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    stage_ms[stage] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  for (auto _ : state) {
+    timed(0, [&] { renderer.RenderPerception(world.data(), camera, &frame, &hidden); });
+    timed(1, [&] { benchmark::DoNotOptimize(DetectGeoms(frame, options.min_pixels)); });
+    std::vector<Eigen::Vector3d> points;
+    timed(2, [&] {
+      points = DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
+      for (Eigen::Vector3d& p : points) p -= container_origin;
+    });
+    UnobservedSpace space(world.container(0));
+    timed(3, [&] { space.InsertPointCloud(points, sighting.origin, sighting.max_range); });
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["pass_ms"] = stage_ms[0] / n;
+  state.counters["detect_ms"] = stage_ms[1] / n;
+  state.counters["cloud_ms"] = stage_ms[2] / n;
+  state.counters["octree_ms"] = stage_ms[3] / n;
+}
+BENCHMARK(BM_ObservationStages)->Arg(320)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StepBare(benchmark::State& state) {
   const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects()), "bench");

@@ -83,6 +83,7 @@ std::string SlurmScript(const std::string& rummage, const std::string& suite, co
   script += "exec " + Quote(rummage) + " bench run " + Quote(suite) + " -o " + Quote(dir) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
             std::to_string(options.shards) + "\" --threads \"${SLURM_CPUS_PER_TASK:-1}\" --no-progress";
   for (const std::string& plugin : options.plugins) script += " --plugin " + Quote(plugin);
+  if (options.require_gpu) script += " --require-gpu";
   return script + "\n";
 }
 

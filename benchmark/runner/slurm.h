@@ -16,6 +16,7 @@ struct SlurmOptions {
   int gpus_per_task = 0;      // [0, 16]
   int max_running = 0;        // the array's %K throttle; 0 = no limit
   std::vector<std::string> plugins;
+  bool require_gpu = false;   // each shard's bench run --require-gpu
   bool IsValid(std::string* error, std::string* field = nullptr) const;
 };
 

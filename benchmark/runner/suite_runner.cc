@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <exception>
+#include <iostream>
 #include <mutex>
 #include <thread>
 
@@ -102,6 +103,18 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   // The prior is fitted (and so validated) before the results directory is touched.
   const SuiteSetup setup(suite, registry);
   nlohmann::json context = RunContext(suite, threads);
+  if (const auto& world = context["world"]; world.contains("rendering")) {
+    const nlohmann::json& r = world["rendering"];
+    std::cerr << fmt::format("{}: rendering on {} {} (EGL {}; {})\n", suite.name, r.value("gl_vendor", "?"),
+                             r.value("gl_renderer", "?"), r.value("egl_platform", "?"), r.value("egl_selection", "?"));
+    if (options.require_gpu && r.value("software", true)) {
+      throw InputError("--require-gpu", "", "rendering is in software (" + r.value("gl_renderer", std::string("?")) +
+                                                "): no hardware EGL device is usable here");
+    }
+  } else if (options.require_gpu) {
+    std::cerr << fmt::format("{}: the {} world does not render; --require-gpu has nothing to check\n", suite.name,
+                             world.value("name", std::string("?")));
+  }
   if (options.shard) {
     context["shard"] = {{"index", options.shard->index}, {"count", options.shard->count}};
     const int existing = ShardCount(options.output_dir);
@@ -124,23 +137,34 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   StopSignals signals;
   std::unique_ptr<ProgressBar> bar;
   if (options.progress) bar = std::make_unique<ProgressBar>(suite.name, summary.total, summary.already_done);
+  // Threads take whole (domain, target) groups, so a group's policies run one after another on one thread and
+  // share its world (TrialWorldCache).
+  std::vector<std::pair<size_t, size_t>> groups;  // [first, last) ranges of pending
+  for (size_t i = 0; i < limit; ++i) {
+    const size_t group = pending[i] / suite.policies.size();
+    if (groups.empty() || pending[groups.back().first] / suite.policies.size() != group) groups.push_back({i, i});
+    groups.back().second = i + 1;
+  }
   std::atomic<size_t> next{0}, ran{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   auto worker = [&] {
+    TrialWorldCache cache;
     while (!g_stop_requested.load()) {
-      const size_t slot = next.fetch_add(1);
-      if (slot >= limit) return;
-      try {
-        store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot]), options.observe).ToJson());
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        g_stop_requested.store(true);
-        return;
+      const size_t group = next.fetch_add(1);
+      if (group >= groups.size()) return;
+      for (size_t slot = groups[group].first; slot < groups[group].second && !g_stop_requested.load(); ++slot) {
+        try {
+          store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot]), options.observe, &cache).ToJson());
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          g_stop_requested.store(true);
+          return;
+        }
+        ran.fetch_add(1);
+        if (bar) bar->Advance();
       }
-      ran.fetch_add(1);
-      if (bar) bar->Advance();
     }
   };
   std::vector<std::thread> pool;

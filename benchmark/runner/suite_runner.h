@@ -19,6 +19,7 @@ struct RunOptions {
   size_t stop_after = 0;      // stop once this many new trials are done (0 = run all); for tests of resuming
   TrialObserverFactory observe;  // watches the trials it chooses (videos); empty = none
   std::optional<ShardSpec> shard;  // run only this shard, into output_dir/shard-K-of-N (benchmark/runner/shards.h)
+  bool require_gpu = false;   // a rendered world rendering in software is an error (before anything is written)
   bool IsValid(std::string* error) const;
 };
 

@@ -5,6 +5,14 @@
 #include "planners/search_belief.h"
 
 namespace rummage {
+
+// A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
+struct TrialWorld {
+  std::unique_ptr<Domain> domain;
+  std::unique_ptr<World> world;
+  uint64_t redraws = 0;  // how many generated domains were passed over because a target was in view
+};
+
 namespace {
 
 std::vector<std::string> TypeNames(const Catalog& catalog) {
@@ -18,13 +26,6 @@ std::vector<std::string> TypeNames(const Catalog& catalog) {
 // would make the search trivial: domains are redrawn (from further, deterministic indices) until no target is in
 // view of the first looks (judged on the truth, not through a noisy detector).
 constexpr uint64_t kMaxHiddenAttempts = 30;
-
-// A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
-struct TrialWorld {
-  std::unique_ptr<Domain> domain;
-  std::unique_ptr<World> world;
-  uint64_t redraws = 0;  // how many generated domains were passed over because a target was in view
-};
 
 bool TargetInView(World& world, const Domain& domain, int target) {
   for (int c = 0; c < world.num_containers(); ++c) {
@@ -138,7 +139,11 @@ uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
              static_cast<uint64_t>(key.target) * 1000003ULL + static_cast<uint64_t>(key.policy));
 }
 
-TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe) {
+TrialWorldCache::TrialWorldCache() = default;
+TrialWorldCache::~TrialWorldCache() = default;
+
+TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe,
+                     TrialWorldCache* cache) {
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
@@ -151,7 +156,18 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   record.domain = key.domain;
   record.seed = setup.TrialSeed(key);
 
-  const TrialWorld trial_world = MakeTrialWorld(setup, key, target.type, setup.WorldSeed(key));
+  std::unique_ptr<TrialWorld> made;
+  if (cache != nullptr && cache->world_ && cache->domain_ == key.domain && cache->target_ == key.target) {
+    cache->world_->world->Reset(setup.WorldSeed(key));  // as built, seeded as a new world would be
+  } else {
+    made = std::make_unique<TrialWorld>(MakeTrialWorld(setup, key, target.type, setup.WorldSeed(key)));
+    if (cache != nullptr) {
+      cache->world_ = std::move(made);
+      cache->domain_ = key.domain;
+      cache->target_ = key.target;
+    }
+  }
+  const TrialWorld& trial_world = made ? *made : *cache->world_;
   const Domain& domain = *trial_world.domain;
   const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
   SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());

@@ -62,7 +62,27 @@ struct SuiteSetup {
 using TrialObserverFactory =
     std::function<std::unique_ptr<EpisodeObserver>(const TrialKey& key, World& world, const Domain& domain)>;
 
-// Runs one trial; observe (may be empty) is asked for an observer.
-TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe = {});
+struct TrialWorld;  // a trial's domain and the world built on it (trial.cc)
+
+// The world of the last (domain, target) a thread ran, kept so that the group's next trial (another policy) resets
+// it instead of generating the domain and building its world again (for MuJoCo: compiling the scene, making the
+// renderer). One per worker thread, used within one run of one SuiteSetup.
+class TrialWorldCache {
+ public:
+  TrialWorldCache();
+  ~TrialWorldCache();
+  TrialWorldCache(const TrialWorldCache&) = delete;
+  TrialWorldCache& operator=(const TrialWorldCache&) = delete;
+
+ private:
+  friend TrialRecord RunTrial(const SuiteSetup&, const TrialKey&, const TrialObserverFactory&, TrialWorldCache*);
+  int domain_ = -1, target_ = -1;
+  std::unique_ptr<TrialWorld> world_;
+};
+
+// Runs one trial; observe (may be empty) is asked for an observer. With a cache, a world built for the same
+// (domain, target) is reset and reused: the record is the same either way.
+TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe = {},
+                     TrialWorldCache* cache = nullptr);
 
 }  // namespace rummage

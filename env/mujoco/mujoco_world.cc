@@ -44,8 +44,9 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   std::string error, field;
   if (!options_.IsValid(&error, &field)) throw InputError("mujoco world options", field, error);
   InstallMujocoHandlers();
-  const std::string robot =
-      options_.robot_urdf.empty() ? std::string() : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
+  const std::string robot = options_.robot_urdf.empty()    ? std::string()
+                            : !options_.robot_mjcf.empty() ? options_.robot_mjcf
+                                                           : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
   if (objects.size() != catalog.size()) {
     throw InputError("mujoco world", "objects", "the object library does not match the catalog");
   }
@@ -61,7 +62,9 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
     }
   }
   data_.reset(mj_makeData(model_.get()));
-  renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height);
+  perception_model_.reset(mj_copyModel(nullptr, model_.get()));
+  perception_model_->vis.quality.offsamples = 0;
+  renderer_ = std::make_unique<OffscreenRenderer>(perception_model_.get(), options_.width, options_.height);
   object_of_geom_.assign(static_cast<size_t>(model_->ngeom), -1);
   std::vector<int> object_of_body(static_cast<size_t>(model_->nbody), -1);
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
@@ -126,6 +129,7 @@ void MujocoWorld::SetJoint(const char* name, double value) {
 
 // Looking into a low shelf: how much farther back than strictly needed the robot stands, and how far it may go.
 constexpr double kViewMargin = 0.05, kMaxStandOff = 3.0;
+constexpr double kHeadStart[2] = {0.0, 0.5};  // pan, tilt (radians) where the head solve starts
 
 int MujocoWorld::PoseRobotToLookAt(int c) {
   if (robot_camera_ < 0) return c;
@@ -144,6 +148,10 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   // Torso down, unless the interior's centre is above the camera: then it rises by the difference (as far as its
   // range allows), so the robot looks into high shelves level rather than from below.
   SetJoint("torso_lift_joint", 0.0);
+  // The head starts where the solve below starts, so the camera position the torso and stand-off are worked out
+  // from, and so the pose, depend on c alone, not on where the last look left the head.
+  SetJoint("head_pan_joint", kHeadStart[0]);
+  SetJoint("head_tilt_joint", kHeadStart[1]);
   const int torso = mj_name2id(model_.get(), mjOBJ_JOINT, "torso_lift_joint");
   const auto camera = [&] {
     mj_kinematics(model_.get(), data_.get());
@@ -165,7 +173,7 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
     SetJoint("base_y", -options_.stand_off - back);
   }
   // Head: Gauss-Newton on (pan, tilt) so that the target lies on the optical axis (zero x, y in camera frame).
-  double angles[2] = {0.0, 0.5};
+  double angles[2] = {kHeadStart[0], kHeadStart[1]};
   const char* names[2] = {"head_pan_joint", "head_tilt_joint"};
   auto error = [&](const double* a, double* e) {
     SetJoint(names[0], a[0]);
@@ -214,9 +222,29 @@ int MujocoWorld::ReportedType(int object) {
   return reported;
 }
 
+std::vector<uint8_t> MujocoWorld::GeomsHiddenFromLook(int c) const {
+  std::vector<uint8_t> hidden(object_of_geom_.size(), 0);
+  for (size_t g = 0; g < object_of_geom_.size(); ++g) {
+    const int object = object_of_geom_[g];
+    hidden[g] = object >= 0 && (domain_.objects[static_cast<size_t>(object)].container != c ||
+                                removed_[static_cast<size_t>(object)]);
+  }
+  return hidden;
+}
+
+Frame MujocoWorld::RenderPicture() {
+  if (!picture_renderer_) {
+    picture_renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height);
+  }
+  Frame picture;
+  picture_renderer_->Render(data_.get(), camera_ >= 0 ? camera_ : ViewCamera(0), &picture);
+  return picture;
+}
+
 std::vector<int> MujocoWorld::ObjectsInView(int c) {
   camera_ = PoseRobotToLookAt(c);
-  renderer_->Render(data_.get(), camera_, &frame_);
+  hidden_ = GeomsHiddenFromLook(c);
+  renderer_->RenderPerception(data_.get(), camera_, &frame_, &hidden_);
   std::vector<int> pixels(domain_.objects.size(), 0);  // over all of an object's geoms
   for (const GeomDetection& d : DetectGeoms(frame_, 1)) {
     const int object = object_of_geom_[static_cast<size_t>(d.geom)];
@@ -383,7 +411,8 @@ class MujocoWorldFactory final : public WorldFactory {
             {"width", options_.width},
             {"height", options_.height},
             {"robot", !options_.robot_urdf.empty()},
-            {"mujoco", mj_versionString()}};
+            {"mujoco", mj_versionString()},
+            {"rendering", ThreadRenderingInfo().ToJson()}};  // what renders here; every thread chooses alike
   }
 
  private:
@@ -434,6 +463,7 @@ void RegisterMujocoWorld(WorldRegistry& registry) {
              ParseOptions(JsonField(config.options ? *config.options : kEmpty, config.suite_path, "mujoco"),
                           config.suite_path);
          options.cost_model = config.cost_model;
+         if (!options.robot_urdf.empty()) options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
          ObjectLibrary objects = ObjectLibrary::Load(*config.catalog, config.catalog_path);
          // The results depend on the assets' and the robot's text too. Length-prefixed, so moving text from one
          // file to the next changes the hash.

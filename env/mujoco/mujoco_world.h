@@ -66,6 +66,9 @@ struct MujocoWorldOptions {
   // of each cupboard.
   std::string robot_urdf, robot_extras;
   std::string robot_camera = "head_camera";
+  // The robot already converted (UrdfToMjcf of robot_urdf and robot_extras): the world factory converts it once
+  // per suite instead of once per world. Empty: the world converts it.
+  std::string robot_mjcf;
   double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
   int shelves_per_unit = 1;       // 1: a cupboard per container; 2-3: stacked into shelf units (LayoutScene)
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
@@ -98,8 +101,17 @@ class MujocoWorld final : public World {
   void SetFrameListener(FrameListener* listener) override { listener_ = listener; }
 
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
+  bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
+  // Where container c's interior frame (observations' coordinates) sits in the world.
+  const Eigen::Vector3d& ContainerOrigin(int c) const { return layout_.container_origins[static_cast<size_t>(c)]; }
   const mjModel* model() const { return model_.get(); }
-  const Frame& last_frame() const { return frame_; }  // what the last look rendered
+  const Frame& last_frame() const { return frame_; }  // what the last look perceived (depth, segmentation; no colour)
+  // A picture of what the last look saw: the same camera and pose, colour with every effect on, the whole scene.
+  Frame RenderPicture();
+  // The geoms a look into container c leaves out of its perception pass: other cupboards' objects and objects put
+  // down on the side table. None of them can stand between the camera and c's interior (every object is inside its
+  // cupboard or on the table; tests/mujoco_render_test.cc checks that the detections and the octree are unchanged).
+  std::vector<uint8_t> GeomsHiddenFromLook(int c) const;
   const mjData* data() const { return data_.get(); }
   // The camera that shows container c: the robot's head camera (where the world last posed the robot), or the
   // fixed camera of c without a robot.
@@ -127,8 +139,13 @@ class MujocoWorld final : public World {
   SceneLayout layout_;
   MjModelPtr model_;
   MjDataPtr data_;
+  // Perception renders single-sampled: depth at pixel centres, as the back-projection assumes (a multisampled
+  // buffer's resolved depth differs by up to 0.2 mm) and no resolve blit. The model's copy differs only in that.
+  MjModelPtr perception_model_;
   std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<OffscreenRenderer> picture_renderer_;  // as the model says (multisampled), made on first use
   Frame frame_;
+  std::vector<uint8_t> hidden_;      // geom id -> left out of the current look's perception pass
   std::vector<int> object_of_geom_;  // geom id -> object id or -1
   std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
   std::vector<int> dof_of_object_;   // object id -> qvel address of its free joint

@@ -47,11 +47,25 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation) {
+void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation, const std::vector<uint8_t>* hidden) {
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   RequireCompleteScene(scene_);
+  if (hidden != nullptr) {  // compact the scene's geom list; segmentation colours index the compacted list
+    // (mjv_updateScene sets every geom's segid to its index in the list)
+    int kept = 0;
+    for (int i = 0; i < scene_.ngeom; ++i) {
+      const mjvGeom& geom = scene_.geoms[i];
+      const bool drop = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 &&
+                        static_cast<size_t>(geom.objid) < hidden->size() && (*hidden)[static_cast<size_t>(geom.objid)];
+      if (drop) continue;
+      scene_.geoms[kept] = geom;
+      if (scene_.geoms[kept].segid >= 0) scene_.geoms[kept].segid = kept;  // the colour MuJoCo draws is segid + 1
+      ++kept;
+    }
+    scene_.ngeom = kept;
+  }
   scene_.flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
   scene_.flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
   const mjrRect viewport = {0, 0, width_, height_};
@@ -65,29 +79,53 @@ void OffscreenRenderer::RenderRaw(const mjData* data, int camera) {
   mjr_readPixels(raw_rgb_.data(), raw_depth_.data(), mjrRect{0, 0, width_, height_}, &context_);
 }
 
-void OffscreenRenderer::Render(const mjData* data, int camera, Frame* frame, bool with_segmentation) {
-  const size_t pixels = static_cast<size_t>(width_) * height_;
-  frame->width = width_;
-  frame->height = height_;
-  frame->rgb.resize(pixels * 3);
-  frame->depth.resize(pixels);
-  frame->segmentation.assign(with_segmentation ? pixels : 0, -1);
-  // Colour and depth pass. mjr_readPixels' row 0 is the bottom row: flip to row 0 at the top.
-  RenderRaw(data, camera);
+// mjr_readPixels' row 0 is the bottom row: both readers flip to row 0 at the top.
+void OffscreenRenderer::ReadDepth(Frame* frame) const {
+  frame->depth.resize(static_cast<size_t>(width_) * height_);
   const double zn = znear_, zf = zfar_;
   for (int row = 0; row < height_; ++row) {
     const size_t src = static_cast<size_t>(height_ - 1 - row) * width_, dst = static_cast<size_t>(row) * width_;
-    std::copy(raw_rgb_.begin() + static_cast<long>(src * 3), raw_rgb_.begin() + static_cast<long>((src + width_) * 3),
-              frame->rgb.begin() + static_cast<long>(dst * 3));
     for (int col = 0; col < width_; ++col) {
       const double d = raw_depth_[src + static_cast<size_t>(col)];
       frame->depth[dst + static_cast<size_t>(col)] = static_cast<float>(zn * zf / (zf - d * (zf - zn)));
     }
   }
+}
+
+void OffscreenRenderer::Render(const mjData* data, int camera, Frame* frame, bool with_segmentation) {
+  const size_t pixels = static_cast<size_t>(width_) * height_;
+  frame->width = width_;
+  frame->height = height_;
+  frame->rgb.resize(pixels * 3);
+  // Colour and depth pass.
+  RenderRaw(data, camera);
+  for (int row = 0; row < height_; ++row) {
+    const size_t src = static_cast<size_t>(height_ - 1 - row) * width_, dst = static_cast<size_t>(row) * width_;
+    std::copy(raw_rgb_.begin() + static_cast<long>(src * 3), raw_rgb_.begin() + static_cast<long>((src + width_) * 3),
+              frame->rgb.begin() + static_cast<long>(dst * 3));
+  }
+  ReadDepth(frame);
+  frame->segmentation.clear();
   if (!with_segmentation) return;
-  // Segmentation pass: each geom drawn in a flat colour v + 1 encoding its index in the scene's geom list.
   Draw(data, camera, true);
   mjr_readPixels(raw_rgb_.data(), nullptr, mjrRect{0, 0, width_, height_}, &context_);
+  ReadSegmentation(frame);
+}
+
+void OffscreenRenderer::RenderPerception(const mjData* data, int camera, Frame* frame,
+                                         const std::vector<uint8_t>* hidden) {
+  frame->width = width_;
+  frame->height = height_;
+  frame->rgb.clear();
+  Draw(data, camera, true, hidden);
+  mjr_readPixels(raw_rgb_.data(), raw_depth_.data(), mjrRect{0, 0, width_, height_}, &context_);
+  ReadDepth(frame);
+  ReadSegmentation(frame);
+}
+
+void OffscreenRenderer::ReadSegmentation(Frame* frame) const {
+  // Each geom drawn in a flat colour v + 1 encoding its segid, its index in the scene's geom list.
+  frame->segmentation.assign(static_cast<size_t>(width_) * height_, -1);
   for (int row = 0; row < height_; ++row) {
     const size_t src = static_cast<size_t>(height_ - 1 - row) * width_, dst = static_cast<size_t>(row) * width_;
     for (int col = 0; col < width_; ++col) {

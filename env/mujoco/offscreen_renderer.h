@@ -1,4 +1,5 @@
-// Renders a MuJoCo camera offscreen (an EglContext must be current): colour, metric depth and segmentation.
+// Renders a MuJoCo camera offscreen (an EglContext must be current): colour, metric depth and segmentation for
+// pictures, or depth and segmentation from one flat-shaded pass for perception.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -10,7 +11,7 @@ namespace rummage {
 
 struct Frame {
   int width = 0, height = 0;
-  std::vector<uint8_t> rgb;          // row-major, row 0 at the top, 3 bytes per pixel
+  std::vector<uint8_t> rgb;          // row-major, row 0 at the top, 3 bytes per pixel; empty from a perception pass
   std::vector<float> depth;          // metres along the camera's optical axis; far plane where nothing was hit
   std::vector<int32_t> segmentation; // MuJoCo geom id per pixel, -1 for background and non-geom elements
 };
@@ -29,8 +30,13 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  // Renders camera `camera` (model camera id) for the state in data; fills frame (reusing its buffers).
+  // A picture: renders camera `camera` (model camera id) for the state in data with every effect on (lights,
+  // shadows, reflections, skybox), then segmentation in a second pass; fills frame (reusing its buffers).
   void Render(const mjData* data, int camera, Frame* frame, bool with_segmentation = true);
+  // Perception: depth and segmentation from MuJoCo's segmentation pass alone (flat colours, no lighting, shadows,
+  // reflections or skybox; it writes the depth buffer like any pass), read back together; frame->rgb is left empty.
+  // Geoms g with hidden[g] != 0 are left out of the scene (hidden may be null: all are drawn).
+  void RenderPerception(const mjData* data, int camera, Frame* frame, const std::vector<uint8_t>* hidden = nullptr);
   // The same without conversions: what a bare mjr_render + mjr_readPixels loop costs (the benchmark baseline).
   void RenderRaw(const mjData* data, int camera);
 
@@ -38,7 +44,9 @@ class OffscreenRenderer {
   double zfar() const { return zfar_; }
 
  private:
-  void Draw(const mjData* data, int camera, bool segmentation);
+  void Draw(const mjData* data, int camera, bool segmentation, const std::vector<uint8_t>* hidden = nullptr);
+  void ReadDepth(Frame* frame) const;         // raw_depth_ -> frame->depth, metres, row 0 at the top
+  void ReadSegmentation(Frame* frame) const;  // raw_rgb_ (segmentation colours) -> frame->segmentation
 
   const mjModel* model_;
   int width_, height_;

@@ -1,18 +1,19 @@
 #include "env/mujoco/perception.h"
 
 #include <cmath>
-#include <map>
 
 namespace rummage {
 
 std::vector<GeomDetection> DetectGeoms(const Frame& frame, int min_pixels) {
-  std::map<int, int> counts;
-  for (int32_t id : frame.segmentation) {
-    if (id >= 0) ++counts[id];
+  std::vector<int> counts;  // by geom id
+  for (const int32_t id : frame.segmentation) {
+    if (id < 0) continue;
+    if (static_cast<size_t>(id) >= counts.size()) counts.resize(static_cast<size_t>(id) + 1, 0);
+    ++counts[static_cast<size_t>(id)];
   }
   std::vector<GeomDetection> detections;
-  for (const auto& [geom, pixels] : counts) {
-    if (pixels >= min_pixels) detections.push_back({geom, pixels});
+  for (size_t geom = 0; geom < counts.size(); ++geom) {
+    if (counts[geom] > 0 && counts[geom] >= min_pixels) detections.push_back({static_cast<int>(geom), counts[geom]});
   }
   return detections;
 }
