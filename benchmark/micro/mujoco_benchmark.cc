@@ -14,6 +14,7 @@
 #include "env/mujoco/offscreen_renderer.h"
 #include "env/mujoco/perception.h"
 #include "env/mujoco/scene_mjcf.h"
+#include "env/mujoco/urdf_to_mjcf.h"
 #include "inference/unobserved_space.h"
 
 namespace rummage::bench {
@@ -154,6 +155,18 @@ void BM_ObservationStages(benchmark::State& state) {
   state.counters["octree_ms"] = stage_ms[3] / n;
 }
 BENCHMARK(BM_ObservationStages)->Arg(320)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Building a world for a domain (scene compilation, mjData, the perception renderer), with the PR2: once per
+// (domain, target) and hidden-target redraw.
+void BM_WorldCreate(benchmark::State& state) {
+  Egl();
+  MujocoWorldOptions options;
+  options.robot_urdf = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2.urdf";
+  options.robot_extras = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2_mjcf.json";
+  options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
+  for (auto _ : state) MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
+}
+BENCHMARK(BM_WorldCreate)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StepBare(benchmark::State& state) {
   const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects()), "bench");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <tuple>
 
 #include "core/error.h"
@@ -64,6 +65,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   data_.reset(mj_makeData(model_.get()));
   perception_model_.reset(mj_copyModel(nullptr, model_.get()));
   perception_model_->vis.quality.offsamples = 0;
+  perception_model_->vis.quality.shadowsize = 0;  // no shadow map: nothing casts shadows in a perception pass
   renderer_ = std::make_unique<OffscreenRenderer>(perception_model_.get(), options_.width, options_.height);
   object_of_geom_.assign(static_cast<size_t>(model_->ngeom), -1);
   std::vector<int> object_of_body(static_cast<size_t>(model_->nbody), -1);

@@ -117,14 +117,31 @@ Eigen::Vector3d SideTableSlot(int k) {
   return {kFirstSlotX - kSlotPitch * column, y, row < kTableRows ? kTableHeight : 0.0};
 }
 
+namespace {
+
+// MuJoCo 2.2's default stack is 5 (njmax + nv)^2 numbers: 0.8 GB for a shelf-unit scene, allocated (twice: the
+// compiler makes an mjData too) for every world. Measured use peaks at 0.71 nv times 40 (objects + 10) constraint
+// rows (mujoco-pr2 and mujoco-pr2-shelves suites); this leaves room for a full njmax.
+size_t StackSize(size_t njmax, const Domain& domain, const std::string& robot_mjcf) {
+  size_t robot_dofs = 6;  // and a margin
+  for (size_t at = robot_mjcf.find("<joint"); at != std::string::npos; at = robot_mjcf.find("<joint", at + 6)) ++robot_dofs;
+  const size_t nv = 6 * domain.objects.size() + robot_dofs;
+  return std::max<size_t>(1000000, 2 * njmax * nv + 2 * nv * nv);
+}
+
+}  // namespace
+
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
   const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit);
+  // Constraint rows: the suites' scenes peak at 16 per (object + 10) (mujoco-pr2, mujoco-pr2-shelves); MuJoCo 2.2
+  // allocates and clears njmax^2 numbers per mjData (efc_AR), so room to spare costs set-up time quadratically.
+  const size_t njmax = 24 * (domain.objects.size() + 10);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
       "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
       "  <option timestep=\"0.002\"/>\n"
       // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
-      "  <size njmax=\"{}\" nconmax=\"{}\"/>\n"
+      "  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n"
       "  <visual><global offwidth=\"{}\" offheight=\"{}\"/><map znear=\"0.01\" zfar=\"50\"/></visual>\n"
       "  <asset><material name=\"wood\" rgba=\"0.6 0.45 0.3 1\"/>\n"
       "    <texture type=\"skybox\" builtin=\"gradient\" rgb1=\"0.85 0.88 0.92\" rgb2=\"0.55 0.58 0.65\" width=\"32\" height=\"32\"/></asset>\n"
@@ -132,8 +149,8 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-      40 * (domain.objects.size() + 10),
-      options.max_contacts > 0 ? static_cast<size_t>(options.max_contacts) : 10 * (domain.objects.size() + 10),
+      njmax, options.max_contacts > 0 ? static_cast<size_t>(options.max_contacts) : 10 * (domain.objects.size() + 10),
+      StackSize(njmax, domain, options.robot_mjcf),
       options.offscreen_width,
       options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
