@@ -19,8 +19,9 @@ cmake --preset asan
 cmake --build --preset asan -j "$(nproc)"
 source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
-# plugin build and the packing brute-force property test, which the default build covers and which take minutes
-# under the sanitizers: the property test alone ran into ctest's 300 s limit on a fresh machine).
+# plugin build, the packing brute-force property test, the real Slurm cluster, and the one-pass = two-pass and
+# reused = new world comparisons, which the default build covers and which take minutes under the sanitizers: the
+# property test alone ran into ctest's 300 s limit on a fresh machine).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 # Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render).
 rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson"

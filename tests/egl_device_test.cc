@@ -47,6 +47,8 @@ TEST(EglDeviceTest, RummageEglDeviceWinsAndMustExist) {
     testing::ExpectInputError([&] { ChooseEglDevice(devices, Environment({{"RUMMAGE_EGL_DEVICE", bad}})); },
                               {"EGL", "RUMMAGE_EGL_DEVICE", std::string("'") + bad + "'", "3 device(s)"});
   }
+  testing::ExpectInputError([&] { ChooseEglDevice({}, Environment({{"RUMMAGE_EGL_DEVICE", "0"}})); },
+                            {"RUMMAGE_EGL_DEVICE", "EGL lists no devices here"});
 }
 
 TEST(EglDeviceTest, TheSchedulersGpuPicksTheHardwareDevice) {

@@ -15,7 +15,6 @@
 #include "benchmark/runner/trial.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/egl_device.h"
-#include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/perception.h"
 #include "inference/unobserved_space.h"
@@ -199,9 +198,7 @@ TEST_F(MujocoWorldTest, OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) {
       const Domain domain = generator.Generate(7, index, Type("cup"));
       MujocoWorldOptions options = Pr2Options(shelves);
       MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
-      MjModelPtr single_sample(mj_copyModel(nullptr, world.model()));
-      single_sample->vis.quality.offsamples = 0;
-      OffscreenRenderer exact(single_sample.get(), options.width, options.height);
+      OffscreenRenderer exact(world.model(), options.width, options.height, OffscreenRenderer::Buffers::kPerception);
       OffscreenRenderer multisampled(world.model(), options.width, options.height);
       struct Spaces {
         std::vector<UnobservedSpace> exact, multisampled, now;
@@ -431,8 +428,6 @@ TEST(MujocoCliTest, RenderWritesWhatTheRobotSees) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.png"));
 }
 
-// A MuJoCo suite gives the same records on one thread as on two (the redraw search is shared between the policies
-// of a domain, whichever thread gets there first), with the noisy detector on.
 // A (domain, target)'s world reset and reused for the next policy (the runner's TrialWorldCache) gives the records a
 // world built anew for every trial gives; and context.json names what rendered.
 TEST_F(MujocoWorldTest, AReusedWorldGivesTheRecordsOfANewOne) {
@@ -490,6 +485,8 @@ TEST(MujocoSuiteTest, RequireGpuRefusesSoftwareRendering) {
   EXPECT_NE(shelf_run.err.find("does not render; --require-gpu has nothing to check"), std::string::npos);
 }
 
+// A MuJoCo suite gives the same records on one thread as on two (the redraw search is shared between the policies
+// of a domain, whichever thread gets there first), with the noisy detector on.
 TEST(MujocoSuiteTest, ResultsDoNotDependOnTheThreadCount) {
   const std::string suite = testing::WriteTempFile("threads.json", R"({"name": "mujoco-threads", "world": "mujoco",
     "catalog": ")" + testing::SourcePath("models/objects/catalog.json") + R"(",

@@ -25,8 +25,12 @@ export PATH="/usr/sbin:$PATH"
 
 work=$(mktemp -d /tmp/rummage-slurm.XXXXXX)
 chmod 755 "$work"
-pids=()
 stop_daemons() {
+  # Jobs first (on a failure path tasks may still run in the folder about to be removed), then the daemons.
+  if [ -s "$work/slurmctld.pid" ]; then
+    scancel --quiet --user=root 2>/dev/null || true
+    for _ in $(seq 100); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.1; done
+  fi
   for file in "$work/slurmd.pid" "$work/slurmctld.pid" "$work/munge/munged.pid"; do
     [ -s "$file" ] || continue
     pid=$(cat "$file")
@@ -34,7 +38,6 @@ stop_daemons() {
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -9 "$pid" 2>/dev/null || true
   done
-  for pid in "${pids[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
 }
 show_logs() {
   for log in "$work"/*.log "$work"/munge/munged.log "$work"/results/slurm/*.log; do
@@ -134,7 +137,7 @@ for _ in $(seq 2400); do
   [ -s "$records" ] && [ "$(wc -l <"$records")" -ge 20 ] && break
   sleep 0.05
 done
-shard_pid=$(pgrep -f -- "--shard 2/4" | head -n 1 || true)
+shard_pid=$(pgrep -f -- "-o '?$work/results'? --shard 2/4" | head -n 1 || true)
 [ -n "$shard_pid" ] || fail "shard 2 finished or never started before it could be killed; the test would prove less"
 kill -9 "$shard_pid"
 wait_for_array

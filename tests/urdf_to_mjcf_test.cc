@@ -125,6 +125,21 @@ TEST(UrdfToMjcfTest, FuzzerFindingsAreCleanErrors) {
       <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
       <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)");
   testing::ExpectInputError([&] { UrdfToMjcf(cycle, kExtras); }, {cycle, "joint", "the joints form a loop"});
+  // The loop is named by a link on it, not by the link the walk started from.
+  const std::string into_loop = testing::WriteTempFile("into-loop.urdf", R"(<robot name="r"><link name="a_leaf"/>
+      <link name="m"/><link name="n"/>
+      <joint name="leaf" type="fixed"><parent link="m"/><child link="a_leaf"/></joint>
+      <joint name="mn" type="fixed"><parent link="m"/><child link="n"/></joint>
+      <joint name="nm" type="fixed"><parent link="n"/><child link="m"/></joint></robot>)");
+  testing::ExpectInputError([&] { UrdfToMjcf(into_loop, kExtras); }, {into_loop, "joint nm", "loop through link 'm'"});
+  // Joints without names are named by their place in the file; more joints than links allowed is refused.
+  const std::string unnamed = testing::WriteTempFile("unnamed.urdf", R"(<robot name="r"><link name="a"/>
+      <joint type="fixed"><parent link="a"/><child link="a"/></joint></robot>)");
+  testing::ExpectInputError([&] { UrdfToMjcf(unnamed, kExtras); }, {unnamed, "joint #1", "also its parent"});
+  std::string many = "<robot name='r'><link name='a'/>";
+  for (size_t j = 0; j <= kMaxUrdfLinks; ++j) many += "<joint name='j" + std::to_string(j) + "' type='fixed'/>";
+  const std::string many_joints = testing::WriteTempFile("many-joints.urdf", many + "</robot>");
+  testing::ExpectInputError([&] { UrdfToMjcf(many_joints, kExtras); }, {many_joints, "robot", "more than 500 joints"});
 }
 
 }  // namespace

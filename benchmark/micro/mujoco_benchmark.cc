@@ -50,86 +50,91 @@ void BM_RenderBare(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderBare)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+MujocoWorldOptions Options(int width) {
+  MujocoWorldOptions options;
+  options.width = width;
+  options.height = width * 3 / 4;
+  return options;
+}
+
+// A world looking into container 0 (fixed camera), with what the benchmarks below need to redo parts of the look.
+struct LookAtContainer0 {
+  explicit LookAtContainer0(int width)
+      : options(Options(width)), world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options),
+        camera(world.ViewCamera(0)), sighting(world.Step(Action::Look(0)).observation.clouds.front()),
+        hidden(world.GeomsHiddenFromLook(0)) {}
+  // The frame's depth as points in container 0's frame, as the world's look makes them.
+  std::vector<Eigen::Vector3d> Cloud(const Frame& frame) const {
+    std::vector<Eigen::Vector3d> points =
+        DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
+    for (Eigen::Vector3d& p : points) p -= world.ContainerOrigin(0);
+    return points;
+  }
+  std::string Label(const char* what) const {
+    return std::to_string(options.width) + "x" + std::to_string(options.height) + " " + what;
+  }
+
+  MujocoWorldOptions options;
+  MujocoWorld world;
+  int camera;
+  PointCloudSighting sighting;  // of the look: the sensor origin and range in the container frame
+  std::vector<uint8_t> hidden;
+};
+
 // What a look costs the world, in one pass (segmentation with its depth, the looked-at cupboard's objects only),
 // and the octree update with rays clipped to the container: compare with BM_RenderBare at the same size.
 void BM_Observation(benchmark::State& state) {
   Egl();
-  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  MujocoWorldOptions options;
-  options.width = width;
-  options.height = height;
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
+  LookAtContainer0 look(static_cast<int>(state.range(0)));
   size_t points = 0;
   for (auto _ : state) {
-    world.Reset(0);
-    const StepResult look = world.Step(Action::Look(0));
-    const PointCloudSighting& cloud = look.observation.clouds.front();
-    UnobservedSpace space(world.container(0));
+    look.world.Reset(0);
+    const PointCloudSighting cloud = look.world.Step(Action::Look(0)).observation.clouds.front();
+    UnobservedSpace space(look.world.container(0));
     space.InsertPointCloud(cloud.points, cloud.origin, cloud.max_range);
     points += cloud.points.size();
   }
   state.counters["points"] = static_cast<double>(points) / static_cast<double>(state.iterations());
-  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " one pass+detections+cloud+clipped octree");
+  state.SetLabel(look.Label("one pass+detections+cloud+clipped octree"));
 }
 BENCHMARK(BM_Observation)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The observation as it was before: colour pass and segmentation pass of the whole scene, OctoMap's
-// insertPointCloud over whole rays.
+// The observation as it was before: colour pass and segmentation pass of the whole scene (multisampled, as the
+// model says), OctoMap's insertPointCloud over whole rays.
 void BM_ObservationTwoPass(benchmark::State& state) {
   Egl();
-  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  MujocoWorldOptions options;
-  options.width = width;
-  options.height = height;
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
-  OffscreenRenderer renderer(world.model(), width, height);
-  const int camera = world.ViewCamera(0);
-  const PointCloudSighting sighting = world.Step(Action::Look(0)).observation.clouds.front();  // frame and range
-  const Eigen::Vector3d container_origin = CameraPosition(world.data(), camera) - sighting.origin;
+  LookAtContainer0 look(static_cast<int>(state.range(0)));
+  OffscreenRenderer renderer(look.world.model(), look.options.width, look.options.height);
   Frame frame;
   for (auto _ : state) {
-    renderer.Render(world.data(), camera, &frame);
-    benchmark::DoNotOptimize(DetectGeoms(frame, options.min_pixels));
-    std::vector<Eigen::Vector3d> points =
-        DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
-    for (Eigen::Vector3d& p : points) p -= container_origin;
-    UnobservedSpace space(world.container(0));
-    space.InsertPointCloudUnclipped(points, sighting.origin, sighting.max_range);
+    renderer.Render(look.world.data(), look.camera, &frame);
+    benchmark::DoNotOptimize(DetectGeoms(frame, look.options.min_pixels));
+    UnobservedSpace space(look.world.container(0));
+    space.InsertPointCloudUnclipped(look.Cloud(frame), look.sighting.origin, look.sighting.max_range);
   }
-  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " colour+segmentation passes+whole rays");
+  state.SetLabel(look.Label("colour+segmentation passes+whole rays"));
 }
 BENCHMARK(BM_ObservationTwoPass)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The perception pass alone (no read-back conversions beyond depth and segmentation), the looked-at cupboard's
-// objects only: compare with BM_RenderBare, a default-flags colour render of the same view.
+// The perception pass alone (read back and converted to depth and segmentation), the looked-at cupboard's objects
+// only: compare with BM_RenderBare, a default-flags colour render of the same view.
 void BM_PerceptionPass(benchmark::State& state) {
   Egl();
-  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  MujocoWorldOptions options;
-  options.width = width;
-  options.height = height;
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
-  OffscreenRenderer renderer(world.model(), width, height);
-  const std::vector<uint8_t> hidden = world.GeomsHiddenFromLook(0);
+  LookAtContainer0 look(static_cast<int>(state.range(0)));
+  OffscreenRenderer renderer(look.world.model(), look.options.width, look.options.height,
+                             OffscreenRenderer::Buffers::kPerception);
   Frame frame;
-  for (auto _ : state) renderer.RenderPerception(world.data(), world.ViewCamera(0), &frame, &hidden);
-  state.SetLabel(std::to_string(width) + "x" + std::to_string(height) + " segmentation pass + depth");
+  for (auto _ : state) renderer.RenderPerception(look.world.data(), look.camera, &frame, &look.hidden);
+  state.SetLabel(look.Label("segmentation pass + depth"));
 }
 BENCHMARK(BM_PerceptionPass)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Where an observation's time goes, stage by stage (mean milliseconds per look as counters).
 void BM_ObservationStages(benchmark::State& state) {
   Egl();
-  const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  MujocoWorldOptions options;
-  options.width = width;
-  options.height = height;
-  MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
-  OffscreenRenderer renderer(world.model(), width, height);
-  const std::vector<uint8_t> hidden = world.GeomsHiddenFromLook(0);
-  const int camera = world.ViewCamera(0);
-  const PointCloudSighting sighting = world.Step(Action::Look(0)).observation.clouds.front();  // frame and range
-  const Eigen::Vector3d container_origin = CameraPosition(world.data(), camera) - sighting.origin;
+  LookAtContainer0 look(static_cast<int>(state.range(0)));
+  OffscreenRenderer renderer(look.world.model(), look.options.width, look.options.height,
+                             OffscreenRenderer::Buffers::kPerception);
   Frame frame;
   double stage_ms[4] = {0, 0, 0, 0};
   const auto timed = [&](int stage, const auto& work) {
@@ -138,15 +143,12 @@ void BM_ObservationStages(benchmark::State& state) {
     stage_ms[stage] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
   for (auto _ : state) {
-    timed(0, [&] { renderer.RenderPerception(world.data(), camera, &frame, &hidden); });
-    timed(1, [&] { benchmark::DoNotOptimize(DetectGeoms(frame, options.min_pixels)); });
+    timed(0, [&] { renderer.RenderPerception(look.world.data(), look.camera, &frame, &look.hidden); });
+    timed(1, [&] { benchmark::DoNotOptimize(DetectGeoms(frame, look.options.min_pixels)); });
     std::vector<Eigen::Vector3d> points;
-    timed(2, [&] {
-      points = DepthToWorldPoints(frame, world.model(), world.data(), camera, options.cloud_stride);
-      for (Eigen::Vector3d& p : points) p -= container_origin;
-    });
-    UnobservedSpace space(world.container(0));
-    timed(3, [&] { space.InsertPointCloud(points, sighting.origin, sighting.max_range); });
+    timed(2, [&] { points = look.Cloud(frame); });
+    UnobservedSpace space(look.world.container(0));
+    timed(3, [&] { space.InsertPointCloud(points, look.sighting.origin, look.sighting.max_range); });
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["pass_ms"] = stage_ms[0] / n;

@@ -109,7 +109,7 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
                              r.value("gl_renderer", "?"), r.value("egl_platform", "?"), r.value("egl_selection", "?"));
     if (options.require_gpu && r.value("software", true)) {
       throw InputError("--require-gpu", "", "rendering is in software (" + r.value("gl_renderer", std::string("?")) +
-                                                "): no hardware EGL device is usable here");
+                                                "; " + r.value("egl_selection", std::string("?")) + ")");
     }
   } else if (options.require_gpu) {
     std::cerr << fmt::format("{}: the {} world does not render; --require-gpu has nothing to check\n", suite.name,

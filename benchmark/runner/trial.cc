@@ -160,6 +160,7 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   if (cache != nullptr && cache->world_ && cache->domain_ == key.domain && cache->target_ == key.target) {
     cache->world_->world->Reset(setup.WorldSeed(key));  // as built, seeded as a new world would be
   } else {
+    if (cache != nullptr) cache->world_.reset();  // one world at a time per thread, not the last group's as well
     made = std::make_unique<TrialWorld>(MakeTrialWorld(setup, key, target.type, setup.WorldSeed(key)));
     if (cache != nullptr) {
       cache->world_ = std::move(made);

@@ -112,6 +112,7 @@ std::unique_ptr<EglContext> EglContext::Create() {
     info.platform = platform;
     info.device = on_device ? device_index : -1;
     info.selection = on_device ? choice.reason : choice.reason + "; Mesa surfaceless";
+    if (!failures.empty()) info.selection += " (after " + failures + ")";  // e.g. the chosen device would not open
     info.vendor = GlString(GL_VENDOR);
     info.renderer = GlString(GL_RENDERER);
     info.software = IsSoftwareRenderer(info.renderer) ||

@@ -33,9 +33,10 @@ EglDeviceChoice ChooseEglDevice(const std::vector<EglDeviceInfo>& devices, const
   if (const std::string chosen = get("RUMMAGE_EGL_DEVICE"); !chosen.empty()) {
     const int index = Index(chosen);
     if (index < 0 || index >= static_cast<int>(devices.size())) {
-      throw InputError("EGL", "RUMMAGE_EGL_DEVICE",
-                       "'" + chosen + "' is not a device index: EGL lists " + std::to_string(devices.size()) +
-                           " device(s), 0 to " + std::to_string(static_cast<int>(devices.size()) - 1));
+      const std::string range =
+          devices.empty() ? "EGL lists no devices here" : "EGL lists " + std::to_string(devices.size()) +
+                                                              " device(s), 0 to " + std::to_string(devices.size() - 1);
+      throw InputError("EGL", "RUMMAGE_EGL_DEVICE", "'" + chosen + "' is not a device index: " + range);
     }
     return {index, "RUMMAGE_EGL_DEVICE=" + chosen + (devices[static_cast<size_t>(index)].software ? " (software)" : "")};
   }

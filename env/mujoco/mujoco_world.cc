@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <mutex>
 #include <tuple>
 
 #include "core/error.h"
@@ -63,10 +62,8 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
     }
   }
   data_.reset(mj_makeData(model_.get()));
-  perception_model_.reset(mj_copyModel(nullptr, model_.get()));
-  perception_model_->vis.quality.offsamples = 0;
-  perception_model_->vis.quality.shadowsize = 0;  // no shadow map: nothing casts shadows in a perception pass
-  renderer_ = std::make_unique<OffscreenRenderer>(perception_model_.get(), options_.width, options_.height);
+  renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.width, options_.height,
+                                                  OffscreenRenderer::Buffers::kPerception);
   object_of_geom_.assign(static_cast<size_t>(model_->ngeom), -1);
   std::vector<int> object_of_body(static_cast<size_t>(model_->nbody), -1);
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
@@ -225,11 +222,26 @@ int MujocoWorld::ReportedType(int object) {
 }
 
 std::vector<uint8_t> MujocoWorld::GeomsHiddenFromLook(int c) const {
+  std::vector<uint8_t> away(domain_.objects.size(), 0);  // by object
+  for (size_t o = 0; o < domain_.objects.size(); ++o) {
+    const int own = domain_.objects[o].container;
+    if (removed_[o]) {
+      away[o] = 1;
+    } else if (own != c) {  // hidden while its centre is still inside its own cupboard's interior
+      const Box3 box = CurrentBox(static_cast<int>(o));
+      const auto& in = domain_.containers[static_cast<size_t>(own)].interior;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        const double centre = 0.5 * (box.min[a] + box.max[a]);
+        inside = inside && centre >= 0.0 && centre <= in[a];
+      }
+      away[o] = inside ? 1 : 0;
+    }
+  }
   std::vector<uint8_t> hidden(object_of_geom_.size(), 0);
   for (size_t g = 0; g < object_of_geom_.size(); ++g) {
     const int object = object_of_geom_[g];
-    hidden[g] = object >= 0 && (domain_.objects[static_cast<size_t>(object)].container != c ||
-                                removed_[static_cast<size_t>(object)]);
+    hidden[g] = object >= 0 && away[static_cast<size_t>(object)];
   }
   return hidden;
 }
@@ -245,8 +257,8 @@ Frame MujocoWorld::RenderPicture() {
 
 std::vector<int> MujocoWorld::ObjectsInView(int c) {
   camera_ = PoseRobotToLookAt(c);
-  hidden_ = GeomsHiddenFromLook(c);
-  renderer_->RenderPerception(data_.get(), camera_, &frame_, &hidden_);
+  const std::vector<uint8_t> hidden = GeomsHiddenFromLook(c);
+  renderer_->RenderPerception(data_.get(), camera_, &frame_, &hidden);
   std::vector<int> pixels(domain_.objects.size(), 0);  // over all of an object's geoms
   for (const GeomDetection& d : DetectGeoms(frame_, 1)) {
     const int object = object_of_geom_[static_cast<size_t>(d.geom)];

@@ -108,9 +108,11 @@ class MujocoWorld final : public World {
   const Frame& last_frame() const { return frame_; }  // what the last look perceived (depth, segmentation; no colour)
   // A picture of what the last look saw: the same camera and pose, colour with every effect on, the whole scene.
   Frame RenderPicture();
-  // The geoms a look into container c leaves out of its perception pass: other cupboards' objects and objects put
-  // down on the side table. None of them can stand between the camera and c's interior (every object is inside its
-  // cupboard or on the table; tests/mujoco_render_test.cc checks that the detections and the octree are unchanged).
+  // The geoms a look into container c leaves out of its perception pass: objects put down on the side table, and
+  // objects of other cupboards still inside their own cupboard (by their current pose). None of them can stand
+  // between the camera and c's interior; an object pushed out of its cupboard stays in every look.
+  // tests/mujoco_world_test.cc (OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) checks that the detections and
+  // the octree are unchanged.
   std::vector<uint8_t> GeomsHiddenFromLook(int c) const;
   const mjData* data() const { return data_.get(); }
   // The camera that shows container c: the robot's head camera (where the world last posed the robot), or the
@@ -139,13 +141,9 @@ class MujocoWorld final : public World {
   SceneLayout layout_;
   MjModelPtr model_;
   MjDataPtr data_;
-  // Perception renders single-sampled: depth at pixel centres, as the back-projection assumes (a multisampled
-  // buffer's resolved depth differs by up to 0.2 mm) and no resolve blit. The model's copy differs only in that.
-  MjModelPtr perception_model_;
-  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<OffscreenRenderer> renderer_;           // perception (OffscreenRenderer::Buffers::kPerception)
   std::unique_ptr<OffscreenRenderer> picture_renderer_;  // as the model says (multisampled), made on first use
   Frame frame_;
-  std::vector<uint8_t> hidden_;      // geom id -> left out of the current look's perception pass
   std::vector<int> object_of_geom_;  // geom id -> object id or -1
   std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
   std::vector<int> dof_of_object_;   // object id -> qvel address of its free joint

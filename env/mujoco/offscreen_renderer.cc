@@ -15,7 +15,7 @@ void RequireCompleteScene(const mjvScene& scene) {
   }
 }
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height)
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height, Buffers buffers)
     : model_(model), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width > model->vis.global.offwidth || height > model->vis.global.offheight) {
     throw InputError("mjcf", "visual.global",
@@ -31,7 +31,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, SceneCapacity(model));
-  mjr_makeContext(model, &context_, mjFONTSCALE_100);
+  // mjr_makeContext reads the buffer settings from the model: a shallow copy (sharing the model's arrays) carries
+  // the perception settings without copying the model.
+  mjModel settings = *model;
+  if (buffers == Buffers::kPerception) {
+    settings.vis.quality.offsamples = 0;
+    settings.vis.quality.shadowsize = 0;
+  }
+  mjr_makeContext(&settings, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&context_);

@@ -23,9 +23,13 @@ void RequireCompleteScene(const mjvScene& scene);
 
 class OffscreenRenderer {
  public:
+  // How the OpenGL buffers are made: as the model says (multisampled, with a shadow map), or for perception:
+  // single-sampled (depth at pixel centres, as the back-projection assumes; a multisampled buffer's resolved depth
+  // differs by up to 0.2 mm) and without a shadow map (nothing casts shadows in a segmentation pass).
+  enum class Buffers { kAsModel, kPerception };
   // width x height must fit in the model's offscreen buffer (<visual><global offwidth offheight/>); throws
   // InputError("mjcf", "visual.global", ...) otherwise.
-  OffscreenRenderer(const mjModel* model, int width, int height);
+  OffscreenRenderer(const mjModel* model, int width, int height, Buffers buffers = Buffers::kAsModel);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

@@ -120,8 +120,9 @@ Eigen::Vector3d SideTableSlot(int k) {
 namespace {
 
 // MuJoCo 2.2's default stack is 5 (njmax + nv)^2 numbers: 0.8 GB for a shelf-unit scene, allocated (twice: the
-// compiler makes an mjData too) for every world. Measured use peaks at 0.71 nv times 40 (objects + 10) constraint
-// rows (mujoco-pr2 and mujoco-pr2-shelves suites); this leaves room for a full njmax.
+// compiler makes an mjData too) for every world. Measured (mujoco-pr2 and mujoco-pr2-shelves suites, njmax then
+// 40 per (object + 10)): peak use 0.71 njmax nv = 28 (objects + 10) nv numbers, with 16 (objects + 10) constraint
+// rows in use. 2 njmax nv (48 (objects + 10) nv) leaves room for a full njmax.
 size_t StackSize(size_t njmax, const Domain& domain, const std::string& robot_mjcf) {
   size_t robot_dofs = 6;  // and a margin
   for (size_t at = robot_mjcf.find("<joint"); at != std::string::npos; at = robot_mjcf.find("<joint", at + 6)) ++robot_dofs;

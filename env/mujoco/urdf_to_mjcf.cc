@@ -231,33 +231,41 @@ void CheckJointTree(const std::string& padded_text, const std::string& path) {
   const TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
   if (!robot) return;  // urdfdom refuses it with its own reason
   std::map<std::string, std::string> parent_of;  // child link -> parent link
-  std::map<std::string, std::string> joint_of;   // child link -> the joint that names it
+  std::map<std::string, std::string> joint_of;   // child link -> the field naming the joint that names it
+  size_t joints = 0;
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
-    const char* name_attribute = joint->Attribute("name");
-    const std::string name = name_attribute ? name_attribute : "";
+    // A tree of at most kMaxUrdfLinks links has fewer joints; more would only make this walk long.
+    if (++joints > kMaxUrdfLinks) throw InputError(path, "robot", "more than " + std::to_string(kMaxUrdfLinks) + " joints");
+    const char* name = joint->Attribute("name");
+    const std::string field = name && *name ? "joint " + std::string(name) : "joint #" + std::to_string(joints);
     const TiXmlElement* parent = joint->FirstChildElement("parent");
     const TiXmlElement* child = joint->FirstChildElement("child");
     const char* parent_link = parent ? parent->Attribute("link") : nullptr;
     const char* child_link = child ? child->Attribute("link") : nullptr;
     if (!parent_link || !child_link) continue;  // urdfdom refuses it
     if (std::string(parent_link) == child_link) {
-      throw InputError(path, "joint " + name, std::string("its child link '") + child_link + "' is also its parent");
+      throw InputError(path, field, std::string("its child link '") + child_link + "' is also its parent");
     }
     if (const auto [at, inserted] = parent_of.emplace(child_link, parent_link); !inserted) {
-      throw InputError(path, "joint " + name,
-                       std::string("link '") + child_link + "' is already the child of joint " + joint_of[child_link] +
+      throw InputError(path, field,
+                       std::string("link '") + child_link + "' is already the child of " + joint_of[child_link] +
                            " (a URDF's joints form a tree)");
     }
-    joint_of[child_link] = name;
+    joint_of[child_link] = field;
   }
-  // Each link has at most one parent now, so a loop shows as a walk up the parents that never ends.
+  // Each link has at most one parent now, so a loop shows as a walk up the parents that comes back to a link of
+  // the same walk. Links already known to lead to a root end a walk early, so each link is walked once.
+  std::map<std::string, int> walk_of;  // link -> the walk that reached it
+  int walk = 0;
   for (const auto& [start, unused] : parent_of) {
-    std::string link = start;
-    for (size_t steps = 0; parent_of.count(link); ++steps) {
-      if (steps > parent_of.size()) {
-        throw InputError(path, "joint " + joint_of[start], "the joints form a loop through link '" + start + "'");
+    ++walk;
+    for (std::string link = start; parent_of.count(link); link = parent_of[link]) {
+      const auto [at, first_visit] = walk_of.emplace(link, walk);
+      if (first_visit) continue;
+      if (at->second == walk) {
+        throw InputError(path, joint_of[link], "the joints form a loop through link '" + link + "'");
       }
-      link = parent_of[link];
+      break;  // reached by an earlier walk, which found no loop from here
     }
   }
 }
