@@ -36,6 +36,9 @@ class WorldFactory {
   // A world on the domain (which must outlive it), already Reset(0). Throws InputError on a domain the world
   // cannot build.
   virtual std::unique_ptr<World> Create(const Domain& domain) const = 0;
+  // A world for ObjectsInView alone, never stepped (the suites' hidden-target check): it must see what Create's
+  // sees, and may be cheaper to build.
+  virtual std::unique_ptr<World> CreateForViewing(const Domain& domain) const { return Create(domain); }
   // The text of any further files the results depend on (assets, robot), for the suite hash; "" if none.
   virtual std::string DependencyText() const { return ""; }
   // For the run's context.json: the options in force, renderer, versions.

@@ -16,7 +16,10 @@
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/egl_device.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/perception.h"
+#include "env/mujoco/scene_mjcf.h"
+#include "env/mujoco/urdf_to_mjcf.h"
 #include "inference/unobserved_space.h"
 #include "env/search_task.h"
 #include "env/shelf_sim/shelf_world.h"
@@ -180,6 +183,45 @@ TEST_F(MujocoWorldTest, RemovingTheFrontObjectRevealsTheHiddenOne) {
   const StepResult twice = world.Step(Action::Remove(0));
   EXPECT_FALSE(twice.ok);
   EXPECT_EQ(twice.info.refusal, Refusal::kAlreadyRemoved);
+}
+
+// During a removal the objects it cannot reach are held still with their contacts off: afterwards those of other
+// cupboards and those on the side table are exactly where they were (bit for bit), their contacts are back, and
+// the removed container's neighbours did simulate (they rest on its floor through real contacts).
+TEST_F(MujocoWorldTest, ARemovalHoldsStillWhatItCannotReach) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(3, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
+  const mjModel* m = world.model();
+  const std::vector<int> contype(m->geom_contype, m->geom_contype + m->ngeom);
+  const auto pose = [&](size_t o) {
+    const int adr = m->jnt_qposadr[m->body_jntadr[mj_name2id(m, mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())]];
+    return std::vector<double>(world.data()->qpos + adr, world.data()->qpos + adr + 7);
+  };
+  int removals = 0;
+  for (int c = 0; c < 3; ++c) {
+    ASSERT_TRUE(world.Step(Action::Look(c)).ok);
+    const std::vector<int> removable = world.RemovableObjects(c);
+    if (removable.empty()) continue;
+    std::vector<std::vector<double>> before;
+    for (size_t o = 0; o < domain.objects.size(); ++o) before.push_back(pose(o));
+    const StepResult removal = world.Step(Action::Remove(removable[0]));
+    ASSERT_TRUE(removal.ok) << removal.info.refusal_text;
+    ++removals;
+    bool own_moved = false;
+    for (size_t o = 0; o < domain.objects.size(); ++o) {
+      if (static_cast<int>(o) == removable[0]) continue;
+      if (domain.objects[o].container != c || world.IsRemoved(static_cast<int>(o))) {
+        EXPECT_EQ(pose(o), before[o]) << "object " << o << " during a removal from container " << c;
+      } else {
+        own_moved = own_moved || pose(o) != before[o];
+      }
+    }
+    EXPECT_TRUE(own_moved || world.RemovableObjects(c).empty()) << "container " << c << "'s objects never simulated";
+    EXPECT_EQ(std::vector<int>(m->geom_contype, m->geom_contype + m->ngeom), contype);
+    EXPECT_LT(removal.info.disturbance_m, 0.002);
+  }
+  EXPECT_GE(removals, 2);
 }
 
 // The one-pass perception (segmentation pass with its depth, other cupboards' objects and the side table left out,
@@ -460,6 +502,49 @@ TEST_F(MujocoWorldTest, AReusedWorldGivesTheRecordsOfANewOne) {
   EXPECT_EQ(rendering["gl_vendor"], here.vendor);
   EXPECT_FALSE(here.renderer.empty());
   EXPECT_EQ(rendering["software"], IsSoftwareRenderer(here.renderer));
+}
+
+// The world compiles its scene with small physics memory and sizes its mjData afterwards: the model must be, byte
+// for byte, the one compiled with the physics sizes written into the MJCF (what `rummage scene` writes).
+TEST_F(MujocoWorldTest, CompilingWithSmallPhysicsMemoryChangesNothingButTheSizes) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  for (const int shelves : {1, 2}) {
+    const Domain domain = generator.Generate(5, static_cast<uint64_t>(shelves), Type("cup"));
+    MujocoWorldOptions options = Pr2Options(shelves);
+    options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
+    const MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+    SceneOptions scene{options.width, options.height, options.robot_mjcf, shelves, 0, {}};
+    const MjModelPtr full = LoadMjcfString(DomainToMjcf(domain, KitchenObjects(), scene), "full");
+    const mjModel* m = world.model();
+    EXPECT_EQ(m->njmax, full->njmax);
+    EXPECT_EQ(m->nconmax, full->nconmax);
+    EXPECT_EQ(m->nstack, full->nstack);
+    EXPECT_GT(m->njmax, static_cast<int>(CompileSizes(domain, scene).njmax));
+    ASSERT_EQ(m->nbuffer, full->nbuffer);
+    EXPECT_EQ(std::memcmp(m->buffer, full->buffer, static_cast<size_t>(m->nbuffer)), 0) << "shelves " << shelves;
+    EXPECT_EQ(std::memcmp(&m->opt, &full->opt, sizeof(mjOption)), 0);
+  }
+}
+
+// The hidden-target check looks through view-only worlds: they must see exactly what the world that then runs
+// the trial sees (same objects in view, same segmentation and depth, pixel for pixel), and refuse to step.
+TEST_F(MujocoWorldTest, AViewOnlyWorldSeesWhatASimulatingWorldSees) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  int looks = 0;
+  for (const int shelves : {1, 3}) {
+    const Domain domain = generator.Generate(11, static_cast<uint64_t>(shelves), Type("pot"));
+    const MujocoWorldOptions options = Pr2Options(shelves);
+    MujocoWorld simulating(domain, KitchenCatalog(), KitchenObjects(), options);
+    MujocoWorld viewing(domain, KitchenCatalog(), KitchenObjects(), options, MujocoWorld::Use::kViewOnly);
+    for (int c = 0; c < simulating.num_containers(); ++c, ++looks) {
+      const std::string where = "shelves " + std::to_string(shelves) + " container " + std::to_string(c);
+      EXPECT_EQ(viewing.ObjectsInView(c), simulating.ObjectsInView(c)) << where;
+      EXPECT_EQ(viewing.last_frame().segmentation, simulating.last_frame().segmentation) << where;
+      EXPECT_EQ(viewing.last_frame().depth, simulating.last_frame().depth) << where;
+    }
+    EXPECT_THROW(viewing.Step(Action::Look(0)), std::logic_error);
+  }
+  EXPECT_EQ(looks, 20);
 }
 
 // On this CPU-only machine rendering is llvmpipe: --require-gpu refuses before anything is written.

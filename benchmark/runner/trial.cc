@@ -38,24 +38,30 @@ bool TargetInView(World& world, const Domain& domain, int target) {
 
 TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int target, uint64_t seed) {
   const Suite& suite = setup.suite;
-  const auto build = [&](uint64_t attempt) {
+  const auto draw = [&](uint64_t attempt) {
+    return setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target);
+  };
+  const auto build = [&](Domain domain, uint64_t attempt) {
     TrialWorld trial;
-    trial.domain = std::make_unique<Domain>(
-        setup.generator.Generate(suite.seed, static_cast<uint64_t>(key.domain) + (attempt << 32), target));
+    trial.domain = std::make_unique<Domain>(std::move(domain));
     trial.world = suite.world->Create(*trial.domain);
     trial.redraws = attempt;
     return trial;
   };
   const SuiteSetup::HiddenAttemptSlot slot = setup.ClaimHiddenAttempt(key.domain, key.target);
   if (!slot.search) {
-    TrialWorld trial = build(slot.answer.get());  // rethrows if the search failed
+    const uint64_t attempt = slot.answer.get();  // rethrows if the search failed
+    TrialWorld trial = build(draw(attempt), attempt);
     trial.world->Reset(seed);
     return trial;
   }
   try {
     for (uint64_t attempt = 0; attempt < kMaxHiddenAttempts; ++attempt) {
-      TrialWorld trial = build(attempt);
-      if (!TargetInView(*trial.world, *trial.domain, target)) {
+      // Most draws show the target: each is checked on a world built for viewing only, the chosen one then built
+      // in full.
+      Domain domain = draw(attempt);
+      if (!TargetInView(*suite.world->CreateForViewing(domain), domain, target)) {
+        TrialWorld trial = build(std::move(domain), attempt);
         trial.world->Reset(seed);  // the trial starts from the domain as built, with the world seeded for this domain
         slot.search->set_value(attempt);
         return trial;

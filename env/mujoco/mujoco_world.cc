@@ -35,9 +35,10 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
 }
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
-                         const MujocoWorldOptions& options)
+                         const MujocoWorldOptions& options, Use use)
     : domain_(domain),
       options_(options),
+      use_(use),
       layout_(LayoutScene(domain, options.shelves_per_unit)),
       num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
@@ -53,8 +54,18 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
   // in interpenetration: refuse it here too, not only when a domain is read from a file.
   domain.Validate(catalog, "mujoco world domain");
-  const SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.max_contacts};
+  SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.max_contacts, {}};
+  // Compiled with small physics memory (the compiler makes and clears an mjData of the <size> it reads); this
+  // world's own mjData then gets what its physics needs. The sizes change nothing else in the model
+  // (tests/mujoco_world_test.cc).
+  scene.sizes = CompileSizes(domain, scene);
   model_ = LoadMjcfString(DomainToMjcf(domain, objects, scene), "domain scene");
+  if (use_ == Use::kSimulate) {
+    const SceneSizes physics = PhysicsSizes(domain, scene);
+    model_->njmax = static_cast<int>(physics.njmax);
+    model_->nconmax = static_cast<int>(physics.nconmax);
+    model_->nstack = static_cast<int>(physics.nstack);
+  }
   if (!robot.empty()) {
     robot_camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, options_.robot_camera.c_str());
     if (robot_camera_ < 0) {
@@ -75,12 +86,23 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   for (int g = 0; g < model_->ngeom; ++g) {
     object_of_geom_[static_cast<size_t>(g)] = object_of_body[static_cast<size_t>(model_->geom_bodyid[g])];
   }
+  geom_contype_.assign(model_->geom_contype, model_->geom_contype + model_->ngeom);
+  geom_conaffinity_.assign(model_->geom_conaffinity, model_->geom_conaffinity + model_->ngeom);
   Reset(0);
+}
+
+void MujocoWorld::UpdateDerived() {
+  if (use_ == Use::kSimulate) {
+    mj_forward(model_.get(), data_.get());
+  } else {
+    mj_kinematics(model_.get(), data_.get());  // poses of bodies, geoms, cameras and lights: all a render reads
+    mj_camlight(model_.get(), data_.get());
+  }
 }
 
 void MujocoWorld::Reset(uint64_t seed) {
   mj_resetData(model_.get(), data_.get());
-  mj_forward(model_.get(), data_.get());
+  UpdateDerived();
   seen_.assign(domain_.objects.size(), false);
   removed_.assign(domain_.objects.size(), false);
   reported_type_.assign(domain_.objects.size(), -1);
@@ -90,6 +112,11 @@ void MujocoWorld::Reset(uint64_t seed) {
 
 void MujocoWorld::StepPhysics() {
   mj_step(model_.get(), data_.get());
+  for (const Held& h : held_) {  // gravity moved them by g dt^2 at most: back to where they rest
+    const int q = qpos_of_object_[static_cast<size_t>(h.object)], v = dof_of_object_[static_cast<size_t>(h.object)];
+    std::copy(h.qpos.begin(), h.qpos.end(), data_->qpos + q);
+    std::fill(data_->qvel + v, data_->qvel + v + 6, 0.0);
+  }
   if (listener_ != nullptr) listener_->OnPhysicsFrame(PhysicsFrame{data_->time});
 }
 
@@ -205,7 +232,7 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   }
   SetJoint(names[0], angles[0]);
   SetJoint(names[1], angles[1]);
-  mj_forward(model_.get(), data_.get());
+  UpdateDerived();
   return robot_camera_;
 }
 
@@ -221,22 +248,21 @@ int MujocoWorld::ReportedType(int object) {
   return reported;
 }
 
+bool MujocoWorld::InsideOwnContainer(int o) const {
+  const Box3 box = CurrentBox(o);
+  const auto& in = domain_.containers[static_cast<size_t>(domain_.objects[static_cast<size_t>(o)].container)].interior;
+  for (int a = 0; a < 3; ++a) {
+    const double centre = 0.5 * (box.min[a] + box.max[a]);
+    if (!(centre >= 0.0 && centre <= in[a])) return false;
+  }
+  return true;
+}
+
 std::vector<uint8_t> MujocoWorld::GeomsHiddenFromLook(int c) const {
   std::vector<uint8_t> away(domain_.objects.size(), 0);  // by object
   for (size_t o = 0; o < domain_.objects.size(); ++o) {
-    const int own = domain_.objects[o].container;
-    if (removed_[o]) {
-      away[o] = 1;
-    } else if (own != c) {  // hidden while its centre is still inside its own cupboard's interior
-      const Box3 box = CurrentBox(static_cast<int>(o));
-      const auto& in = domain_.containers[static_cast<size_t>(own)].interior;
-      bool inside = true;
-      for (int a = 0; a < 3; ++a) {
-        const double centre = 0.5 * (box.min[a] + box.max[a]);
-        inside = inside && centre >= 0.0 && centre <= in[a];
-      }
-      away[o] = inside ? 1 : 0;
-    }
+    // Hidden while its centre is still inside its own cupboard's interior.
+    away[o] = removed_[o] || (domain_.objects[o].container != c && InsideOwnContainer(static_cast<int>(o)));
   }
   std::vector<uint8_t> hidden(object_of_geom_.size(), 0);
   for (size_t g = 0; g < object_of_geom_.size(); ++g) {
@@ -314,8 +340,45 @@ std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, do
   return {p0, p1, Eigen::Vector3d(p1.x(), opening_y - 0.03 - 0.5 * depth, p1.z())};
 }
 
+void MujocoWorld::HoldStillAllBut(int c, int o) {
+  ReleaseHeld();
+  std::vector<bool> held(domain_.objects.size(), false);
+  for (size_t i = 0; i < domain_.objects.size(); ++i) {
+    if (static_cast<int>(i) == o) continue;
+    held[i] = removed_[i] || (domain_.objects[i].container != c && InsideOwnContainer(static_cast<int>(i)));
+    if (!held[i]) continue;
+    Held h{static_cast<int>(i), {}, {}, {}};
+    const int q = qpos_of_object_[i], v = dof_of_object_[i];
+    std::copy(data_->qpos + q, data_->qpos + q + 7, h.qpos.begin());
+    std::copy(data_->qvel + v, data_->qvel + v + 6, h.qvel.begin());
+    std::copy(data_->qacc_warmstart + v, data_->qacc_warmstart + v + 6, h.qacc_warmstart.begin());
+    held_.push_back(h);
+  }
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const int object = object_of_geom_[static_cast<size_t>(g)];
+    if (object >= 0 && held[static_cast<size_t>(object)]) model_->geom_contype[g] = model_->geom_conaffinity[g] = 0;
+  }
+}
+
+void MujocoWorld::ReleaseHeld() {
+  for (const Held& h : held_) {
+    const int q = qpos_of_object_[static_cast<size_t>(h.object)], v = dof_of_object_[static_cast<size_t>(h.object)];
+    std::copy(h.qpos.begin(), h.qpos.end(), data_->qpos + q);
+    std::copy(h.qvel.begin(), h.qvel.end(), data_->qvel + v);
+    std::copy(h.qacc_warmstart.begin(), h.qacc_warmstart.end(), data_->qacc_warmstart + v);
+  }
+  held_.clear();
+  std::copy(geom_contype_.begin(), geom_contype_.end(), model_->geom_contype);
+  std::copy(geom_conaffinity_.begin(), geom_conaffinity_.end(), model_->geom_conaffinity);
+}
+
 double MujocoWorld::CarryOut(int o) {
   const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
+  HoldStillAllBut(object.container, o);
+  struct Release {
+    MujocoWorld& world;
+    ~Release() { world.ReleaseHeld(); }  // also when the physics fails mid-removal
+  } release{*this};
   const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
   std::vector<Eigen::Vector3d> start;
   for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
@@ -361,6 +424,7 @@ double MujocoWorld::CarryOut(int o) {
 }
 
 StepResult MujocoWorld::Step(const Action& action) {
+  if (use_ == Use::kViewOnly) throw std::logic_error("a view-only MujocoWorld cannot step");
   WarningCounter warnings(data_.get());
   try {
     return StepUnguarded(action, warnings);
@@ -417,6 +481,10 @@ class MujocoWorldFactory final : public WorldFactory {
   std::unique_ptr<World> Create(const Domain& domain) const override {
     EnsureThreadEglContext();  // rendering needs an OpenGL context current on this thread
     return std::make_unique<MujocoWorld>(domain, catalog_, objects_, options_);
+  }
+  std::unique_ptr<World> CreateForViewing(const Domain& domain) const override {
+    EnsureThreadEglContext();
+    return std::make_unique<MujocoWorld>(domain, catalog_, objects_, options_, MujocoWorld::Use::kViewOnly);
   }
   std::string DependencyText() const override { return dependency_text_; }
   nlohmann::json Describe() const override {

@@ -81,10 +81,14 @@ struct MujocoWorldOptions {
 
 class MujocoWorld final : public World {
  public:
+  // kViewOnly: a world that only poses the robot and renders (ObjectsInView, e.g. the suites' hidden-target check),
+  // built without the physics memory (its mjData is CompileSizes'); Step throws std::logic_error. What it sees is
+  // what a kSimulate world sees (tests/mujoco_world_test.cc).
+  enum class Use { kSimulate, kViewOnly };
   // An EglContext must be current on the calling thread. Throws InputError on invalid options or MJCF. The domain
   // and the library must outlive the world.
   MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
-              const MujocoWorldOptions& options);
+              const MujocoWorldOptions& options, Use use = Use::kSimulate);
 
   // Rebuilds the whole state (poses, velocities, what has been seen, the detector's generator) deterministically
   // from the seed.
@@ -129,15 +133,27 @@ class MujocoWorld final : public World {
   void StepPhysics();
   // Object o's domain box moved with its body since the scene was built.
   Box3 CurrentBox(int o) const;
+  // Whether object o's centre is inside its own container's interior (by its current pose).
+  bool InsideOwnContainer(int o) const;
+  // While object o is taken out of container c, the objects it cannot reach are held where they rest, their
+  // contacts off: those still inside other containers (cupboards stand apart; a shelf's board is static) and those
+  // put down before (slots are apart). Their resting contacts were most of every step's constraints. Objects of
+  // c, o itself and objects pushed out of their cupboard (they may be falling) simulate. ReleaseHeld gives the
+  // held objects back their state and contacts as they were.
+  void HoldStillAllBut(int c, int o);
+  void ReleaseHeld();
   // Slides object o out of its cupboard's opening, then puts it down on the side table; returns how far any other
   // object moved meanwhile (metres).
   double CarryOut(int o);
   int ReportedType(int object);
   int PoseRobotToLookAt(int container);  // returns the camera id to render
+  // After the state changed by hand: everything derived (mj_forward), or in a view-only world what rendering needs.
+  void UpdateDerived();
   void SetJoint(const char* name, double value);
 
   const Domain& domain_;
   MujocoWorldOptions options_;
+  Use use_;
   SceneLayout layout_;
   MjModelPtr model_;
   MjDataPtr data_;
@@ -149,6 +165,13 @@ class MujocoWorld final : public World {
   std::vector<int> dof_of_object_;   // object id -> qvel address of its free joint
   std::vector<bool> seen_, removed_;
   std::vector<int> reported_type_;   // object id -> the type its first detection reported, -1 before that
+  std::vector<int> geom_contype_, geom_conaffinity_;  // as compiled, for ReleaseHeld
+  struct Held {
+    int object;
+    std::array<double, 7> qpos;
+    std::array<double, 6> qvel, qacc_warmstart;
+  };
+  std::vector<Held> held_;  // during a removal (HoldStillAllBut); StepPhysics puts them back after every step
   int num_types_ = 0;
   Rng rng_;
   int robot_camera_ = -1;

@@ -130,18 +130,33 @@ size_t StackSize(size_t njmax, const Domain& domain, const std::string& robot_mj
   return std::max<size_t>(1000000, 2 * njmax * nv + 2 * nv * nv);
 }
 
+constexpr size_t kCompileRows = 64;  // constraint rows and contacts while compiling or only rendering
+
 }  // namespace
+
+SceneSizes PhysicsSizes(const Domain& domain, const SceneOptions& options) {
+  // Constraint rows: the suites' scenes peak at 16 per (object + 10) (mujoco-pr2, mujoco-pr2-shelves); MuJoCo 2.2
+  // allocates and clears njmax^2 numbers per mjData (efc_AR), so room to spare costs set-up time quadratically.
+  SceneSizes sizes;
+  sizes.njmax = 24 * (domain.objects.size() + 10);
+  // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
+  sizes.nconmax = options.max_contacts > 0 ? static_cast<size_t>(options.max_contacts) : 10 * (domain.objects.size() + 10);
+  sizes.nstack = StackSize(sizes.njmax, domain, options.robot_mjcf);
+  return sizes;
+}
+
+SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options) {
+  // The stack stays: the compiler needs much of it, and mj_makeData does not clear it (untouched pages cost nothing).
+  return {kCompileRows, kCompileRows, PhysicsSizes(domain, options).nstack};
+}
 
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
   const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit);
-  // Constraint rows: the suites' scenes peak at 16 per (object + 10) (mujoco-pr2, mujoco-pr2-shelves); MuJoCo 2.2
-  // allocates and clears njmax^2 numbers per mjData (efc_AR), so room to spare costs set-up time quadratically.
-  const size_t njmax = 24 * (domain.objects.size() + 10);
+  const SceneSizes sizes = options.sizes ? *options.sizes : PhysicsSizes(domain, options);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
       "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
       "  <option timestep=\"0.002\"/>\n"
-      // MuJoCo 2.2 preallocates contacts; a cupboard row of some fifty objects needs far more than the defaults.
       "  <size njmax=\"{}\" nconmax=\"{}\" nstack=\"{}\"/>\n"
       "  <visual><global offwidth=\"{}\" offheight=\"{}\"/><map znear=\"0.01\" zfar=\"50\"/></visual>\n"
       "  <asset><material name=\"wood\" rgba=\"0.6 0.45 0.3 1\"/>\n"
@@ -150,8 +165,7 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       "  <worldbody>\n"
       "    <light pos=\"0 -2 3\" dir=\"0 0.5 -1\" directional=\"true\"/>\n"
       "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-      njmax, options.max_contacts > 0 ? static_cast<size_t>(options.max_contacts) : 10 * (domain.objects.size() + 10),
-      StackSize(njmax, domain, options.robot_mjcf),
+      sizes.njmax, sizes.nconmax, sizes.nstack,
       options.offscreen_width,
       options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {

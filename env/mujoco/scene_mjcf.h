@@ -11,6 +11,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,12 @@ SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit = 1);
 // Where the k-th removed object is put down (centre of its footprint, on the table top or the floor).
 Eigen::Vector3d SideTableSlot(int k);
 
+// MuJoCo 2.2's preallocated physics memory (the MJCF's <size>): constraint rows, contacts, stack (in numbers).
+// mj_makeData sizes an mjData from the model's fields as they are when it is called.
+struct SceneSizes {
+  size_t njmax = 0, nconmax = 0, nstack = 0;
+};
+
 struct SceneOptions {
   int offscreen_width = 640, offscreen_height = 480;  // sizes the offscreen buffer
   // UrdfToMjcf's output, or empty: adds the robot's bodies and actuators, its geoms kept out of collisions (it is
@@ -49,7 +57,16 @@ struct SceneOptions {
   std::string robot_mjcf;
   int shelves_per_unit = 1;  // see LayoutScene
   int max_contacts = 0;      // MuJoCo's contact buffer (nconmax); 0 = sized by the number of objects
+  // Written into <size>; empty: PhysicsSizes (what the scene's physics needs).
+  std::optional<SceneSizes> sizes;
 };
+
+// What stepping the scene needs: constraint rows and stack as measured on the suites' scenes (scene_mjcf.cc),
+// contacts as options.max_contacts says.
+SceneSizes PhysicsSizes(const Domain& domain, const SceneOptions& options);
+// Enough to compile the scene and to pose and render it, but not to step it: MuJoCo's compiler makes an mjData of
+// the <size> it reads, and clearing a physics-sized one (njmax^2 numbers) costs more than the rest of compiling.
+SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options);
 
 // Objects are their library assets scaled by a common factor so that their footprints are kClearance narrower than
 // their domain boxes (neighbours standing side by side then do not start in contact, which would push them
