@@ -29,6 +29,8 @@ add_library(rummage_bench_runner
   runner/progress_bar.cc
   runner/suite_runner.cc
   runner/report.cc
+  runner/bootstrap.cc
+  runner/belief_audit.cc
   ${bench_report_plot})
 add_library(rummage::bench_runner ALIAS rummage_bench_runner)
 target_link_libraries(rummage_bench_runner

@@ -6,6 +6,7 @@ add_executable(rummage
   command_query.cc
   command_demo.cc
   command_bench.cc
+  command_audit.cc
   command_urdf.cc
   command_scene.cc
   command_episode.cc

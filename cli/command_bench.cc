@@ -201,6 +201,8 @@ void RegisterBenchCommand(CLI::App& app) {
     }
   });
 
+  RegisterBenchAuditCommand(*bench);
+
   CLI::App* report = bench->add_subcommand("report", "Tables and plots from a results directory");
   struct ReportArgs {
     ReportOptions options;

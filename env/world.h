@@ -41,6 +41,9 @@ struct Observation {
   std::vector<ObjectSighting> objects;     // newly seen
   std::vector<FreeSpaceSighting> free_space;  // newly seen to be free
   std::vector<PointCloudSighting> clouds;  // raw sensor data, for rendering worlds
+  // The boxes are poses a simulation settled (off the domain's grid by millimetres), not exact geometry: the belief
+  // takes a box's cells by their centres (UnobservedSpace::BoxCells).
+  bool posed_boxes = false;
 };
 
 struct Action {

@@ -44,9 +44,10 @@ void ContainerBelief::MarkOccupied(const Box3& box) {
   estimate_.reset();
 }
 
-void ContainerBelief::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied) {
+void ContainerBelief::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied,
+                                UnobservedSpace::BoxCells cells) {
   if (free.empty() && occupied.empty()) return;
-  space_.MarkBoxes(free, occupied);
+  space_.MarkBoxes(free, occupied, cells);
   packing_.reset();
   estimate_.reset();
 }

@@ -32,7 +32,8 @@ class ContainerBelief {
   void AddObserved(int type, double count = 1.0);
   void MarkFree(const Box3& box);
   void MarkOccupied(const Box3& box);
-  void MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied);
+  void MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied,
+                 UnobservedSpace::BoxCells cells = UnobservedSpace::BoxCells::kOverlapped);
   void InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin, double max_range);
 
   const Eigen::VectorXd& counts() const { return counts_; }

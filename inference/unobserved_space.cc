@@ -25,20 +25,21 @@ UnobservedSpace::UnobservedSpace(const UnobservedSpace& other)
 void UnobservedSpace::MarkFree(const Box3& box) { MarkBoxes({box}, {}); }
 void UnobservedSpace::MarkOccupied(const Box3& box) { MarkBoxes({}, {box}); }
 
-void UnobservedSpace::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied) {
-  for (const Box3& box : free) SetCellsInBox(box, false);
-  for (const Box3& box : occupied) SetCellsInBox(box, true);
+void UnobservedSpace::MarkBoxes(const std::vector<Box3>& free, const std::vector<Box3>& occupied, BoxCells cells) {
+  for (const Box3& box : free) SetCellsInBox(box, false, cells);
+  for (const Box3& box : occupied) SetCellsInBox(box, true, cells);
   tree_->updateInnerOccupancy();
 }
 
-void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied) {
+void UnobservedSpace::SetCellsInBox(const Box3& box, bool occupied, BoxCells cells) {
   const double r = geometry_.resolution;
   constexpr double kSlack = 1e-9;
+  const double occupied_slack = cells == BoxCells::kOverlapped ? kSlack : 0.5;  // kByCentre: more than half a cell
   std::array<int, 3> lo{}, hi{};  // half-open cell ranges
   for (int k = 0; k < 3; ++k) {
-    if (occupied) {  // any overlap
-      lo[k] = static_cast<int>(std::floor(box.min[k] / r + kSlack));
-      hi[k] = static_cast<int>(std::ceil(box.max[k] / r - kSlack));
+    if (occupied) {
+      lo[k] = static_cast<int>(std::floor(box.min[k] / r + occupied_slack));
+      hi[k] = static_cast<int>(std::ceil(box.max[k] / r - occupied_slack));
     } else {  // cells entirely inside
       lo[k] = static_cast<int>(std::ceil(box.min[k] / r - kSlack));
       hi[k] = static_cast<int>(std::floor(box.max[k] / r + kSlack));
@@ -86,7 +87,7 @@ bool SegmentMeetsBox(const octomap::point3d& a, const octomap::point3d& b, const
 }  // namespace
 
 void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
-                                       double max_range) {
+                                       double max_range, SensorRule rule) {
   // The interior's keys, one cell wider on every side (so rounding at its faces cannot lose a key), and a box two
   // cells wider still for the cheap test of whether a ray comes near at all.
   const double r = geometry_.resolution;
@@ -119,9 +120,32 @@ void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& point
     octomap::OcTreeKey key;
     if (hit && tree_->coordToKeyChecked(p, key) && near(key)) occupied_cells.insert(key);
   }
+  // A neighbour that stays unseen: inside the interior, in no ray (end cells count as seen: the cell in front of a
+  // surface is wholly in view), and not known from before.
+  const auto unseen = [&](octomap::OcTreeKey key) {
+    for (int k = 0; k < 3; ++k) {
+      if (key[k] <= key_lo[k] || key[k] >= key_hi[k]) return false;  // outside the interior: a wall, not space
+    }
+    return !free_cells.count(key) && !occupied_cells.count(key) && tree_->search(key) == nullptr;
+  };
+  const auto borders_unseen = [&](const octomap::OcTreeKey& key) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const int step : {-1, 1}) {
+        octomap::OcTreeKey neighbour = key;
+        neighbour[axis] = static_cast<octomap::key_type>(neighbour[axis] + step);
+        if (unseen(neighbour)) return true;
+      }
+    }
+    return false;
+  };
+  std::vector<octomap::OcTreeKey> newly_free;
   for (const octomap::OcTreeKey& key : free_cells) {
-    if (!occupied_cells.count(key)) tree_->updateNode(key, false);
+    if (occupied_cells.count(key)) continue;
+    if (rule == SensorRule::kConservative && borders_unseen(key)) continue;
+    newly_free.push_back(key);  // decided on the map as it was before this cloud, then applied
   }
+  for (const octomap::OcTreeKey& key : newly_free) tree_->updateNode(key, false);
+  if (rule == SensorRule::kConservative) return;  // end cells are left as they were
   for (const octomap::OcTreeKey& key : occupied_cells) tree_->updateNode(key, true);
 }
 

@@ -29,7 +29,8 @@ void SearchBelief::Apply(const Observation& observation) {
     containers_[static_cast<size_t>(o.container)]->AddObserved(o.type);
     occupied[static_cast<size_t>(o.container)].push_back(o.box);
   }
-  for (size_t c = 0; c < containers_.size(); ++c) containers_[c]->MarkBoxes(free[c], occupied[c]);
+  const auto cells = observation.posed_boxes ? UnobservedSpace::BoxCells::kByCentre : UnobservedSpace::BoxCells::kOverlapped;
+  for (size_t c = 0; c < containers_.size(); ++c) containers_[c]->MarkBoxes(free[c], occupied[c], cells);
   for (const PointCloudSighting& cloud : observation.clouds) {
     containers_[static_cast<size_t>(cloud.container)]->InsertPointCloud(cloud.points, cloud.origin, cloud.max_range);
   }

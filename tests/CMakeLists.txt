@@ -17,6 +17,7 @@ add_executable(rummage_tests
   policies_test.cc
   episode_test.cc
   bench_runner_test.cc
+  bootstrap_test.cc
   paper_suite_test.cc
   mujoco_render_test.cc
   mujoco_world_test.cc

@@ -179,6 +179,15 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["trials"].get<int>(), 36);
   EXPECT_EQ(summary["rows"].size(), 6u);
+  for (const auto& row : summary["rows"]) {  // the median inside its bootstrap interval
+    EXPECT_LE(row["median_ci95"][0].get<double>(), row["median"].get<double>()) << row.dump();
+    EXPECT_GE(row["median_ci95"][1].get<double>(), row["median"].get<double>()) << row.dump();
+  }
+  ASSERT_EQ(summary["comparisons"].size(), 6u);  // 3 pairs of policies per target
+  for (const auto& c : summary["comparisons"]) {
+    EXPECT_EQ(c["domains"].get<int>(), 6);
+    EXPECT_LE(c["a_fewer"].get<double>() + c["b_fewer"].get<double>(), 1.0);
+  }
   for (const char* file : {"report.md", "summary.json", "fig4_small.png", "fig4_small.svg", "fig4_large.png",
                            "fig5_footprint.png", "reliability.png", "calibration.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
@@ -187,6 +196,7 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
   std::ifstream report(dir + "/report.md");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("Paper (Wong"), std::string::npos);
+  EXPECT_NE(text.find("## Orderings"), std::string::npos);
   const auto missing = RunRummage("bench report " + Dir("no-such-results"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("context.json"), std::string::npos) << missing.err;

@@ -87,13 +87,20 @@ TEST_F(MujocoRenderTest, AHiddenObjectIsNotDetectedAndTheSpaceBehindStaysUnknown
   std::vector<Eigen::Vector3d> points = DepthToWorldPoints(frame, model.get(), data.get(), 0, 2);
   for (Eigen::Vector3d& p : points) p -= origin;
   space.InsertPointCloud(points, CameraPosition(data.get(), 0) - origin, 5.0);
+  UnobservedSpace octomap_rule(space.geometry());
+  octomap_rule.InsertPointCloud(points, CameraPosition(data.get(), 0) - origin, 5.0,
+                                UnobservedSpace::SensorRule::kOctomap);
   // In front of the front box (world y 0.85): free. Behind it (world y 1.4, where the rear box is): unknown.
   const auto cell = [&](double x, double y, double z) {
     return space.CellAt(static_cast<int>((x - origin.x()) / 0.02), static_cast<int>((y - origin.y()) / 0.02),
                         static_cast<int>((z - origin.z()) / 0.02));
   };
   EXPECT_EQ(cell(0.01, 0.87, 0.51), CellState::kFree);
-  EXPECT_EQ(cell(0.01, 0.951, 0.51), CellState::kOccupied);  // the front face
+  // The front face: a surface; OctoMap's rule makes its cell occupied, the belief's leaves it unknown.
+  EXPECT_EQ(cell(0.01, 0.951, 0.51), CellState::kUnknown);
+  EXPECT_EQ(octomap_rule.CellAt(static_cast<int>((0.01 - origin.x()) / 0.02), static_cast<int>((0.951 - origin.y()) / 0.02),
+                                static_cast<int>((0.51 - origin.z()) / 0.02)),
+            CellState::kOccupied);
   EXPECT_EQ(cell(0.01, 1.41, 0.51), CellState::kUnknown);
   EXPECT_EQ(cell(0.31, 1.41, 0.51), CellState::kFree);  // beside the front box the view reaches further
 

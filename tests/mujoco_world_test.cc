@@ -259,7 +259,8 @@ TEST_F(MujocoWorldTest, OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) {
         const PointCloudSighting& cloud = step.observation.clouds.front();
         const Eigen::Vector3d& container_origin = world.ContainerOrigin(c);
         const std::vector<int> in_view_now = world.ObjectsInView(c);  // the same pose: the look just posed it
-        spaces.now[static_cast<size_t>(c)].InsertPointCloud(cloud.points, cloud.origin, cloud.max_range);
+        spaces.now[static_cast<size_t>(c)].InsertPointCloud(cloud.points, cloud.origin, cloud.max_range,
+                                                            UnobservedSpace::SensorRule::kOctomap);
         const OccupancyGrid now = spaces.now[static_cast<size_t>(c)].ToGrid();
         // The old observation through one renderer into its spaces; returns its grid.
         const auto old_look = [&](OffscreenRenderer& renderer, std::vector<UnobservedSpace>& old_spaces) {

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "benchmark/plots/python_plot.h"
+#include "benchmark/runner/bootstrap.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -26,22 +27,16 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-// Linear-interpolated percentile (0..100) of sorted values; infinite if it falls among never-found trials.
-double Percentile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return kNever;
-  const double position = q / 100.0 * static_cast<double>(sorted.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(position)), hi = std::min(lo + 1, sorted.size() - 1);
-  const double fraction = position - static_cast<double>(lo);
-  if (fraction == 0.0) return sorted[lo];
-  if (std::isinf(sorted[hi]) || std::isinf(sorted[lo])) return kNever;
-  return sorted[lo] + (position - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
+// Bootstrap resamples for the intervals (a report of 6000 trials takes well under a second with them).
+constexpr int kResamples = 2000;
+constexpr uint64_t kBootstrapSeed = 2013;
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 std::string Show(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "never"; }
 
 struct Group {
   std::vector<double> moved;  // infinity = not found
+  std::map<int, double> moved_by_domain;
   double containers = 0, cost = 0, planning_ms = 0;
   size_t decisions = 0, found = 0;
   std::vector<double> p;
@@ -120,6 +115,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     }
     Group& g = groups[{record.target, record.policy_label}];
     g.moved.push_back(record.found() ? record.items_moved() : kNever);
+    g.moved_by_domain[record.domain] = g.moved.back();
     g.found += record.found() ? 1 : 0;
     g.containers += record.containers_visited();
     g.cost += record.cost;
@@ -133,8 +129,9 @@ nlohmann::json WriteReport(const ReportOptions& options) {
 
   nlohmann::json rows = nlohmann::json::array();
   std::string table =
-      "| target | policy | trials | found | median | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| target | policy | trials | found | median | 95% CI | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  uint64_t bootstrap_seed = kBootstrapSeed;
   for (const Entry& target : targets) {
     for (const Entry& policy : policies) {
       const std::string& target_name = target.name;
@@ -144,8 +141,9 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());
       const double n = static_cast<double>(g.moved.size());
-      const double median = Percentile(g.moved, 50), q25 = Percentile(g.moved, 25), q75 = Percentile(g.moved, 75),
-                   p90 = Percentile(g.moved, 90);
+      const double median = SortedPercentile(g.moved, 50), q25 = SortedPercentile(g.moved, 25),
+                   q75 = SortedPercentile(g.moved, 75), p90 = SortedPercentile(g.moved, 90);
+      const Interval median_ci = BootstrapMedian(g.moved, kResamples, bootstrap_seed++);
       const double ms = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
       const bool calibrated = !g.p.empty();
       const double ece = calibrated ? ExpectedCalibrationError(g.p, g.truth) : 0.0;
@@ -157,6 +155,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                       {"trials", g.moved.size()},
                       {"found_fraction", static_cast<double>(g.found) / n},
                       {"median", Finite(median)},
+                      {"median_ci95", {Finite(median_ci.low), Finite(median_ci.high)}},
                       {"q25", Finite(q25)},
                       {"q75", Finite(q75)},
                       {"p90", Finite(p90)},
@@ -165,13 +164,51 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                       {"ms_per_decision", ms},
                       {"ece", calibrated ? nlohmann::json(ece) : nlohmann::json(nullptr)},
                       {"calibration_pairs", g.p.size()}});
-      table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
+      table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
                            target_name, target.label, label, g.moved.size(),
-                           100.0 * static_cast<double>(g.found) / n, Show(median), Show(q25), Show(q75), Show(p90),
+                           100.0 * static_cast<double>(g.found) / n, Show(median), Show(median_ci.low),
+                           Show(median_ci.high), Show(q25), Show(q75), Show(p90),
                            g.containers / n, ms, calibrated ? fmt::format("{:.3f}", ece) : "–");
     }
   }
-  const nlohmann::json summary = {{"suite", suite_name}, {"suite_hash", suite_hash}, {"trials", trials}, {"rows", rows}};
+  // Orderings: every pair of the suite's policies on the domains both ran, per target.
+  nlohmann::json comparisons = nlohmann::json::array();
+  std::string orderings =
+      "| target | A | B | domains | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | verdict |\n"
+      "|---|---|---|---:|---:|---:|---:|---|\n";
+  for (const Entry& target : targets) {
+    for (size_t i = 0; i < policies.size(); ++i) {
+      for (size_t j = i + 1; j < policies.size(); ++j) {
+        const auto a = groups.find({target.name, policies[i].label}), b = groups.find({target.name, policies[j].label});
+        if (a == groups.end() || b == groups.end()) continue;
+        std::vector<double> moved_a, moved_b;
+        for (const auto& [domain, moved] : a->second.moved_by_domain) {
+          const auto other = b->second.moved_by_domain.find(domain);
+          if (other == b->second.moved_by_domain.end()) continue;
+          moved_a.push_back(moved);
+          moved_b.push_back(other->second);
+        }
+        if (moved_a.empty()) continue;
+        const PairedComparison c = ComparePaired(moved_a, moved_b, kResamples, bootstrap_seed++);
+        const std::string verdict = c.margin.low > 0.0  ? policies[i].label + " fewer"
+                                    : c.margin.high < 0.0 ? policies[j].label + " fewer"
+                                                          : "not separated";
+        comparisons.push_back({{"target", target.name},
+                               {"a", policies[i].label},
+                               {"b", policies[j].label},
+                               {"domains", c.domains},
+                               {"a_fewer", c.a_fewer},
+                               {"b_fewer", c.b_fewer},
+                               {"margin_ci95", {c.margin.low, c.margin.high}},
+                               {"verdict", verdict}});
+        orderings += fmt::format("| {} ({}) | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {} |\n",
+                                 target.name, target.label, policies[i].label, policies[j].label, c.domains,
+                                 100.0 * c.a_fewer, 100.0 * c.b_fewer, c.margin.low, c.margin.high, verdict);
+      }
+    }
+  }
+  const nlohmann::json summary = {{"suite", suite_name}, {"suite_hash", suite_hash}, {"trials", trials},
+                                  {"rows", rows}, {"comparisons", comparisons}};
   std::string report = fmt::format("# {} — {} trials\n\nItems moved until the target was seen (lower is better). "
                                    "Trials that never found it count as never (a percentile they reach reads "
                                    "\"never\").\n\n",
@@ -180,8 +217,18 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   if (std::find(tags.begin(), tags.end(), "paper-fig4") != tags.end()) {
     report += "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n";
   }
+  report += fmt::format("\n95% CI: percentile bootstrap of the median over the policy's trials ({} resamples).\n",
+                        kResamples);
   report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
             "containers (10 bins); see reliability.png.\n";
+  if (!comparisons.empty()) {
+    report += fmt::format("\n## Orderings\n\nEach pair of policies on the domains both ran: the share of domains "
+                          "where each moved fewer items (never found counts as more than any number; ties are "
+                          "neither), and a bootstrap interval over domains ({} resamples) of the difference. The "
+                          "verdict names the policy that moves fewer when the interval excludes 0.\n\n",
+                          kResamples);
+    report += orderings;
+  }
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
   if (options.plots) {
     report += "\n";

@@ -304,6 +304,7 @@ Observation MujocoWorld::Look(int c, StepInfo* info) {
   const std::vector<int> visible = ObjectsInView(c);
   const int camera = camera_;
   Observation observation;
+  observation.posed_boxes = true;
   int missed = 0;
   for (int object : visible) {  // in id order, so the detector's draws are deterministic
     if (seen_[static_cast<size_t>(object)]) continue;
