@@ -86,6 +86,14 @@ bool SegmentMeetsBox(const octomap::point3d& a, const octomap::point3d& b, const
 
 }  // namespace
 
+bool UnobservedSpace::OnInteriorSurface(const Eigen::Vector3d& point) const {
+  const double tolerance = 0.1 * geometry_.resolution;  // depth reconstruction lands within a millimetre
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(point[k]) <= tolerance || std::abs(point[k] - geometry_.interior[k]) <= tolerance) return true;
+  }
+  return false;
+}
+
 void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
                                        double max_range, SensorRule rule) {
   // The interior's keys, one cell wider on every side (so rounding at its faces cannot lose a key), and a box two
@@ -118,7 +126,11 @@ void UnobservedSpace::InsertPointCloud(const std::vector<Eigen::Vector3d>& point
       }
     }
     octomap::OcTreeKey key;
-    if (hit && tree_->coordToKeyChecked(p, key) && near(key)) occupied_cells.insert(key);
+    if (hit && tree_->coordToKeyChecked(p, key) && near(key)) {
+      // Under the conservative rule a hit on the container itself (floor, sides, back, top) ends in a cell seen up
+      // to that surface: free like the cells before it, unless it borders unseen space.
+      (rule == SensorRule::kConservative && OnInteriorSurface(point) ? free_cells : occupied_cells).insert(key);
+    }
   }
   // A neighbour that stays unseen: inside the interior, in no ray (end cells count as seen: the cell in front of a
   // surface is wholly in view), and not known from before.

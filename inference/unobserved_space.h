@@ -52,12 +52,13 @@ class UnobservedSpace {
   //   (behind an occluder's edge, in the empty corner of a round object's bounding box). Such a cell stays unknown
   //   while one of its six neighbours in the interior is unseen (in no ray, and unknown before): the sensor
   //   counterpart of MarkFree's "partly seen cells stay unknown".
-  // - A ray's end cell holds a surface: of a detected object (the detection marks its box occupied), of the
-  //   container, or the visible sliver of an object too little of which showed to be recognised. It is left as it
-  //   was, so an unrecognised object's place stays unknown, where the packer may put a hidden object. (Marked
-  //   occupied, such slivers ruled out the very place a barely visible cup stood, and floor points reconstructed
-  //   just above z = 0 made bands of occupied floor cells.) Only unknown cells matter to the packer; free and
-  //   occupied are both known.
+  // - A ray's end cell holds a surface. On the container itself (within a tenth of a cell of the interior's floor,
+  //   sides, back or top) the cell is seen up to it: free, as the cells before it (under the rule above). On
+  //   anything else it is a detected object (the detection marks its box occupied) or the visible sliver of an
+  //   object too little of which showed to be recognised: the cell is left as it was, so an unrecognised object's
+  //   place stays unknown, where the packer may put a hidden object. (Marked occupied, such slivers ruled out the
+  //   very place a barely visible cup stood, and floor points reconstructed just above z = 0 made bands of occupied
+  //   floor cells.) Only unknown cells matter to the packer; free and occupied are both known.
   enum class SensorRule { kOctomap, kConservative };
   // Sensor update for rendering worlds: rays from origin (container frame) to each point mark free space, the
   // end points are occupied; rays longer than max_range mark only free space up to max_range. With
@@ -80,6 +81,8 @@ class UnobservedSpace {
 
  private:
   void SetCellsInBox(const Box3& box, bool occupied, BoxCells cells);  // leaves only; callers update inner nodes
+  // Within a tenth of a cell of the plane of one of the interior's six faces.
+  bool OnInteriorSurface(const Eigen::Vector3d& point) const;
 
   ContainerGeometry geometry_;
   std::array<int, 3> cells_;

@@ -1,9 +1,12 @@
 // The one episode loop (planners/episode.h): what observers see and in which order, how decisions, refusals,
 // give-ups, budgets and failing policies end an episode, and that watching an episode changes nothing in it.
+#include "benchmark/runner/belief_audit.h"
 #include "planners/episode.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -203,6 +206,42 @@ TEST(EpisodeTest, WatchingAnEpisodeChangesNothingInIt) {
     EXPECT_EQ(watched.status, alone.status);
     EXPECT_EQ(watched.planning_ms.size(), alone.planning_ms.size());
   }
+}
+
+// The belief audit: while the cup stands hidden behind the carton, every decision lists it, with every cell of its
+// true box counted once and none of them free (the shelf world's free space never reaches into a hidden box).
+TEST(EpisodeTest, TheBeliefAuditCountsTheHiddenTargetsCells) {
+  const Domain domain = CupBehindCarton();
+  ScriptedPolicy policy({Decision::Act(Action::Look(0)), Decision::Act(Action::Remove(0)), Decision::Act(Action::Look(0))});
+  ShelfWorld world(domain, ShelfWorldOptions{});
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy.posterior_options());
+  Rng rng(1);
+  BeliefAudit audit(domain, domain.target_type);
+  const EpisodeResult result =
+      RunEpisode(world, policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{}, &audit);
+  EXPECT_EQ(result.status, EpisodeStatus::kFound);  // seen once the carton left: no decision after that
+  ASSERT_GE(audit.decisions().size(), 2u);
+  const AuditedDecision& first = audit.decisions().front();
+  ASSERT_EQ(first.targets.size(), 1u);
+  const HiddenTargetCells& cup = first.targets.front();
+  EXPECT_EQ(cup.object, 1);
+  EXPECT_EQ(cup.container, 0);
+  // 8 x 8 x 10 cm at 2 cm: 4 to 5 cells across each way (whose centres the box holds), 5 high.
+  EXPECT_GE(cup.columns, 16u);
+  EXPECT_LE(cup.columns, 25u);
+  EXPECT_EQ(cup.unknown + cup.free + cup.occupied, cup.columns * 5u);
+  EXPECT_EQ(cup.free, 0u);
+  EXPECT_EQ(cup.short_by_free, 0u);
+  ASSERT_EQ(cup.clearance_view.size(), 15u);  // 30 cm deep, 40 cm wide
+  EXPECT_EQ(cup.clearance_view.front().size(), 20u);
+  size_t stars = 0;
+  for (const std::string& row : cup.truth_view) stars += static_cast<size_t>(std::count(row.begin(), row.end(), '*'));
+  EXPECT_EQ(stars, cup.columns);
+  EXPECT_EQ(cup.truth_view[0].find('*'), std::string::npos);  // the carton's row, in front
+  for (const AuditedDecision& d : audit.decisions()) EXPECT_EQ(d.targets.size(), 1u) << "decision " << d.decision;
+  const nlohmann::json json = audit.ToJson();
+  EXPECT_EQ(json.size(), audit.decisions().size());
+  EXPECT_EQ(json[0]["hidden_targets"][0]["unknown"].get<size_t>(), cup.unknown);
 }
 
 }  // namespace

@@ -104,7 +104,17 @@ TEST(UnobservedSpaceTest, TheConservativeRuleLeavesPartlySeenAndEndCellsUnknown)
   octomap_rule.InsertPointCloud({floor_point}, sensor, 2.0, UnobservedSpace::SensorRule::kOctomap);
   conservative.InsertPointCloud({floor_point}, sensor, 2.0);
   EXPECT_EQ(octomap_rule.CellAt(15, 10, 0), CellState::kOccupied);
-  EXPECT_EQ(conservative.CellAt(15, 10, 0), CellState::kUnknown);
+  EXPECT_NE(conservative.CellAt(15, 10, 0), CellState::kOccupied);  // the floor; unknown beside a lone ray
+  // A dense fan of rays onto the floor: the floor cells they end in are seen, free, not left unknown.
+  std::vector<Eigen::Vector3d> floor;
+  for (int i = 0; i < 300; ++i) {
+    for (int j = 0; j < 200; ++j) floor.emplace_back(0.0005 + 0.001 * i, 0.0005 + 0.001 * j, 2e-4 * ((i + j) % 3 - 1));
+  }
+  UnobservedSpace seen_floor(Shelf());
+  seen_floor.InsertPointCloud(floor, Eigen::Vector3d(0.15, -0.10, 0.08), 2.0);
+  EXPECT_EQ(seen_floor.CellAt(15, 10, 0), CellState::kFree);
+  EXPECT_EQ(seen_floor.CellAt(15, 10, 1), CellState::kFree);  // rays to the floor further back cross it
+  EXPECT_EQ(seen_floor.CellAt(15, 10, 5), CellState::kUnknown);  // above every ray
   // A detected object's cells (MarkOccupied) stay known when rays end on it.
   UnobservedSpace detected(Shelf());
   detected.MarkOccupied(Box3{{0.12, 0.10, 0.0}, {0.19, 0.17, 0.08}});

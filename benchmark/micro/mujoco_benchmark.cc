@@ -160,15 +160,30 @@ BENCHMARK(BM_ObservationStages)->Arg(320)->Unit(benchmark::kMillisecond)->UseRea
 
 // Building a world for a domain (scene compilation, mjData, the perception renderer), with the PR2: once per
 // (domain, target) and hidden-target redraw.
-void BM_WorldCreate(benchmark::State& state) {
-  Egl();
+MujocoWorldOptions Pr2Options() {
   MujocoWorldOptions options;
   options.robot_urdf = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2.urdf";
   options.robot_extras = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2_mjcf.json";
   options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
+  return options;
+}
+
+void BM_WorldCreate(benchmark::State& state) {
+  Egl();
+  const MujocoWorldOptions options = Pr2Options();
   for (auto _ : state) MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options);
 }
 BENCHMARK(BM_WorldCreate)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The view-only world the hidden-target check builds for every draw (no physics memory).
+void BM_WorldCreateViewOnly(benchmark::State& state) {
+  Egl();
+  const MujocoWorldOptions options = Pr2Options();
+  for (auto _ : state) {
+    MujocoWorld world(BenchDomain(), KitchenCatalog(), KitchenObjects(), options, MujocoWorld::Use::kViewOnly);
+  }
+}
+BENCHMARK(BM_WorldCreateViewOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StepBare(benchmark::State& state) {
   const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects()), "bench");

@@ -24,8 +24,9 @@ std::vector<std::string> TypeNames(const Catalog& catalog) {
 // The generator hides targets under the shelf world's front-layer model, so there the first draw always holds. In a
 // rendered world a target can still be in view at the start (over shorter objects, from a raised viewpoint), which
 // would make the search trivial: domains are redrawn (from further, deterministic indices) until no target is in
-// view of the first looks (judged on the truth, not through a noisy detector).
-constexpr uint64_t kMaxHiddenAttempts = 30;
+// view of the first looks (judged on the truth, not through a noisy detector). Looking down into stacked shelves
+// shows most targets: mujoco-paper-shelves needs over 30 draws on some domains (each a view-only world, ~0.1 s).
+constexpr uint64_t kMaxHiddenAttempts = 300;
 
 bool TargetInView(World& world, const Domain& domain, int target) {
   for (int c = 0; c < world.num_containers(); ++c) {

@@ -17,7 +17,12 @@ std::vector<int> ContainersWithRemovableObjects(const SearchContext& context) {
 std::vector<int> NonEmptyContainers(SearchContext& context) {
   std::vector<int> containers;
   for (int c : ContainersWithRemovableObjects(context)) {
-    if (context.belief.container(c).Packing().has_unknown()) containers.push_back(c);
+    // Unobserved space that could hide an object of some type, not any unknown cell: a map that keeps partly seen
+    // cells unknown (the rendered world's) always has slivers left along the shadows' edges.
+    const PackingSpace& space = context.belief.container(c).Packing();
+    bool room = false;
+    for (int t = 0; t < space.num_templates() && !room; ++t) room = space.fits_empty(t);
+    if (room) containers.push_back(c);
   }
   return containers;
 }
