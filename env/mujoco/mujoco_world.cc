@@ -258,12 +258,14 @@ bool MujocoWorld::InsideOwnContainer(int o) const {
   return true;
 }
 
+bool MujocoWorld::ApartFrom(int o, int c) const {
+  return removed_[static_cast<size_t>(o)] ||
+         (domain_.objects[static_cast<size_t>(o)].container != c && InsideOwnContainer(o));
+}
+
 std::vector<uint8_t> MujocoWorld::GeomsHiddenFromLook(int c) const {
   std::vector<uint8_t> away(domain_.objects.size(), 0);  // by object
-  for (size_t o = 0; o < domain_.objects.size(); ++o) {
-    // Hidden while its centre is still inside its own cupboard's interior.
-    away[o] = removed_[o] || (domain_.objects[o].container != c && InsideOwnContainer(static_cast<int>(o)));
-  }
+  for (size_t o = 0; o < domain_.objects.size(); ++o) away[o] = ApartFrom(static_cast<int>(o), c);
   std::vector<uint8_t> hidden(object_of_geom_.size(), 0);
   for (size_t g = 0; g < object_of_geom_.size(); ++g) {
     const int object = object_of_geom_[g];
@@ -345,8 +347,7 @@ void MujocoWorld::HoldStillAllBut(int c, int o) {
   ReleaseHeld();
   std::vector<bool> held(domain_.objects.size(), false);
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
-    if (static_cast<int>(i) == o) continue;
-    held[i] = removed_[i] || (domain_.objects[i].container != c && InsideOwnContainer(static_cast<int>(i)));
+    held[i] = static_cast<int>(i) != o && ApartFrom(static_cast<int>(i), c);
     if (!held[i]) continue;
     Held h{static_cast<int>(i), {}, {}, {}};
     const int q = qpos_of_object_[i], v = dof_of_object_[i];

@@ -135,6 +135,9 @@ class MujocoWorld final : public World {
   Box3 CurrentBox(int o) const;
   // Whether object o's centre is inside its own container's interior (by its current pose).
   bool InsideOwnContainer(int o) const;
+  // Object o cannot stand between the camera and container c nor be reached from it: it was put down on the side
+  // table, or it is of another container and still inside it. (GeomsHiddenFromLook, HoldStillAllBut.)
+  bool ApartFrom(int o, int c) const;
   // While object o is taken out of container c, the objects it cannot reach are held where they rest, their
   // contacts off: those still inside other containers (cupboards stand apart; a shelf's board is static) and those
   // put down before (slots are apart). Their resting contacts were most of every step's constraints. Objects of
