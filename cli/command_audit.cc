@@ -8,6 +8,7 @@
 #include <map>
 
 #include "benchmark/runner/belief_audit.h"
+#include "benchmark/runner/progress_bar.h"
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/trial.h"
 #include "benchmark/runner/trial_selection.h"
@@ -36,6 +37,9 @@ void RunAudit(const AuditArgs& args) {
   const SuiteSetup setup(suite, registry);
   std::map<std::pair<std::string, std::string>, Tally> tallies;  // (target, policy label)
   nlohmann::json trials = nlohmann::json::array();
+  size_t selected = 0;
+  for (size_t index = 0; index < suite.num_trials(); ++index) selected += selection.Contains(index);
+  ProgressBar progress(suite.name + " audit", selected, 0);
   TrialWorldCache cache;
   for (size_t index = 0; index < suite.num_trials(); ++index) {
     if (!selection.Contains(index)) continue;
@@ -62,9 +66,9 @@ void RunAudit(const AuditArgs& args) {
     }
     trials.push_back({{"trial", index}, {"domain", record.domain}, {"policy", record.policy_label},
                       {"target", record.target}, {"items_moved", record.items_moved()}, {"decisions", audit->ToJson()}});
-    std::cerr << fmt::format("\raudited trial {} ({} decisions)   ", index, audit->decisions().size()) << std::flush;
+    progress.Advance();
   }
-  std::cerr << "\n";
+  progress.Finish();
   nlohmann::json summary = nlohmann::json::array();
   std::cout << fmt::format("{:<8} {:<14} {:>7} {:>9} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9}\n", "target", "policy",
                            "cases", "P<0.01", "known>50%", "no cell", "free", "occupied", "blocked", "by free");
