@@ -25,10 +25,11 @@ add_executable(rummage_tests
   png_image_test.cc
   urdf_to_mjcf_test.cc
   egl_device_test.cc
+  motion_planning_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)
-target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage::shelf_sim rummage::mujoco rummage::video urdfdom::urdfdom_model PkgConfig::FFMPEG
+target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage_motion rummage::shelf_sim rummage::mujoco rummage::video urdfdom::urdfdom_model PkgConfig::FFMPEG
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_CLI_PATH="$<TARGET_FILE:rummage>"

@@ -14,5 +14,5 @@ add_library(rummage_mujoco
   video_writer.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco
-  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt urdfdom::urdfdom_model console_bridge::console_bridge PkgConfig::FFMPEG)
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt rummage_urdf rummage_motion PkgConfig::FFMPEG)
 rummage_set_warnings(rummage_mujoco)

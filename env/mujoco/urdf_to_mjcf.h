@@ -3,13 +3,11 @@
 // user can bring another robot's URDF.
 #pragma once
 
-#include <cstddef>
 #include <string>
 
-namespace rummage {
+#include "env/urdf/urdf_model.h"  // kMaxUrdfLinks
 
-// Documented limit (docs/formats.md): a URDF with more links is refused before it is parsed.
-constexpr size_t kMaxUrdfLinks = 500;
+namespace rummage {
 
 // urdf_path: the robot; extras_path: the side file (docs/formats.md). Returns the MJCF text. Throws InputError
 // naming the file and field on anything malformed (unparsable URDF, anything urdfdom warns about, non-finite

@@ -1,0 +1,82 @@
+// Collision-free paths for one arm in its joint space, with OMPL (design card): the space is the box of the arm's
+// joint limits (planners/motion/arm_chain.h), validity is whatever the caller says a configuration is (the MuJoCo
+// world checks its live scene, env/mujoco/manipulation/arm_collision.h), the planner is any of OMPL's geometric
+// planners chosen by name (RRTConnect by default) with its parameters checked against what it declares, and the
+// path found is simplified by OMPL's PathSimplifier.
+//
+// Determinism: every plan seeds its own state samplers and its simplifier from the seed it is given, so
+// RRTConnect (whose only randomness is its sampler) gives the same path for the same seed, start, goal and
+// validity, whatever ran before. Other planners may also draw from OMPL's process-wide generator (RRT's goal bias,
+// random projections), and an optimizing planner runs until the time limit, so their paths depend on what ran
+// before and on the machine's speed.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planners/motion/arm_chain.h"
+
+namespace rummage {
+
+struct PlannerSettings {
+  std::string planner = "rrtconnect";          // PlannerNames()
+  std::map<std::string, std::string> params;   // OMPL's parameter names, e.g. {"range", "0.3"}
+  double time_limit = 0.5;                     // seconds of planning per path (the simplifier is not limited)
+  // Straight segments are checked every resolution * (the space's longest extent): OMPL's validity checking
+  // resolution. 0.005 of the PR2 arm's box is about 0.04 rad.
+  double resolution = 0.005;
+  bool simplify = true;
+  // field (optional) gets the name of the offending setting.
+  bool IsValid(std::string* error, std::string* field = nullptr) const;
+};
+
+// How a plan ended (OMPL's PlannerStatus, reduced to what a caller acts on).
+enum class PlanStatus { kSolved, kInvalidStart, kInvalidGoal, kTimeout };
+const char* PlanStatusName(PlanStatus status);  // "solved", "invalid_start", "invalid_goal", "timeout"
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kTimeout;
+  std::vector<Eigen::VectorXd> waypoints;  // start, ..., goal; straight segments between them are valid
+  double planning_seconds = 0.0;           // OMPL's solve
+  double simplify_seconds = 0.0;
+  long validity_checks = 0;                // calls of the validity function, simplification included
+  bool ok() const { return status == PlanStatus::kSolved; }
+};
+
+using StateValidity = std::function<bool(const Eigen::VectorXd& q)>;
+
+class JointSpacePlanner {
+ public:
+  // Throws InputError(source, "planner" or "params.<name>", ...) for an unknown planner, an unknown parameter or a
+  // value the planner refuses; source names where the settings came from (a suite file).
+  JointSpacePlanner(ArmChain chain, StateValidity valid, PlannerSettings settings, const std::string& source);
+  ~JointSpacePlanner();
+  JointSpacePlanner(const JointSpacePlanner&) = delete;
+  JointSpacePlanner& operator=(const JointSpacePlanner&) = delete;
+
+  // Start and goal must be within the chain's limits (std::invalid_argument otherwise: a caller's bug).
+  PlanResult Plan(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, uint64_t seed);
+  // Whether the straight joint-space segment a -> b is valid, checked at the settings' resolution (both ends
+  // included). Counts into validity_checks().
+  bool SegmentValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  long validity_checks() const;
+  const ArmChain& chain() const;
+  const PlannerSettings& settings() const;
+
+  // Lower-case names of the OMPL geometric planners offered.
+  static std::vector<std::string> PlannerNames();
+  // What planner `name` declares, parameter -> its default value (OMPL's ParamSet). Throws InputError for an
+  // unknown name.
+  static std::map<std::string, std::string> PlannerParams(const std::string& name);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rummage
