@@ -10,6 +10,8 @@ const char* RefusalName(Refusal refusal) {
     case Refusal::kAlreadyRemoved: return "already_removed";
     case Refusal::kNotSeen: return "not_seen";
     case Refusal::kBlocked: return "blocked";
+    case Refusal::kNoIk: return "no_ik";
+    case Refusal::kNoPath: return "no_path";
   }
   return "unknown";
 }

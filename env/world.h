@@ -63,6 +63,9 @@ enum class Refusal {
   kAlreadyRemoved,
   kNotSeen,   // the searcher cannot ask to move what it has not seen
   kBlocked,   // something in front of the object keeps it in place
+  // An arm cannot take the object out (env/mujoco/manipulation/arm_manipulator.h plans arm removals).
+  kNoIk,      // no grasp of it is both reachable and collision-free
+  kNoPath,    // no collision-free path to a grasp within the planning time limit
 };
 const char* RefusalName(Refusal refusal);  // "none", "no_such_container", ... (the trial record's spelling)
 

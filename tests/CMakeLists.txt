@@ -26,6 +26,7 @@ add_executable(rummage_tests
   urdf_to_mjcf_test.cc
   egl_device_test.cc
   motion_planning_test.cc
+  arm_removal_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)

@@ -514,7 +514,7 @@ TEST_F(MujocoWorldTest, CompilingWithSmallPhysicsMemoryChangesNothingButTheSizes
     MujocoWorldOptions options = Pr2Options(shelves);
     options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
     const MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
-    SceneOptions scene{options.width, options.height, options.robot_mjcf, shelves, 0, {}};
+    SceneOptions scene{options.width, options.height, options.robot_mjcf, shelves, 0.0, 0, {}};
     const MjModelPtr full = LoadMjcfString(DomainToMjcf(domain, KitchenObjects(), scene), "full");
     const mjModel* m = world.model();
     EXPECT_EQ(m->njmax, full->njmax);

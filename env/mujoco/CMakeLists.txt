@@ -11,8 +11,13 @@ add_library(rummage_mujoco
   object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc
-  video_writer.cc)
+  video_writer.cc
+  manipulation/arm_model.cc
+  manipulation/arm_collision.cc
+  manipulation/arm_ik.cc
+  manipulation/grasps.cc
+  manipulation/arm_manipulator.cc)
 add_library(rummage::mujoco ALIAS rummage_mujoco)
-target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco
-  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt rummage_urdf rummage_motion PkgConfig::FFMPEG)
+target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco rummage_motion
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt rummage_urdf PkgConfig::FFMPEG)
 rummage_set_warnings(rummage_mujoco)

@@ -27,6 +27,9 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
   if (!(max_range > 0.0)) return fail("max_range", "max_range must be positive");
   if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) return fail("settle_seconds", "settle_seconds must be in [0, 10]");
   if (shelves_per_unit < 1 || shelves_per_unit > 3) return fail("shelves_per_unit", "shelves_per_unit must be 1, 2 or 3");
+  if (!(floor_height == 0.0 || (floor_height >= 0.3 && floor_height <= 2.0))) {
+    return fail("floor_height", "floor_height must be 0 (the default) or in [0.3, 2] metres");
+  }
   if (!(miss_rate >= 0.0 && miss_rate < 1.0)) return fail("miss_rate", "miss_rate must be in [0, 1)");
   if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) return fail("confusion_rate", "confusion_rate must be in [0, 1]");
   if (max_contacts < 0 || max_contacts > 1000000) return fail("max_contacts", "max_contacts must be in [0, 1000000]");
@@ -39,7 +42,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
     : domain_(domain),
       options_(options),
       use_(use),
-      layout_(LayoutScene(domain, options.shelves_per_unit)),
+      layout_(LayoutScene(domain, options.shelves_per_unit, options.floor_height)),
       num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
   std::string error, field;
@@ -54,7 +57,8 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
   // in interpenetration: refuse it here too, not only when a domain is read from a file.
   domain.Validate(catalog, "mujoco world domain");
-  SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.max_contacts, {}};
+  SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.floor_height,
+                     options_.max_contacts, {}};
   // Compiled with small physics memory (the compiler makes and clears an mjData of the <size> it reads); this
   // world's own mjData then gets what its physics needs. The sizes change nothing else in the model
   // (tests/mujoco_world_test.cc).
@@ -510,7 +514,8 @@ class MujocoWorldFactory final : public WorldFactory {
 MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite_path) {
   MujocoWorldOptions options;
   block.ExpectOnlyKeys({"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
-                        "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts"});
+                        "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts",
+                        "floor_height"});
   // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
   const std::filesystem::path dir = std::filesystem::path(suite_path).parent_path();
   for (const auto& [key, path] : {std::pair{"robot_urdf", &options.robot_urdf},
@@ -528,7 +533,8 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   }
   for (const auto& [key, value] : {std::pair{"settle_seconds", &options.settle_seconds},
                                    std::pair{"miss_rate", &options.miss_rate},
-                                   std::pair{"confusion_rate", &options.confusion_rate}}) {
+                                   std::pair{"confusion_rate", &options.confusion_rate},
+                                   std::pair{"floor_height", &options.floor_height}}) {
     if (block.Has(key)) *value = block[key].AsFiniteDouble();
   }
   std::string error, field;

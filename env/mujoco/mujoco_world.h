@@ -71,6 +71,7 @@ struct MujocoWorldOptions {
   std::string robot_mjcf;
   double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
   int shelves_per_unit = 1;       // 1: a cupboard per container; 2-3: stacked into shelf units (LayoutScene)
+  double floor_height = 0.0;      // metres, the interior floor of each cupboard (of a unit's lowest shelf); 0 = LayoutScene's
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
   double confusion_rate = 0.0;
   int max_contacts = 0;           // MuJoCo's contact buffer; 0 = sized by the number of objects

@@ -7,7 +7,7 @@
 
 namespace rummage {
 
-SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit) {
+SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit, double floor_height) {
   SceneLayout layout;
   const size_t n = domain.containers.size(), k = static_cast<size_t>(std::max(1, shelves_per_unit));
   double x = 0.0;  // left edge of the next unit's widest interior
@@ -15,7 +15,7 @@ SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit) {
     const size_t last = std::min(n, first + k);
     double width = 0.0;
     for (size_t c = first; c < last; ++c) width = std::max(width, domain.containers[c].interior[0]);
-    double base = 0.0, floor = k == 1 ? kInteriorFloorHeight : kShelfUnitFloorHeight;
+    double base = 0.0, floor = floor_height > 0.0 ? floor_height : k == 1 ? kInteriorFloorHeight : kShelfUnitFloorHeight;
     for (size_t c = first; c < last; ++c) {
       const auto& in = domain.containers[c].interior;
       layout.container_origins.emplace_back(x + 0.5 * (width - in[0]), 0.0, floor);
@@ -151,7 +151,7 @@ SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options) {
 }
 
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
-  const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit);
+  const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit, options.floor_height);
   const SceneSizes sizes = options.sizes ? *options.sizes : PhysicsSizes(domain, options);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"

@@ -38,8 +38,9 @@ struct SceneLayout {
   std::vector<double> base_heights;  // where each cupboard's plinth starts: the floor, or the top of the shelf below
 };
 
-// shelves_per_unit >= 1.
-SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit = 1);
+// shelves_per_unit >= 1. floor_height: the lowest interior floor of every unit (metres); 0 = kInteriorFloorHeight
+// for cupboards, kShelfUnitFloorHeight for shelf units.
+SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit = 1, double floor_height = 0.0);
 
 // Where the k-th removed object is put down (centre of its footprint, on the table top or the floor).
 Eigen::Vector3d SideTableSlot(int k);
@@ -56,6 +57,7 @@ struct SceneOptions {
   // placed kinematically).
   std::string robot_mjcf;
   int shelves_per_unit = 1;  // see LayoutScene
+  double floor_height = 0.0; // see LayoutScene
   int max_contacts = 0;      // MuJoCo's contact buffer (nconmax); 0 = sized by the number of objects
   // Written into <size>; empty: PhysicsSizes (what the scene's physics needs).
   std::optional<SceneSizes> sizes;

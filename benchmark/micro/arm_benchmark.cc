@@ -1,0 +1,161 @@
+// The PR2 arm's planning, on generated kitchen domains with the cupboards at counter height (floor_height 1.0):
+//  - planning a removal of every object free in front (IK, straight approach, lift, retreat and the OMPL path from
+//    the tucked arm), with the median and 90th percentile over all of them, of the whole removal and of its OMPL
+//    motion alone;
+//  - the arm's collision check (set the arm, kinematics, mj_collision, filter) vs a bare mj_collision of the same
+//    scene.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "benchmark/micro/kitchen_fixture.h"
+#include "core/random.h"
+#include "env/kitchen_domains.h"
+#include "env/mujoco/egl_context.h"
+#include "env/mujoco/manipulation/arm_manipulator.h"
+#include "env/mujoco/mujoco_world.h"
+
+namespace rummage::bench {
+namespace {
+
+const ObjectLibrary& Objects() {
+  static const ObjectLibrary objects = ObjectLibrary::Load(KitchenCatalog(), "catalog.json");
+  return objects;
+}
+
+MujocoWorldOptions CounterPr2() {
+  MujocoWorldOptions options;
+  options.floor_height = 1.0;
+  options.robot_urdf = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2.urdf";
+  options.robot_extras = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2_mjcf.json";
+  return options;
+}
+
+ArmOptions Arm() {
+  ArmOptions options;
+  options.urdf = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2.urdf";
+  return options;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+// One iteration plans every front object of `domains` domains (4 cupboards each).
+void BM_ArmPlanRemovals(benchmark::State& state) {
+  static const std::unique_ptr<EglContext> egl = EglContext::Create();
+  const int domains = static_cast<int>(state.range(0));
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
+  std::vector<double> removal_ms, motion_ms;
+  int planned = 0, attempted = 0;
+  for (auto _ : state) {
+    removal_ms.clear();
+    motion_ms.clear();
+    planned = attempted = 0;
+    for (int k = 0; k < domains; ++k) {
+      state.PauseTiming();
+      const Domain domain = generator.Generate(static_cast<uint64_t>(k), 4, static_cast<int>(*KitchenCatalog().Find("cup")));
+      MujocoWorld world(domain, KitchenCatalog(), Objects(), CounterPr2());
+      ArmManipulator arm(world.model(), Arm());
+      state.ResumeTiming();
+      const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector3d lo = world.ContainerOrigin(c);
+        const auto& in = domain.containers[static_cast<size_t>(c)].interior;
+        for (int o : domain.RemovableObjects(c, seen, removed)) {
+          Box3 box = domain.objects[static_cast<size_t>(o)].box;
+          for (int a = 0; a < 3; ++a) {
+            box.min[a] += lo[a];
+            box.max[a] += lo[a];
+          }
+          const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
+          const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, lo, lo + Eigen::Vector3d(in[0], in[1], in[2]), 1);
+          ++attempted;
+          removal_ms.push_back(1000.0 * plan.planning_seconds);
+          if (!plan.ok()) continue;
+          ++planned;
+          // The motion alone, planned again from the tucked arm to the same pregrasp.
+          const auto t0 = std::chrono::steady_clock::now();
+          benchmark::DoNotOptimize(arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1));
+          motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+      }
+    }
+  }
+  state.counters["removals"] = attempted;
+  state.counters["planned_share"] = attempted > 0 ? static_cast<double>(planned) / attempted : 0.0;
+  state.counters["removal_median_ms"] = Quantile(removal_ms, 0.5);
+  state.counters["removal_p90_ms"] = Quantile(removal_ms, 0.9);
+  state.counters["motion_median_ms"] = Quantile(motion_ms, 0.5);
+  state.counters["motion_p90_ms"] = Quantile(motion_ms, 0.9);
+}
+BENCHMARK(BM_ArmPlanRemovals)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+struct CheckScene {
+  CheckScene() : egl(EglContext::Create()) {
+    const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
+    domain = generator.Generate(0, 4, static_cast<int>(*KitchenCatalog().Find("cup")));
+    world = std::make_unique<MujocoWorld>(domain, KitchenCatalog(), Objects(), CounterPr2());
+    arm = std::make_unique<ArmManipulator>(world->model(), Arm());
+    arm->checker().SyncScene(world->data());
+    const Eigen::Vector3d lo = world->ContainerOrigin(0);
+    arm->SetStand(arm->checker().data(), {lo.x() + 0.1, lo.y() - 0.45, M_PI / 2, 0.33});
+  }
+  std::unique_ptr<EglContext> egl;
+  Domain domain;
+  std::unique_ptr<MujocoWorld> world;
+  std::unique_ptr<ArmManipulator> arm;
+};
+
+CheckScene& Scene() {
+  static CheckScene scene;
+  return scene;
+}
+
+void BM_ArmCollisionCheck(benchmark::State& state) {
+  ArmManipulator& arm = *Scene().arm;
+  Rng rng(1);
+  const ArmChain& chain = arm.arm().chain;
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < 256; ++k) {
+    Eigen::VectorXd q(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) q[i] = chain.joints[static_cast<size_t>(i)].lower + rng.Uniform() * (chain.joints[static_cast<size_t>(i)].upper - chain.joints[static_cast<size_t>(i)].lower);
+    qs.push_back(q);
+  }
+  size_t k = 0, valid = 0;
+  for (auto _ : state) valid += arm.checker().Valid(qs[k++ % qs.size()]);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ArmCollisionCheck)->Unit(benchmark::kMicrosecond);
+
+// The baseline: mj_collision of the world's own scene as compiled (poses computed once), nothing set or filtered.
+void BM_BareMjCollision(benchmark::State& state) {
+  const mjModel* m = Scene().world->model();
+  MjDataPtr d(mj_makeData(m));
+  std::copy(Scene().world->data()->qpos, Scene().world->data()->qpos + m->nq, d->qpos);
+  mj_kinematics(m, d.get());
+  for (auto _ : state) mj_collision(m, d.get());
+  state.SetItemsProcessed(state.iterations());
+  state.counters["contacts"] = d->ncon;
+}
+BENCHMARK(BM_BareMjCollision)->Unit(benchmark::kMicrosecond);
+
+// mj_kinematics + mj_collision, the least a check of a new configuration must do.
+void BM_BareKinematicsAndCollision(benchmark::State& state) {
+  const mjModel* m = Scene().world->model();
+  MjDataPtr d(mj_makeData(m));
+  std::copy(Scene().world->data()->qpos, Scene().world->data()->qpos + m->nq, d->qpos);
+  for (auto _ : state) {
+    mj_kinematics(m, d.get());
+    mj_collision(m, d.get());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BareKinematicsAndCollision)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace rummage::bench

@@ -1,0 +1,103 @@
+#include "env/mujoco/manipulation/arm_collision.h"
+
+#include <algorithm>
+
+namespace rummage {
+namespace {
+
+// Collision bits of the scratch copy (MuJoCo collides two geoms when contype of one meets conaffinity of the other).
+constexpr int kHitsWorld = 1, kHitsRobot = 2;
+constexpr double kHeldPenetration = 0.002;  // metres
+
+}  // namespace
+
+ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel& arm, double clearance)
+    : arm_(arm), model_(mj_copyModel(nullptr, world)), data_(mj_makeData(model_.get())) {
+  mjModel* m = model_.get();
+  moving_body_.assign(static_cast<size_t>(m->nbody), 0);
+  std::vector<uint8_t> robot(static_cast<size_t>(m->nbody), 0), shoulder(static_cast<size_t>(m->nbody), 0);
+  for (int b : arm_.robot_bodies) robot[static_cast<size_t>(b)] = 1;
+  for (int b : arm_.shoulder_bodies) moving_body_[static_cast<size_t>(b)] = shoulder[static_cast<size_t>(b)] = 1;
+  for (int b : arm_.distal_bodies) moving_body_[static_cast<size_t>(b)] = 1;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const auto b = static_cast<size_t>(m->geom_bodyid[g]);
+    if (shoulder[b]) {
+      m->geom_contype[g] = kHitsWorld;
+      m->geom_conaffinity[g] = 0;
+    } else if (moving_body_[b]) {
+      m->geom_contype[g] = kHitsWorld | kHitsRobot;
+      m->geom_conaffinity[g] = 0;
+    } else {
+      m->geom_contype[g] = 0;
+      m->geom_conaffinity[g] = robot[b] ? kHitsRobot : kHitsWorld;
+    }
+    if (moving_body_[b]) m->geom_margin[g] = clearance;
+  }
+  geom_contype_.assign(m->geom_contype, m->geom_contype + m->ngeom);
+  geom_conaffinity_.assign(m->geom_conaffinity, m->geom_conaffinity + m->ngeom);
+}
+
+void ArmCollisionChecker::SyncScene(const mjData* world) {
+  std::copy(world->qpos, world->qpos + model_->nq, data_->qpos);
+  if (held_body_ >= 0) PlaceHeld();
+}
+
+void ArmCollisionChecker::Hold(int body, const mjData* world) {
+  Release();
+  mjModel* m = model_.get();
+  const int joint = m->body_jntadr[body];
+  if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE) return;  // only free bodies can be carried
+  held_body_ = body;
+  held_qpos_ = m->jnt_qposadr[joint];
+  // Its pose in the tool's frame, as it stands in the world now.
+  const Eigen::Map<const Eigen::Vector3d> tool_pos(world->xpos + 3 * arm_.tool_body);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tool_rot(world->xmat + 9 * arm_.tool_body);
+  held_pos_ = tool_rot.transpose() * (Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * body) - tool_pos);
+  double inverse[4];
+  mju_negQuat(inverse, world->xquat + 4 * arm_.tool_body);
+  mju_mulQuat(held_quat_.data(), inverse, world->xquat + 4 * body);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body) continue;
+    m->geom_contype[g] = kHitsWorld | kHitsRobot;
+    m->geom_conaffinity[g] = 0;
+  }
+  moving_body_[static_cast<size_t>(body)] = 1;
+}
+
+void ArmCollisionChecker::Release() {
+  if (held_body_ >= 0) moving_body_[static_cast<size_t>(held_body_)] = 0;
+  held_body_ = held_qpos_ = -1;
+  std::copy(geom_contype_.begin(), geom_contype_.end(), model_->geom_contype);
+  std::copy(geom_conaffinity_.begin(), geom_conaffinity_.end(), model_->geom_conaffinity);
+}
+
+void ArmCollisionChecker::PlaceHeld() {
+  mj_kinematics(model_.get(), data_.get());
+  const Eigen::Map<const Eigen::Vector3d> tool_pos(data_->xpos + 3 * arm_.tool_body);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tool_rot(data_->xmat + 9 * arm_.tool_body);
+  Eigen::Map<Eigen::Vector3d>(data_->qpos + held_qpos_) = tool_pos + tool_rot * held_pos_;
+  mju_mulQuat(data_->qpos + held_qpos_ + 3, data_->xquat + 4 * arm_.tool_body, held_quat_.data());
+}
+
+bool ArmCollisionChecker::Valid(const Eigen::VectorXd& q) {
+  ++checks_;
+  arm_.Set(data_.get(), q);
+  if (held_body_ >= 0) PlaceHeld();
+  mj_kinematics(model_.get(), data_.get());
+  mj_collision(model_.get(), data_.get());
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
+    if (b1 == ignored_body_ || b2 == ignored_body_) continue;
+    if (!moving_body_[static_cast<size_t>(b1)] && !moving_body_[static_cast<size_t>(b2)]) continue;
+    // The held object starts where it rested, on the floor board and touching its neighbours: only a real
+    // penetration of it counts.
+    if ((b1 == held_body_ || b2 == held_body_) && c.dist > -kHeldPenetration) continue;
+    last_contact_ = std::string(mj_id2name(model_.get(), mjOBJ_BODY, b1) ? mj_id2name(model_.get(), mjOBJ_BODY, b1) : "world") +
+                    " / " + (mj_id2name(model_.get(), mjOBJ_BODY, b2) ? mj_id2name(model_.get(), mjOBJ_BODY, b2) : "world");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rummage

@@ -1,0 +1,61 @@
+// Is an arm configuration collision-free in the live scene? A scratch copy of the world's model and data: the
+// scene's poses are copied in (SyncScene), the arm is set to q, and mj_collision finds the contacts the arm (and
+// the object it holds, moved with the tool) would make. The copy's collision bits select what is checked:
+//   the arm's shoulder      against everything but the robot (it sits against the torso in every pose),
+//   the rest of the arm,
+//   and the held object     against everything, the robot's other links included,
+// and nothing else (the scene's resting contacts are not the arm's business). A contact counts when the geoms
+// are closer than the clearance (MuJoCo's margin on the moving geoms), or, for the held object, which starts out
+// resting on the floor board against its neighbours, when it would sink 2 mm into something.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "env/mujoco/manipulation/arm_model.h"
+#include "env/mujoco/mjcf_model.h"
+
+namespace rummage {
+
+class ArmCollisionChecker {
+ public:
+  ArmCollisionChecker(const mjModel* world, const ArmInModel& arm, double clearance = 0.005);
+
+  // Copies every pose of the world (qpos) into the scratch data.
+  void SyncScene(const mjData* world);
+  // From now on the body moves with the tool as it stands relative to it in `world` (a grasped object), and
+  // contacts between it and the arm are not collisions. Release() ends that.
+  void Hold(int body, const mjData* world);
+  void Release();
+  int held() const { return held_body_; }
+  // Contacts with this body are not collisions (the object the gripper is about to touch); -1: none.
+  void Ignore(int body) { ignored_body_ = body; }
+
+  bool Valid(const Eigen::VectorXd& q);
+  long checks() const { return checks_; }
+  // What the last invalid check hit: "r_forearm_roll_link / cupboard_0" (body names).
+  const std::string& last_contact() const { return last_contact_; }
+  // The scratch data after the last check (poses of everything as checked), e.g. for IK.
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const ArmInModel& arm() const { return arm_; }
+
+ private:
+  void PlaceHeld();
+
+  ArmInModel arm_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::vector<uint8_t> moving_body_;  // bodies the arm moves (and the held one)
+  int held_body_ = -1, held_qpos_ = -1, ignored_body_ = -1;
+  Eigen::Vector3d held_pos_ = Eigen::Vector3d::Zero();   // in the tool frame
+  Eigen::Vector4d held_quat_ = Eigen::Vector4d(1, 0, 0, 0);
+  std::vector<int> geom_contype_, geom_conaffinity_;     // of the copy, with nothing held
+  long checks_ = 0;
+  std::string last_contact_;
+};
+
+}  // namespace rummage

@@ -1,0 +1,264 @@
+#include "env/mujoco/manipulation/arm_manipulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/random.h"
+
+namespace rummage {
+namespace {
+
+// The tucked arm of the looks (MujocoWorld::PoseRobotToLookAt): shoulder panned out, elbow folded.
+Eigen::VectorXd Tucked(const ArmChain& chain, double side) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
+  for (int i = 0; i < chain.dof(); ++i) {
+    const std::string& name = chain.joints[static_cast<size_t>(i)].name;
+    if (name.find("shoulder_pan") != std::string::npos) q[i] = 1.8 * side;
+    if (name.find("elbow_flex") != std::string::npos) q[i] = -2.0;
+  }
+  return chain.Clamp(q);
+}
+
+int Joint(const mjModel* m, const std::string& name, const std::string& source) {
+  const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+  if (id < 0) throw InputError(source, "joint " + name, "the robot has no such joint (arm removals need it)");
+  return id;
+}
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+bool ArmOptions::IsValid(std::string* error, std::string* field) const {
+  const auto fail = [&](const char* name, const char* problem) {
+    *error = problem;
+    if (field != nullptr) *field = name;
+    return false;
+  };
+  if (side != "r" && side != "l") return fail("arm", "arm must be \"r\" or \"l\"");
+  if (!(max_acceleration > 0.0 && max_acceleration <= 100.0)) return fail("arm_acceleration", "arm_acceleration must be in (0, 100]");
+  if (!(clearance >= 0.0 && clearance <= 0.05)) return fail("clearance", "clearance must be in [0, 0.05] metres");
+  std::string planner_field;
+  if (!planner.IsValid(error, &planner_field)) {
+    if (field != nullptr) *field = planner_field;
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+const ArmOptions& Checked(const ArmOptions& options) {
+  std::string error, field;
+  if (!options.IsValid(&error, &field)) throw InputError(options.source, field, error);
+  return options;
+}
+
+}  // namespace
+
+ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
+    : options_(Checked(options)),
+      checker_(world,
+               BindArm(world, ReadArmChain(options.urdf, "torso_lift_link", options.side + "_gripper_tool_frame"),
+                       "base_footprint", options.source),
+               options.clearance) {
+  base_x_ = Joint(world, "base_x", options_.source);
+  base_y_ = Joint(world, "base_y", options_.source);
+  base_yaw_ = Joint(world, "base_yaw", options_.source);
+  torso_ = Joint(world, "torso_lift_joint", options_.source);
+  torso_max_ = world->jnt_range[2 * torso_ + 1];
+  home_ = Tucked(arm().chain, options_.side == "l" ? 1.0 : -1.0);
+  // Each finger travels finger_open from the middle; the fingers are 1 cm thick.
+  finger_gap_ = 2.0 * arm().finger_open - 0.01;
+  planner_ = std::make_unique<JointSpacePlanner>(
+      arm().chain, [this](const Eigen::VectorXd& q) { return checker_.Valid(q); }, options_.planner, options_.source);
+}
+
+void ArmManipulator::SetStand(mjData* d, const StandPose& stand, bool ctrl) const {
+  const mjModel* m = checker_.model();
+  const std::pair<int, double> joints[] = {{base_x_, stand.x}, {base_y_, stand.y}, {base_yaw_, stand.yaw}, {torso_, stand.torso}};
+  for (const auto& [joint, value] : joints) {
+    d->qpos[m->jnt_qposadr[joint]] = value;
+    if (!ctrl) continue;
+    const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, mj_id2name(m, mjOBJ_JOINT, joint));
+    if (actuator >= 0) d->ctrl[actuator] = value;
+  }
+}
+
+Trajectory ArmManipulator::Timed(const std::vector<Eigen::VectorXd>& waypoints) const {
+  return Trajectory(waypoints, arm().chain.MaxVelocity(),
+                    Eigen::VectorXd::Constant(arm().chain.dof(), options_.max_acceleration));
+}
+
+std::vector<StandPose> ArmManipulator::Stands(const Box3& box, const Eigen::Vector3d& interior_min) const {
+  // Facing the opening (+y); the arm's shoulder (0.188 m to the side of the base centre) in line with the object
+  // or a little inside; the base 0.38-0.55 m back from the opening (its front edge is 0.325 m ahead of its
+  // centre); the shoulder (0.79 m up with the torso down) about 12 cm above the interior floor, so that the arm can
+  // reach in level above the floor board, or as near that as the torso goes.
+  const double side = options_.side == "l" ? -1.0 : 1.0;  // facing +y, the right arm is at +x
+  const double cx = 0.5 * (box.min[0] + box.max[0]);
+  std::vector<StandPose> stands;
+  for (const double above : {0.12, 0.20}) {
+    const double torso = std::clamp(interior_min.z() + above - 0.79, 0.0, torso_max_);
+    for (const double back : {0.40, 0.50}) {
+      for (const double lateral : {0.188, 0.10, 0.28}) {
+        stands.push_back({cx - side * lateral, interior_min.y() - back, M_PI / 2, torso});
+      }
+    }
+  }
+  return stands;
+}
+
+std::vector<Eigen::VectorXd> ArmManipulator::IkSeeds(uint64_t seed) const {
+  const ArmChain& chain = arm().chain;
+  std::vector<Eigen::VectorXd> seeds;
+  // Reaching forward, the elbow raised: where the side grasps' solutions usually are.
+  if (chain.dof() == 7) {
+    Eigen::VectorXd forward(7);
+    forward << 0.0, -0.3, 0.0, -1.0, 0.0, -0.5, 0.0;
+    seeds.push_back(chain.Clamp(forward));
+  }
+  seeds.push_back(home_);
+  Rng rng(seed);
+  for (int k = 0; k < 6; ++k) {
+    Eigen::VectorXd q(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) {
+      const ArmJoint& j = chain.joints[static_cast<size_t>(i)];
+      q[i] = j.lower + rng.Uniform() * (j.upper - j.lower);
+    }
+    seeds.push_back(q);
+  }
+  return seeds;
+}
+
+std::vector<Eigen::VectorXd> ArmManipulator::Line(const Eigen::VectorXd& q, const ToolPose& to, int steps) {
+  mjData* d = checker_.data();
+  const mjModel* m = checker_.model();
+  arm().Set(d, q);
+  mj_kinematics(m, d);
+  const ToolPose from = ToolPoseIn(d, arm());
+  const Eigen::Quaterniond qa(from.rotation), qb(to.rotation);
+  std::vector<Eigen::VectorXd> path{q};
+  IkSettings tight;
+  tight.max_step = 0.1;
+  for (int k = 1; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / steps;
+    ToolPose p;
+    p.position = from.position + s * (to.position - from.position);
+    p.rotation = qa.slerp(s, qb).toRotationMatrix();
+    const IkResult ik = SolveIk(m, d, arm(), p, {path.back()}, tight);
+    // Small steps only: a jump to another branch of the IK would leave the line between the checked points.
+    if (!ik.ok || (ik.q - path.back()).cwiseAbs().maxCoeff() > 0.3 || !planner_->SegmentValid(path.back(), ik.q)) return {};
+    path.push_back(ik.q);
+  }
+  return path;
+}
+
+PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
+                                    const Eigen::VectorXd& to, uint64_t seed) {
+  checker_.Release();
+  checker_.Ignore(-1);
+  checker_.SyncScene(world);
+  SetStand(checker_.data(), stand);
+  return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
+}
+
+RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box3& box,
+                                        const Eigen::Vector3d& interior_min, const Eigen::Vector3d& interior_max,
+                                        uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  RemovalPlan plan;
+  plan.failure = Refusal::kNoIk;
+  plan.why = "no reachable, collision-free grasp";
+  const mjModel* m = checker_.model();
+  mjData* d = checker_.data();
+  const std::vector<Grasp> grasps = SideGrasps(box, interior_min, interior_max, finger_gap_);
+  const std::vector<Eigen::VectorXd> seeds = IkSeeds(seed);
+  const double headroom = interior_max.z() - box.max[2];
+  // Out of the opening: the object's back face 3 cm in front of it, as the scripted removal takes it.
+  const double retreat = box.max[1] - interior_min.y() + 0.03;
+  // How far the best attempt got, for the refusal's text.
+  static const char* const kStages[] = {"the tucked arm at every stand", "an IK solution of a grasp",
+                                        "an IK solution of its pregrasp", "the straight approach",
+                                        "the lift", "a retreat out of the opening"};
+  int furthest = 0;
+  const auto reached = [&](int stage) { furthest = std::max(furthest, stage); };
+  for (const StandPose& stand : Stands(box, interior_min)) {
+    checker_.Release();
+    checker_.SyncScene(world);
+    SetStand(d, stand);
+    checker_.Ignore(-1);
+    if (!checker_.Valid(home_)) continue;  // the tucked arm must fit where the robot stands
+    reached(1);
+    for (const Grasp& g : grasps) {
+      // The grasp itself touches the object: ignore it there and on the approach.
+      checker_.Ignore(body);
+      const IkResult at = SolveIk(m, d, arm(), g.grasp, seeds, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+      if (!at.ok) continue;
+      reached(2);
+      checker_.Ignore(-1);
+      const IkResult before = SolveIk(m, d, arm(), g.pregrasp, {at.q}, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+      if (!before.ok) continue;
+      reached(3);
+      checker_.Ignore(body);
+      std::vector<Eigen::VectorXd> approach = Line(before.q, g.grasp, 8);
+      if (approach.empty()) continue;
+      reached(4);
+      // Holding it: up by at most 1 cm (within the headroom), then straight out along -y.
+      arm().Set(d, approach.back());
+      mj_kinematics(m, d);
+      checker_.Ignore(-1);
+      checker_.Hold(body, d);
+      ToolPose lifted = ToolPoseIn(d, arm());
+      lifted.position.z() += std::clamp(headroom - 0.002, 0.0, 0.01);
+      std::vector<Eigen::VectorXd> out = Line(approach.back(), lifted, 2);
+      if (out.empty()) {
+        checker_.Release();
+        continue;
+      }
+      reached(5);
+      // Out of the opening by backing the base up, the arm and the object held as they are: a retreat by the arm
+      // alone would fold it into the torso. Checked every centimetre of the way.
+      bool clear = true;
+      for (double back = 0.01; clear && back < retreat + 0.01; back += 0.01) {
+        StandPose behind = stand;
+        behind.y -= std::min(back, retreat);
+        SetStand(d, behind);
+        clear = checker_.Valid(out.back());
+      }
+      checker_.Release();
+      if (!clear) continue;
+      // Tucked -> pregrasp, the object an obstacle.
+      checker_.SyncScene(world);
+      SetStand(d, stand);
+      const PlanResult path = planner_->Plan(home_, before.q, seed);
+      plan.stand = stand;
+      plan.grasp = g;
+      if (!path.ok()) {
+        plan.failure = Refusal::kNoPath;
+        plan.why = std::string("no path from the tucked arm to the grasp (") + PlanStatusName(path.status) + ")";
+        continue;
+      }
+      plan.failure = Refusal::kNone;
+      plan.why.clear();
+      plan.to_pregrasp = path.waypoints;
+      plan.approach = std::move(approach);
+      plan.lift = std::move(out);
+      plan.base_retreat = retreat;
+      plan.planning_seconds = Seconds(start);
+      return plan;
+    }
+  }
+  if (plan.failure == Refusal::kNoIk) {
+    plan.why = furthest == 0 ? std::string("the tucked arm collides at every stand")
+                             : std::string("no grasp with ") + kStages[furthest] + " both reachable and collision-free";
+  }
+  plan.planning_seconds = Seconds(start);
+  return plan;
+}
+
+}  // namespace rummage

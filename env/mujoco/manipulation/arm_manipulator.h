@@ -1,0 +1,96 @@
+// Plans the PR2's removal of one object with one arm: where the base stands, the grasp (grasps.h), IK for it
+// (arm_ik.h), the approach along a straight line to it, the lift, the retreat out of the opening (the base backs
+// up, the arm holding the object still), and OMPL paths between the tucked arm and the approach (joint_space_planner.h), every
+// configuration and segment checked against the live scene (arm_collision.h). Execution is the world's
+// (MujocoWorld, removal "pr2-arm").
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/box.h"
+#include "env/mujoco/manipulation/arm_collision.h"
+#include "env/mujoco/manipulation/arm_ik.h"
+#include "env/mujoco/manipulation/grasps.h"
+#include "env/world.h"
+#include "planners/motion/joint_space_planner.h"
+#include "planners/motion/trajectory.h"
+
+namespace rummage {
+
+struct ArmOptions {
+  std::string urdf;             // the robot's URDF: the arm's chain and limits
+  std::string side = "r";       // "r" or "l": the PR2's joints from torso_lift_link out to <side>_gripper_tool_frame
+  PlannerSettings planner;
+  // Joint accelerations (rad/s^2, m/s^2) for the time parameterisation: the URDF states velocity limits only.
+  double max_acceleration = 2.0;
+  double clearance = 0.005;     // metres kept between the moving arm (and what it holds) and everything else
+  std::string source = "arm";   // where the options came from, for errors
+  bool IsValid(std::string* error, std::string* field = nullptr) const;
+};
+
+// Where the robot stands for a removal: base position and heading, torso height.
+struct StandPose {
+  double x = 0.0, y = 0.0, yaw = 0.0, torso = 0.0;
+};
+
+struct RemovalPlan {
+  Refusal failure = Refusal::kNone;  // kNoIk (no grasp both reachable and collision-free) or kNoPath; kNone: planned
+  std::string why;
+  StandPose stand;
+  Grasp grasp;
+  // Joint waypoints: tucked -> pregrasp (OMPL), pregrasp -> grasp (a straight tool line), grasp -> lifted (straight
+  // up, holding the object).
+  std::vector<Eigen::VectorXd> to_pregrasp, approach, lift;
+  // Then the base backs up this far (metres, -y), the arm held still, until the object is 3 cm out of the opening.
+  double base_retreat = 0.0;
+  double planning_seconds = 0.0;  // wall time, all of it (IK, checks, OMPL)
+  bool ok() const { return failure == Refusal::kNone; }
+};
+
+class ArmManipulator {
+ public:
+  // world: the compiled scene with the robot (its joints named as in the URDF, plus base_x, base_y, base_yaw).
+  // Throws InputError naming options.source on bad options or a robot without the arm.
+  ArmManipulator(const mjModel* world, const ArmOptions& options);
+
+  const ArmInModel& arm() const { return checker_.arm(); }
+  const ArmOptions& options() const { return options_; }
+  // The tucked arm every removal starts and ends in (the pose looks use).
+  const Eigen::VectorXd& home() const { return home_; }
+  ArmCollisionChecker& checker() { return checker_; }
+  JointSpacePlanner& planner() { return *planner_; }
+
+  // Plans taking object `body` (its box and its cupboard's interior in world coordinates) out of its cupboard in
+  // the scene `world` shows. Deterministic in seed.
+  RemovalPlan PlanRemoval(const mjData* world, int body, const Box3& box, const Eigen::Vector3d& interior_min,
+                          const Eigen::Vector3d& interior_max, uint64_t seed);
+  // An OMPL path for the arm with the robot standing at `stand` in the scene `world` shows, holding nothing.
+  PlanResult PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
+                      const Eigen::VectorXd& to, uint64_t seed);
+  // The time-parameterised trajectory through waypoints (the URDF's velocity limits, options' acceleration).
+  Trajectory Timed(const std::vector<Eigen::VectorXd>& waypoints) const;
+  // Poses the robot's base and torso in d (qpos; with ctrl, the servos' targets too).
+  void SetStand(mjData* d, const StandPose& stand, bool ctrl = false) const;
+
+ private:
+  // Straight tool line from q (at its tool pose) to `to`, by IK in `steps` steps, each segment checked; empty if
+  // IK or a check fails.
+  std::vector<Eigen::VectorXd> Line(const Eigen::VectorXd& q, const ToolPose& to, int steps);
+  std::vector<StandPose> Stands(const Box3& box, const Eigen::Vector3d& interior_min) const;
+  std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
+
+  ArmOptions options_;
+  ArmCollisionChecker checker_;
+  std::unique_ptr<JointSpacePlanner> planner_;
+  Eigen::VectorXd home_;
+  int base_x_ = -1, base_y_ = -1, base_yaw_ = -1, torso_ = -1;  // joint ids
+  double torso_max_ = 0.0;
+  double finger_gap_ = 0.0;
+};
+
+}  // namespace rummage

@@ -1,0 +1,39 @@
+// Where one arm's URDF chain (planners/motion/arm_chain.h) lives in a compiled MuJoCo scene: the qpos and qvel
+// addresses and position actuators of its joints, its tool body, its fingers, and its bodies split into the
+// shoulder (which sits against the torso by design) and the rest of the arm.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "planners/motion/arm_chain.h"
+
+namespace rummage {
+
+struct ArmInModel {
+  ArmChain chain;
+  std::vector<int> qpos, dof, actuator;  // per chain joint
+  int tool_body = -1;                    // the chain's tip link
+  std::vector<int> finger_qpos, finger_actuator;  // the gripper's joints: movable joints below the last arm joint
+  double finger_open = 0.0;                       // the fingers' upper limit (each finger's travel)
+  // Bodies the arm moves: the shoulder's (the first `kShoulderJoints` joints' links, which touch the torso in every
+  // pose) and all the others, out to the fingers.
+  std::vector<int> shoulder_bodies, distal_bodies;
+  std::vector<int> robot_bodies;  // every body of the robot, the arm's included
+
+  // The arm's configuration in d.
+  Eigen::VectorXd Get(const mjData* d) const;
+  // Sets the arm's qpos (and, with ctrl, its servos' targets) in d.
+  void Set(mjData* d, const Eigen::VectorXd& q, bool ctrl = false) const;
+};
+
+constexpr int kShoulderJoints = 3;
+
+// Throws InputError(source, "joint <name>" / "link <name>", ...) when a joint or link of the chain, or an actuator
+// of a joint, is not in the model. robot_root: the robot's root body.
+ArmInModel BindArm(const mjModel* m, ArmChain chain, const std::string& robot_root, const std::string& source);
+
+}  // namespace rummage

@@ -1,0 +1,31 @@
+// Where the gripper may take an object standing in a cupboard: side grasps through the opening. The tool points
+// into the cupboard (+y), level or tilted down (to keep the forearm clear of the floor board), square to the
+// opening or turned a little, at a few heights of the object. An object narrower than the open fingers is
+// straddled, the finger tips a few centimetres past its front face; a wider one is taken by its front face, the
+// finger tips on it (objects stand side by side, 1 mm apart, so fingers cannot reach round them), which only a
+// hold that does not rely on friction can carry: the world's execution is to switch a weld on at contact.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/box.h"
+#include "env/mujoco/manipulation/arm_ik.h"
+
+namespace rummage {
+
+struct Grasp {
+  ToolPose grasp;      // the tool frame (between the finger tips) when it holds the object
+  ToolPose pregrasp;   // kApproachDistance back along the tool's x axis: the approach starts here
+  bool straddle = false;  // the fingers close on the object's sides; otherwise they stay closed on its face
+};
+
+constexpr double kApproachDistance = 0.08;  // metres
+
+// object: the object's box now, world frame; interior_min/max: its cupboard's interior, world frame. finger_gap:
+// how far apart the fingers' inner faces are when fully open. Ordered from the preferred grasp (level, square, at
+// mid-height) outwards.
+std::vector<Grasp> SideGrasps(const Box3& object, const Eigen::Vector3d& interior_min, const Eigen::Vector3d& interior_max,
+                              double finger_gap);
+
+}  // namespace rummage

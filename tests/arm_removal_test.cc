@@ -1,0 +1,233 @@
+// The PR2's arm removals: collision checking against the live scene, IK, planning a removal, and executing it in
+// the MuJoCo world.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "env/kitchen_domains.h"
+#include "env/mujoco/manipulation/arm_manipulator.h"
+#include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/urdf_to_mjcf.h"
+#include "tests/egl_fixture.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+using testing::KitchenCatalog;
+using testing::KitchenObjects;
+const auto Type = testing::KitchenType;
+using ArmRemovalTest = testing::EglTest;
+
+MujocoWorldOptions Pr2Options() {
+  MujocoWorldOptions options;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  return options;
+}
+
+ArmOptions Arm() {
+  ArmOptions options;
+  options.urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  return options;
+}
+
+Box3 WorldBox(const MujocoWorld& world, const Domain& domain, int o) {
+  Box3 box = domain.objects[static_cast<size_t>(o)].box;
+  const Eigen::Vector3d origin = world.ContainerOrigin(domain.objects[static_cast<size_t>(o)].container);
+  for (int a = 0; a < 3; ++a) {
+    box.min[a] += origin[a];
+    box.max[a] += origin[a];
+  }
+  return box;
+}
+
+// Poses of random configurations are reached from other seeds; a pose out of the arm's reach is reported as not
+// reached, with the error of the best try.
+TEST_F(ArmRemovalTest, IkReachesReachablePosesAndReportsUnreachableOnes) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), Pr2Options());
+  ArmManipulator arm(world.model(), Arm());
+  const mjModel* m = arm.checker().model();
+  mjData* d = arm.checker().data();
+  arm.checker().SyncScene(world.data());
+  arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});  // facing the cupboards, as for a removal
+  Rng rng(3);
+  const ArmChain& chain = arm.arm().chain;
+  int reached = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::VectorXd truth(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) {
+      const ArmJoint& j = chain.joints[static_cast<size_t>(i)];
+      truth[i] = j.lower + (0.1 + 0.8 * rng.Uniform()) * (j.upper - j.lower);
+    }
+    arm.arm().Set(d, truth);
+    mj_kinematics(m, d);
+    const ToolPose goal = ToolPoseIn(d, arm.arm());
+    Eigen::VectorXd seed(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) seed[i] = truth[i] + 0.5 * (2 * rng.Uniform() - 1);
+    const IkResult ik = SolveIk(m, d, arm.arm(), goal, {seed, arm.home()});
+    if (!ik.ok) continue;
+    ++reached;
+    EXPECT_TRUE(chain.WithinLimits(ik.q));
+    arm.arm().Set(d, ik.q);
+    mj_kinematics(m, d);
+    const ToolPose got = ToolPoseIn(d, arm.arm());
+    EXPECT_LT((got.position - goal.position).norm(), 1e-3);
+    EXPECT_LT(Eigen::AngleAxisd(got.rotation * goal.rotation.transpose()).angle(), 0.01);
+  }
+  EXPECT_GE(reached, 36);
+  ToolPose far;
+  far.position = Eigen::Vector3d(0.0, 3.0, 1.0);
+  const IkResult no = SolveIk(m, d, arm.arm(), far, {arm.home()});
+  EXPECT_FALSE(no.ok);
+  EXPECT_GT(no.position_error, 1.0);
+}
+
+// The cupboards at counter height, where the PR2's arm reaches in level above the floor board.
+MujocoWorldOptions CounterPr2Options() {
+  MujocoWorldOptions options = Pr2Options();
+  options.floor_height = 1.0;
+  return options;
+}
+
+Eigen::Vector3d InteriorMax(const MujocoWorld& world, const Domain& domain, int c) {
+  const auto& in = domain.containers[static_cast<size_t>(c)].interior;
+  return world.ContainerOrigin(c) + Eigen::Vector3d(in[0], in[1], in[2]);
+}
+
+TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWithTheTool) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
+  ArmManipulator arm(world.model(), Arm());
+  ArmCollisionChecker& checker = arm.checker();
+  const mjModel* m = checker.model();
+  mjData* d = checker.data();
+  checker.SyncScene(world.data());
+  const Eigen::Vector3d origin = world.ContainerOrigin(0);
+  const double torso = 1.0 + 0.12 - 0.79;
+  // In front of cupboard 0, the tucked arm is free; the arm straight ahead at the floor board's height goes through
+  // the cupboard's front.
+  arm.SetStand(d, {origin.x() + 0.1, origin.y() - 0.45, M_PI / 2, torso});
+  EXPECT_TRUE(checker.Valid(arm.home())) << checker.last_contact();
+  Eigen::VectorXd ahead = Eigen::VectorXd::Zero(7);
+  arm.SetStand(d, {origin.x() + 0.1, origin.y() - 0.45, M_PI / 2, 1.0 - 0.79});
+  EXPECT_FALSE(checker.Valid(ahead));
+  EXPECT_NE(checker.last_contact().find("r_"), std::string::npos) << checker.last_contact();  // an arm link
+  // Held, an object keeps its pose relative to the tool.
+  const int body = mj_name2id(m, mjOBJ_BODY, "object_0");
+  arm.SetStand(d, {origin.x() + 0.1, origin.y() - 2.0, M_PI / 2, torso});
+  arm.arm().Set(d, ahead);
+  mj_kinematics(m, d);
+  const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - ToolPoseIn(d, arm.arm()).position;
+  checker.Hold(body, d);
+  Eigen::VectorXd turned = ahead;
+  turned[0] = -0.5;  // shoulder pan
+  checker.Valid(turned);
+  const ToolPose tool = ToolPoseIn(d, arm.arm());
+  const Eigen::Vector3d now = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - tool.position;
+  EXPECT_NEAR(now.norm(), offset.norm(), 1e-9);
+  EXPECT_GT((now - offset).norm(), 0.1);  // it turned with the tool
+  checker.Release();
+  EXPECT_EQ(checker.held(), -1);
+}
+
+// Plans for every object that is free in front (nothing before it) in one domain's cupboards: most are planned,
+// every planned path is collision-free when replayed ten times as finely by a checker without clearance, and the
+// same seed gives the same plan.
+TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(1, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
+  ArmManipulator arm(world.model(), Arm());
+  ArmOptions exact = Arm();
+  exact.clearance = 0.0;
+  ArmManipulator replay(world.model(), exact);
+  const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
+  int planned = 0, front = 0;
+  for (int c = 0; c < 4; ++c) {
+    for (int o : domain.RemovableObjects(c, seen, removed)) {
+      const Box3 box = WorldBox(world, domain, o);
+      if (box.min[1] - world.ContainerOrigin(c).y() > 0.12) continue;  // the front rows
+      ++front;
+      const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
+      const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.ContainerOrigin(c), InteriorMax(world, domain, c), 5);
+      if (!plan.ok()) {
+        EXPECT_TRUE(plan.failure == Refusal::kNoIk || plan.failure == Refusal::kNoPath);
+        EXPECT_FALSE(plan.why.empty());
+        continue;
+      }
+      ++planned;
+      ASSERT_GE(plan.to_pregrasp.size(), 2u);
+      EXPECT_EQ(plan.to_pregrasp.front(), arm.home());
+      EXPECT_EQ(plan.to_pregrasp.back(), plan.approach.front());
+      EXPECT_EQ(plan.approach.back(), plan.lift.front());
+      EXPECT_GT(plan.base_retreat, 0.0);
+      // Replayed: the path to the pregrasp with the object an obstacle, the approach with it ignored.
+      ArmCollisionChecker& check = replay.checker();
+      check.Release();
+      check.SyncScene(world.data());
+      replay.SetStand(check.data(), plan.stand);
+      const auto replayed = [&](const std::vector<Eigen::VectorXd>& path, const char* what) {
+        for (size_t k = 0; k + 1 < path.size(); ++k) {
+          for (int i = 0; i <= 50; ++i) {
+            const Eigen::VectorXd q = path[k] + (i / 50.0) * (path[k + 1] - path[k]);
+            EXPECT_TRUE(check.Valid(q)) << what << " of object " << o << " hits " << check.last_contact();
+          }
+        }
+      };
+      check.Ignore(-1);
+      replayed(plan.to_pregrasp, "the path to the grasp");
+      check.Ignore(body);
+      replayed(plan.approach, "the approach");
+      const RemovalPlan again = arm.PlanRemoval(world.data(), body, box, world.ContainerOrigin(c), InteriorMax(world, domain, c), 5);
+      ASSERT_TRUE(again.ok());
+      ASSERT_EQ(again.to_pregrasp.size(), plan.to_pregrasp.size());
+      for (size_t k = 0; k < plan.to_pregrasp.size(); ++k) EXPECT_EQ(again.to_pregrasp[k], plan.to_pregrasp[k]);
+      EXPECT_EQ(again.approach, plan.approach);
+      EXPECT_EQ(again.lift, plan.lift);
+      // Timed within the URDF's velocity limits.
+      const Trajectory timed = arm.Timed(plan.to_pregrasp);
+      EXPECT_GT(timed.duration(), 0.0);
+      EXPECT_LT(timed.duration(), 30.0);
+    }
+  }
+  std::cerr << planned << " of " << front << " front objects planned\n";
+  EXPECT_GE(front, 5);
+  EXPECT_GE(planned, (front * 8) / 10);
+}
+
+TEST_F(ArmRemovalTest, BadArmOptionsAreRefusedByName) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
+  ArmOptions options = Arm();
+  options.source = "suite.json";
+  options.side = "middle";
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "arm"});
+  options.side = "r";
+  options.planner.planner = "nope";
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "planner", "unknown planner 'nope'"});
+  options.planner.planner = "rrtconnect";
+  options.max_acceleration = -1;
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "arm_acceleration"});
+  // A scene without the robot has no arm to bind.
+  MujocoWorld bare(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
+  testing::ExpectInputError([&] { ArmManipulator(bare.model(), Arm()); }, {"link base_footprint", "not in the scene"});
+}
+
+TEST_F(ArmRemovalTest, TheFloorHeightOptionPlacesTheCupboards) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld counter(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
+  for (int c = 0; c < counter.num_containers(); ++c) EXPECT_EQ(counter.ContainerOrigin(c).z(), 1.0);
+  MujocoWorldOptions bad = Pr2Options();
+  bad.floor_height = 0.1;
+  testing::ExpectInputError([&] { MujocoWorld(domain, KitchenCatalog(), KitchenObjects(), bad); }, {"floor_height"});
+}
+
+}  // namespace
+}  // namespace rummage
