@@ -21,10 +21,13 @@ source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
 # plugin build, the packing brute-force property test, the real Slurm cluster, and the one-pass = two-pass and
 # reused = new world comparisons, which the default build covers and which take minutes under the sanitizers: the
-# property test alone ran into ctest's 300 s limit on a fresh machine).
+# property test alone ran into ctest's 300 s limit on a fresh machine), and the test that runs every OMPL planner
+# (one of OMPL 1.5.2's planners leaks 2000 small allocations inside libompl; RRTConnect, which Rummage uses, is
+# leak-checked by the other planner tests).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
-# Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render).
-rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson"
+# Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render), or
+# builds MuJoCo worlds, which make their renderers (the arm's tests).
+rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest"
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection.
