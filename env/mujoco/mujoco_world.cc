@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "env/mujoco/egl_context.h"
+#include "env/mujoco/manipulation/arm_model.h"
 #include "env/mujoco/perception.h"
 #include "env/mujoco/physics_health.h"
 #include "env/mujoco/urdf_to_mjcf.h"
@@ -172,8 +173,8 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   SetJoint("base_yaw", M_PI / 2);
   for (const char* side : {"l", "r"}) {
     const double s = side[0] == 'l' ? 1.0 : -1.0;
-    SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), 1.8 * s);
-    SetJoint((std::string(side) + "_elbow_flex_joint").c_str(), -2.0);
+    SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), kTuckedShoulderPan * s);
+    SetJoint((std::string(side) + "_elbow_flex_joint").c_str(), kTuckedElbowFlex);
   }
   // Torso down, unless the interior's centre is above the camera: then it rises by the difference (as far as its
   // range allows), so the robot looks into high shelves level rather than from below.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "env/mujoco/manipulation/arm_ik.h"  // ToolPoseIn
+
 namespace rummage {
 namespace {
 
@@ -50,9 +52,8 @@ void ArmCollisionChecker::Hold(int body, const mjData* world) {
   held_body_ = body;
   held_qpos_ = m->jnt_qposadr[joint];
   // Its pose in the tool's frame, as it stands in the world now.
-  const Eigen::Map<const Eigen::Vector3d> tool_pos(world->xpos + 3 * arm_.tool_body);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tool_rot(world->xmat + 9 * arm_.tool_body);
-  held_pos_ = tool_rot.transpose() * (Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * body) - tool_pos);
+  const ToolPose tool = ToolPoseIn(world, arm_);
+  held_pos_ = tool.rotation.transpose() * (Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * body) - tool.position);
   double inverse[4];
   mju_negQuat(inverse, world->xquat + 4 * arm_.tool_body);
   mju_mulQuat(held_quat_.data(), inverse, world->xquat + 4 * body);
@@ -73,9 +74,8 @@ void ArmCollisionChecker::Release() {
 
 void ArmCollisionChecker::PlaceHeld() {
   mj_kinematics(model_.get(), data_.get());
-  const Eigen::Map<const Eigen::Vector3d> tool_pos(data_->xpos + 3 * arm_.tool_body);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tool_rot(data_->xmat + 9 * arm_.tool_body);
-  Eigen::Map<Eigen::Vector3d>(data_->qpos + held_qpos_) = tool_pos + tool_rot * held_pos_;
+  const ToolPose tool = ToolPoseIn(data_.get(), arm_);
+  Eigen::Map<Eigen::Vector3d>(data_->qpos + held_qpos_) = tool.position + tool.rotation * held_pos_;
   mju_mulQuat(data_->qpos + held_qpos_ + 3, data_->xquat + 4 * arm_.tool_body, held_quat_.data());
 }
 

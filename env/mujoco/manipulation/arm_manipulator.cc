@@ -15,8 +15,8 @@ Eigen::VectorXd Tucked(const ArmChain& chain, double side) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
   for (int i = 0; i < chain.dof(); ++i) {
     const std::string& name = chain.joints[static_cast<size_t>(i)].name;
-    if (name.find("shoulder_pan") != std::string::npos) q[i] = 1.8 * side;
-    if (name.find("elbow_flex") != std::string::npos) q[i] = -2.0;
+    if (name.find("shoulder_pan") != std::string::npos) q[i] = kTuckedShoulderPan * side;
+    if (name.find("elbow_flex") != std::string::npos) q[i] = kTuckedElbowFlex;
   }
   return chain.Clamp(q);
 }

@@ -31,6 +31,9 @@ struct ArmInModel {
 };
 
 constexpr int kShoulderJoints = 3;
+// The PR2's tucked arms, in which it looks and drives (MujocoWorld) and every arm removal starts and ends: the
+// shoulder panned out to the side (left +, right -), the elbow folded.
+constexpr double kTuckedShoulderPan = 1.8, kTuckedElbowFlex = -2.0;
 
 // Throws InputError(source, "joint <name>" / "link <name>", ...) when a joint or link of the chain, or an actuator
 // of a joint, is not in the model. robot_root: the robot's root body.
