@@ -12,6 +12,8 @@ const char* RefusalName(Refusal refusal) {
     case Refusal::kBlocked: return "blocked";
     case Refusal::kNoIk: return "no_ik";
     case Refusal::kNoPath: return "no_path";
+    case Refusal::kDropped: return "dropped";
+    case Refusal::kArmCollision: return "arm_collision";
   }
   return "unknown";
 }

@@ -66,6 +66,8 @@ enum class Refusal {
   // An arm cannot take the object out (env/mujoco/manipulation/arm_manipulator.h plans arm removals).
   kNoIk,      // no grasp of it is both reachable and collision-free
   kNoPath,    // no collision-free path to a grasp within the planning time limit
+  kDropped,       // the object was not where the grasp closed on it (pushed away on the approach)
+  kArmCollision,  // executing the plan, the arm or what it held ran into the cupboards or the side table
 };
 const char* RefusalName(Refusal refusal);  // "none", "no_such_container", ... (the trial record's spelling)
 
@@ -78,6 +80,8 @@ struct StepInfo {
   int missed_detections = 0;    // in view, not yet seen, missed by a noisy detector this time
   double sim_time = 0.0;        // simulated seconds since Reset (0 in worlds without time)
   double disturbance_m = 0.0;   // removals: the largest displacement of any object left in the containers
+  double motion_s = 0.0;        // seconds the robot moved for this action (worlds with a robot that moves)
+  double arm_planning_s = 0.0;  // wall-clock seconds of arm motion planning this step needed (0 if a plan was cached)
   // Physics warnings raised during this step, counted per kind (e.g. "contact_full", "bad_qacc").
   std::map<std::string, int> physics_warnings;
   bool physics_unstable = false;  // the simulation diverged (and was reset by the engine): results are void

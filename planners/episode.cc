@@ -62,6 +62,7 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
   const auto take_in = [&](const Action& action, const StepResult& step, int container) {
     for (const auto& [kind, n] : step.info.physics_warnings) result.physics_warnings[kind] += n;
     unstable |= step.info.physics_unstable;
+    result.arm_planning_s += step.info.arm_planning_s;
     if (!step.ok) {
       watch.OnStep(action, step);
       return;
@@ -69,6 +70,7 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
     result.cost += step.cost;
     result.max_disturbance_m = std::max(result.max_disturbance_m, step.info.disturbance_m);
     result.sim_time = step.info.sim_time;
+    result.motion_s += step.info.motion_s;
     missed[static_cast<size_t>(container)] = step.info.missed_detections;
     if (action.kind == Action::Kind::kRemove) belief.MarkRemoved(action.object);
     belief.Apply(step.observation);

@@ -53,6 +53,8 @@ struct EpisodeResult {
   std::map<std::string, int> refusals_by_kind;  // RefusalName -> count
   double max_disturbance_m = 0.0;
   double sim_time = 0.0;  // simulated seconds at the end (0 in worlds without time)
+  double motion_s = 0.0;  // seconds the robot moved, summed over the steps carried out (StepInfo::motion_s)
+  double arm_planning_s = 0.0;  // wall-clock arm planning, summed over every step, refused ones included
   std::map<std::string, int> physics_warnings;
   std::vector<double> planning_ms;  // wall-clock per decision (the policy's Choose only)
 };

@@ -27,6 +27,7 @@ add_executable(rummage_tests
   egl_device_test.cc
   motion_planning_test.cc
   arm_removal_test.cc
+  arm_execution_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)

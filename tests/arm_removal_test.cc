@@ -166,7 +166,7 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
       EXPECT_EQ(plan.to_pregrasp.back(), plan.approach.front());
       EXPECT_EQ(plan.approach.back(), plan.lift.front());
       EXPECT_GT(plan.base_retreat, 0.0);
-      // Replayed: the path to the pregrasp with the object an obstacle, the approach with it ignored.
+      // Replayed: the path to the pregrasp with the object an obstacle, the approach touching it.
       ArmCollisionChecker& check = replay.checker();
       check.Release();
       check.SyncScene(world.data());
@@ -179,9 +179,9 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
           }
         }
       };
-      check.Ignore(-1);
+      check.Touch(-1);
       replayed(plan.to_pregrasp, "the path to the grasp");
-      check.Ignore(body);
+      check.Touch(body);
       replayed(plan.approach, "the approach");
       const RemovalPlan again = arm.PlanRemoval(world.data(), body, box, world.ContainerOrigin(c), InteriorMax(world, domain, c), 5);
       ASSERT_TRUE(again.ok());

@@ -4,10 +4,14 @@
 //    motion alone;
 //  - the arm's collision check (set the arm, kinematics, mj_collision, filter) vs a bare mj_collision of the same
 //    scene.
+// RUMMAGE_ARM_DEBUG=1 in the environment prints every removal that could not be planned, with the object's size,
+// how deep it stands and why (stderr).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "benchmark/micro/kitchen_fixture.h"
 #include "core/random.h"
@@ -75,7 +79,15 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
           const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, lo, lo + Eigen::Vector3d(in[0], in[1], in[2]), 1);
           ++attempted;
           removal_ms.push_back(1000.0 * plan.planning_seconds);
-          if (!plan.ok()) continue;
+          if (!plan.ok()) {
+            if (std::getenv("RUMMAGE_ARM_DEBUG")) {
+              std::fprintf(stderr, "domain %d object %d (%s) size %.3f x %.3f x %.3f, front %.3f in: %s\n", k, o,
+                           KitchenCatalog().type(static_cast<size_t>(domain.objects[static_cast<size_t>(o)].type)).name.c_str(),
+                           box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2], box.min[1] - lo[1],
+                           plan.why.c_str());
+            }
+            continue;
+          }
           ++planned;
           // The motion alone, planned again from the tucked arm to the same pregrasp.
           const auto t0 = std::chrono::steady_clock::now();

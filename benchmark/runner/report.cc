@@ -41,7 +41,18 @@ struct Group {
   size_t decisions = 0, found = 0;
   std::vector<double> p;
   std::vector<int> truth;
+  // Worlds whose robot moves (pr2-arm removals): seconds moved per trial, arm planning, removals done, and the arm's
+  // refusals by kind.
+  std::vector<double> motion_s;
+  double arm_planning_s = 0;
+  size_t removals = 0;
+  std::map<std::string, int> arm_failures;
 };
+
+// The refusals that are the arm's failing to take an object out (env/world.h).
+bool ArmFailure(const std::string& kind) {
+  return kind == "no_ik" || kind == "no_path" || kind == "dropped" || kind == "arm_collision";
+}
 
 }  // namespace
 
@@ -103,6 +114,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   if (!std::filesystem::exists(trials_path, missing)) throw InputError(trials_path, "", "cannot open trial records");
   std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
   size_t trials = 0;
+  bool moving_robot = false;
   const TrialRecordsFile file = ReadTrialRecords(trials_path, trials_total);
   for (size_t i = 0; i < file.records.size(); ++i) {
     const TrialRecord& record = file.records[i];
@@ -123,6 +135,13 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     g.planning_ms += record.planning_ms_total();
     g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
     g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
+    g.motion_s.push_back(record.motion_s);
+    g.arm_planning_s += record.arm_planning_s;
+    g.removals += record.removals.size();
+    for (const auto& [kind, count] : record.refusals_by_kind) {
+      if (ArmFailure(kind)) g.arm_failures[kind] += count;
+    }
+    moving_robot |= record.motion_s > 0.0;
     ++trials;
   }
   if (trials == 0) throw InputError(trials_path, "", "no trial records yet: run `rummage bench run` first");
@@ -131,6 +150,9 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   std::string table =
       "| target | policy | trials | found | median | 95% CI | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string motion_table =
+      "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
+      "removal success | refusals by kind |\n|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   uint64_t bootstrap_seed = kBootstrapSeed;
   for (const Entry& target : targets) {
     for (const Entry& policy : policies) {
@@ -169,6 +191,26 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                            100.0 * static_cast<double>(g.found) / n, Show(median), Show(median_ci.low),
                            Show(median_ci.high), Show(q25), Show(q75), Show(p90),
                            g.containers / n, ms, calibrated ? fmt::format("{:.3f}", ece) : "–");
+      if (!moving_robot) continue;
+      std::sort(g.motion_s.begin(), g.motion_s.end());
+      int failures = 0;
+      std::string kinds;
+      for (const auto& [kind, count] : g.arm_failures) {
+        failures += count;
+        kinds += (kinds.empty() ? "" : ", ") + fmt::format("{} {}", kind, count);
+      }
+      const double attempts = static_cast<double>(g.removals) + failures;
+      const double success = attempts > 0 ? static_cast<double>(g.removals) / attempts : 1.0;
+      rows.back()["median_motion_s"] = SortedPercentile(g.motion_s, 50);
+      rows.back()["mean_arm_planning_s"] = g.arm_planning_s / n;
+      rows.back()["removals"] = g.removals;
+      rows.back()["arm_refusals"] = g.arm_failures;
+      rows.back()["removal_success"] = success;
+      motion_table += fmt::format("| {} ({}) | {} | {:.1f} | {:.1f}–{:.1f} | {:.2f} | {} | {} | {:.1f}% | {} |\n",
+                                  target_name, target.label, label, SortedPercentile(g.motion_s, 50),
+                                  SortedPercentile(g.motion_s, 25), SortedPercentile(g.motion_s, 75),
+                                  g.arm_planning_s / n, g.removals, failures, 100.0 * success,
+                                  kinds.empty() ? "–" : kinds);
     }
   }
   // Orderings: every pair of the suite's policies on the domains both ran, per target.
@@ -221,6 +263,12 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                         kResamples);
   report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
             "containers (10 bins); see reliability.png.\n";
+  if (moving_robot) {
+    report += "\n## Robot motion\n\nSeconds the robot moved per trial (arm motions as executed, drives and the "
+              "carry as charged; the world's cost), wall-clock seconds of arm planning per trial, and the removals "
+              "the arm did against those it was asked for and refused (no_ik, no_path, dropped, arm_collision).\n\n";
+    report += motion_table;
+  }
   if (!comparisons.empty()) {
     report += fmt::format("\n## Orderings\n\nEach pair of policies on the domains both ran: the share of domains "
                           "where each moved fewer items (never found counts as more than any number; ties are "

@@ -199,6 +199,8 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   record.refusals_by_kind = episode.refusals_by_kind;
   record.max_disturbance_m = episode.max_disturbance_m;
   record.sim_time = episode.sim_time;
+  record.motion_s = episode.motion_s;
+  record.arm_planning_s = episode.arm_planning_s;
   record.physics_warnings = episode.physics_warnings;
   record.domain_redraws = trial_world.redraws;
   for (const EpisodeResult::Removal& r : episode.removals) {

@@ -58,11 +58,13 @@ nlohmann::json TrialRecord::ToJson() const {
           {"refusals_by_kind", refusals_by_kind},
           {"max_disturbance_m", Round(max_disturbance_m, 1e6)},
           {"sim_time", Round(sim_time, 1e6)},
+          {"motion_s", Round(motion_s, 1e6)},
           {"physics_warnings", physics_warnings},
           {"domain_redraws", domain_redraws},
           {"removals", removals_json},
           {"calibration", {{"p", p}, {"in", calibration_in}}},
-          {"timing", {{"planning_ms", ms}, {"planning_ms_total", Round(planning_ms_total(), 1e3)}}}};
+          {"timing", {{"planning_ms", ms}, {"planning_ms_total", Round(planning_ms_total(), 1e3)},
+                      {"arm_planning_s", Round(arm_planning_s, 1e6)}}}};
 }
 
 TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string& source, const std::string& field) {
@@ -94,6 +96,8 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
   r.refusals_by_kind = Counts(root["refusals_by_kind"]);
   r.max_disturbance_m = root["max_disturbance_m"].AsFiniteDouble();
   r.sim_time = root["sim_time"].AsFiniteDouble();
+  r.motion_s = root["motion_s"].AsFiniteDouble();
+  r.arm_planning_s = root["timing"]["arm_planning_s"].AsFiniteDouble();
   r.physics_warnings = Counts(root["physics_warnings"]);
   r.domain_redraws = static_cast<uint64_t>(root["domain_redraws"].AsNonNegativeInt());
   const JsonField removals = root["removals"];

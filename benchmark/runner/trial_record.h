@@ -15,7 +15,7 @@
 namespace rummage {
 
 struct TrialRecord {
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;  // 3: motion_s and timing.arm_planning_s
 
   size_t trial = 0;               // index in the suite's trial order
   std::string policy, policy_label;
@@ -31,6 +31,8 @@ struct TrialRecord {
   std::map<std::string, int> refusals_by_kind;
   double max_disturbance_m = 0.0;
   double sim_time = 0.0;
+  double motion_s = 0.0;        // seconds the robot moved (worlds whose robot moves; 0 elsewhere)
+  double arm_planning_s = 0.0;  // wall-clock seconds of arm motion planning (timing)
   std::map<std::string, int> physics_warnings;
   uint64_t domain_redraws = 0;  // generated domains passed over because a target was in view at the start
   struct Removal {

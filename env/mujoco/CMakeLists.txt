@@ -8,6 +8,7 @@ add_library(rummage_mujoco
   physics_health.cc
   png_image.cc
   mujoco_world.cc
+  arm_removal.cc
   object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <tuple>
+#include <utility>
 
 #include "core/error.h"
 #include "core/json_io.h"
@@ -12,6 +14,8 @@
 #include "env/mujoco/perception.h"
 #include "env/mujoco/physics_health.h"
 #include "env/mujoco/urdf_to_mjcf.h"
+#include "planners/motion/arm_chain.h"
+#include "planners/motion/joint_space_planner.h"
 
 namespace rummage {
 
@@ -35,6 +39,18 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
   if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) return fail("confusion_rate", "confusion_rate must be in [0, 1]");
   if (max_contacts < 0 || max_contacts > 1000000) return fail("max_contacts", "max_contacts must be in [0, 1000000]");
   if (robot_urdf.empty() != robot_extras.empty()) return fail("robot_urdf", "robot_urdf and robot_extras go together");
+  if (removal == RemovalStrategy::kPr2Arm) {
+    if (robot_urdf.empty()) return fail("removal", "pr2-arm removals need the robot (robot_urdf and robot_extras)");
+    std::string arm_field;
+    if (!arm.IsValid(error, &arm_field)) {
+      // ArmOptions names its planner's settings as PlannerSettings does; the suite spells them arm_<name>.
+      static const std::map<std::string, std::string> kSuiteKey = {
+          {"planner", "arm_planner"}, {"time_limit", "arm_time_limit"}, {"resolution", "arm_resolution"}};
+      const auto key = kSuiteKey.find(arm_field);
+      if (field != nullptr) *field = key != kSuiteKey.end() ? key->second : arm_field;
+      return false;
+    }
+  }
   return true;
 }
 
@@ -91,6 +107,8 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   for (int g = 0; g < model_->ngeom; ++g) {
     object_of_geom_[static_cast<size_t>(g)] = object_of_body[static_cast<size_t>(model_->geom_bodyid[g])];
   }
+  // The robot's geoms collide from here on. A view-only world only renders: it needs none of it.
+  if (options_.removal == RemovalStrategy::kPr2Arm && use_ == Use::kSimulate) SetUpArm();
   geom_contype_.assign(model_->geom_contype, model_->geom_contype + model_->ngeom);
   geom_conaffinity_.assign(model_->geom_conaffinity, model_->geom_conaffinity + model_->ngeom);
   Reset(0);
@@ -113,9 +131,14 @@ void MujocoWorld::Reset(uint64_t seed) {
   reported_type_.assign(domain_.objects.size(), -1);
   removed_count_ = 0;
   rng_.Seed(seed);
+  seed_ = seed;
+  plans_.clear();
+  arm_planning_pending_ = 0.0;
+  robot_at_ = PlacementNow();
 }
 
 void MujocoWorld::StepPhysics() {
+  if (driving_) DriveRobot();
   mj_step(model_.get(), data_.get());
   for (const Held& h : held_) {  // gravity moved them by g dt^2 at most: back to where they rest
     const int q = qpos_of_object_[static_cast<size_t>(h.object)], v = dof_of_object_[static_cast<size_t>(h.object)];
@@ -130,9 +153,16 @@ void MujocoWorld::Simulate(int steps) {
 }
 
 double MujocoWorld::ActionCost(const Action& action) const {
-  if (action.kind == Action::Kind::kLook) return 0.0;
+  const bool arm = arm_ != nullptr;
+  if (action.kind == Action::Kind::kLook) {
+    if (!arm || action.container < 0 || action.container >= num_containers()) return 0.0;
+    return TravelSeconds(robot_at_, look_placements_[static_cast<size_t>(action.container)]);
+  }
   if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
-  return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
+  if (!arm) return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
+  if (removed_[static_cast<size_t>(action.object)]) return 0.0;
+  const RemovalPlan& plan = PlanFor(action.object);
+  return plan.ok() ? ArmRemovalSeconds(action.object, plan) : std::numeric_limits<double>::infinity();
 }
 
 Box3 MujocoWorld::CurrentBox(int o) const {
@@ -416,11 +446,7 @@ double MujocoWorld::CarryOut(int o) {
       StepPhysics();
     }
   }
-  // Put down on the side table, upright as it stood (its centre as high above the table top as it stood above the
-  // cupboard floor), at rest.
-  const Eigen::Vector3d slot = SideTableSlot(removed_count_);
-  hold(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - origin.z()) + 1e-4), Eigen::Vector3d::Zero());
-  mj_forward(model_.get(), data_.get());
+  PutOnSideTable(o, p0.z() - origin.z(), quat);
   Simulate(static_cast<int>(options_.settle_seconds / dt));
   double disturbance = 0.0;
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
@@ -428,6 +454,15 @@ double MujocoWorld::CarryOut(int o) {
     disturbance = std::max(disturbance, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
   }
   return disturbance;
+}
+
+void MujocoWorld::PutOnSideTable(int o, double above_floor, const Eigen::Vector4d& quat) {
+  const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
+  const Eigen::Vector3d slot = SideTableSlot(removed_count_);
+  Eigen::Map<Eigen::Vector3d>(data_->qpos + q) = Eigen::Vector3d(slot.x(), slot.y(), slot.z() + above_floor + 1e-4);
+  Eigen::Map<Eigen::Vector4d>(data_->qpos + q + 3) = quat;
+  std::fill(data_->qvel + dof, data_->qvel + dof + 6, 0.0);
+  mj_forward(model_.get(), data_.get());
 }
 
 StepResult MujocoWorld::Step(const Action& action) {
@@ -448,11 +483,54 @@ StepResult MujocoWorld::Step(const Action& action) {
 
 StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warnings) {
   StepResult result;
+  const bool arm = arm_ != nullptr;
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
       return StepResult::Refused(Refusal::kNoSuchContainer, "look: no such container");
     }
+    result.cost = ActionCost(action);
     result.observation = Look(action.container, &result.info);
+    if (arm) {
+      result.info.motion_s = result.cost;
+      robot_at_ = look_placements_[static_cast<size_t>(action.container)];
+    }
+  } else if (arm) {
+    const int o = action.object;
+    std::string why;
+    Refusal refusal = domain_.RemovalRefusal(o, seen_, removed_, &why);
+    if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
+    const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
+    const Box3 was = CurrentBox(o);
+    const RemovalPlan& plan = PlanFor(o);
+    const double planning = std::exchange(arm_planning_pending_, 0.0);
+    const auto refused = [&](Refusal kind, const std::string& text) {
+      StepResult r = StepResult::Refused(kind, "remove: " + text);
+      r.info.arm_planning_s = planning;
+      r.info.sim_time = data_->time;
+      return r;
+    };
+    if (!plan.ok()) return refused(plan.failure, plan.why);
+    const double estimate = ArmRemovalSeconds(o, plan), driving = ArmDrivingSeconds(o, plan);
+    const double start = data_->time;
+    refusal = ArmRemove(o, plan, &why, &result.info.disturbance_m);
+    if (refusal != Refusal::kNone) {
+      // The same scene gives the same plan and the same failure: it is kept, so asking again is refused at once.
+      plans_[o].plan.failure = refusal;
+      plans_[o].plan.why = why;
+      return refused(refusal, why);
+    }
+    const double simulated = data_->time - start;
+    const double settle = static_cast<int>(options_.settle_seconds / model_->opt.timestep) * model_->opt.timestep;
+    removed_[static_cast<size_t>(o)] = true;
+    ++removed_count_;
+    result.observation = Look(object.container, &result.info);
+    result.observation.free_space.push_back({object.container, was});
+    robot_at_ = look_placements_[static_cast<size_t>(object.container)];
+    // The executed duration: what the physics ran of the motion, and the drives charged but not simulated.
+    result.cost = driving + (simulated - settle);
+    result.info.motion_s = result.cost;
+    result.info.arm_planning_s = planning;
+    result.info.extras["arm_cost_estimate_s"] = estimate;  // what ActionCost said before the removal
   } else {
     const int o = action.object;
     std::string why;
@@ -468,8 +546,8 @@ StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warn
     ++removed_count_;
     result.observation = Look(object.container, &result.info);
     result.observation.free_space.push_back({object.container, was});
+    result.cost = ActionCost(action);
   }
-  result.cost = ActionCost(action);
   result.info.sim_time = data_->time;
   result.info.physics_unstable = warnings.Unstable();
   result.info.physics_warnings = warnings.Take();
@@ -500,6 +578,7 @@ class MujocoWorldFactory final : public WorldFactory {
             {"width", options_.width},
             {"height", options_.height},
             {"robot", !options_.robot_urdf.empty()},
+            {"removal", RemovalStrategyName(options_.removal)},
             {"mujoco", mj_versionString()},
             {"rendering", ThreadRenderingInfo().ToJson()}};  // what renders here; every thread chooses alike
   }
@@ -516,7 +595,22 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   MujocoWorldOptions options;
   block.ExpectOnlyKeys({"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
                         "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts",
-                        "floor_height"});
+                        "floor_height", "removal", "arm", "arm_planner", "arm_planner_params", "arm_time_limit"});
+  if (block.Has("removal") && !ParseRemovalStrategy(block["removal"].AsString(), &options.removal)) {
+    block["removal"].Fail("unknown removal \"" + block["removal"].AsString() + "\" (scripted, pr2-arm)");
+  }
+  options.arm.source = suite_path;
+  if (block.Has("arm")) options.arm.side = block["arm"].AsString();
+  if (block.Has("arm_planner")) options.arm.planner.planner = block["arm_planner"].AsString();
+  if (block.Has("arm_time_limit")) options.arm.planner.time_limit = block["arm_time_limit"].AsFiniteDouble();
+  if (block.Has("arm_planner_params")) {
+    const JsonField params = block["arm_planner_params"];
+    if (!params.value().is_object()) params.Fail("must be an object of OMPL parameter names and values");
+    for (const auto& [name, value] : params.value().items()) {
+      // OMPL takes every parameter as text; numbers and booleans are written as JSON spells them.
+      options.arm.planner.params[name] = value.is_string() ? value.get<std::string>() : value.dump();
+    }
+  }
   // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
   const std::filesystem::path dir = std::filesystem::path(suite_path).parent_path();
   for (const auto& [key, path] : {std::pair{"robot_urdf", &options.robot_urdf},
@@ -540,6 +634,19 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   }
   std::string error, field;
   if (!options.IsValid(&error, &field)) JsonField(block.value(), block.source(), block.path() + "." + field).Fail(error);
+  if (options.removal == RemovalStrategy::kPr2Arm) {
+    // The planner's parameters checked now against what it declares, not in the first trial.
+    try {
+      const ArmChain chain = ReadArmChain(options.robot_urdf, "torso_lift_link", options.arm.side + "_gripper_tool_frame");
+      JointSpacePlanner(chain, [](const Eigen::VectorXd&) { return true; }, options.arm.planner, suite_path);
+    } catch (const InputError& e) {
+      if (e.source() != suite_path) throw;  // the URDF's own error names the URDF
+      const std::string prefix = suite_path + ": " + e.field() + ": ";
+      const std::string problem = std::string(e.what()).substr(std::min(prefix.size(), std::string(e.what()).size()));
+      const std::string key = e.field().rfind("params.", 0) == 0 ? "arm_planner_" + e.field() : "arm_" + e.field();
+      throw InputError(suite_path, block.path() + "." + key, problem);
+    }
+  }
   return options;
 }
 

@@ -28,11 +28,13 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "env/domain.h"
+#include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/offscreen_renderer.h"
 #include "env/mujoco/scene_mjcf.h"
@@ -56,6 +58,17 @@ constexpr double kScriptedLiftSpeed = 0.1, kScriptedSlideSpeed = 0.5;
 std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
                                                    double opening_y);
 
+// How a removal is carried out. kScripted: the object slides out along ScriptedRemovalPath (fast suites). kPr2Arm:
+// the PR2's arm takes it out (env/mujoco/arm_removal.cc): the robot's geoms collide, removals are planned with OMPL
+// and executed with the physics running, and costs are the seconds the robot moves.
+enum class RemovalStrategy { kScripted, kPr2Arm };
+const char* RemovalStrategyName(RemovalStrategy strategy);  // "scripted", "pr2-arm"
+bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy);
+
+// The PR2's speeds where its URDF states none: the base drives at kBaseSpeed, and backs out of a cupboard at
+// kBaseRetreatSpeed holding what it took.
+constexpr double kBaseSpeed = 0.5, kBaseRetreatSpeed = 0.25;  // m/s
+
 struct MujocoWorldOptions {
   int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)
   int min_pixels = 30;            // visible pixels for a detection
@@ -75,7 +88,11 @@ struct MujocoWorldOptions {
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
   double confusion_rate = 0.0;
   int max_contacts = 0;           // MuJoCo's contact buffer; 0 = sized by the number of objects
-  CostModel cost_model = CostModel::kUnit;
+  CostModel cost_model = CostModel::kUnit;  // kScripted only: pr2-arm removals cost the seconds they take
+  RemovalStrategy removal = RemovalStrategy::kScripted;
+  // kPr2Arm: the arm that removes ("r" or "l"), its planner (suite keys arm_planner, arm_planner_params,
+  // arm_time_limit) and the IK, collision and timing settings of ArmOptions (its urdf is robot_urdf).
+  ArmOptions arm;
   // field (optional) gets the name of the offending option, as a suite's "mujoco" block spells it.
   bool IsValid(std::string* error, std::string* field = nullptr) const;
 };
@@ -98,6 +115,11 @@ class MujocoWorld final : public World {
   int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
   const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   StepResult Step(const Action& action) override;
+  // kScripted: removals as the cost model says, looks free. kPr2Arm: the seconds the robot will move: for a look
+  // the base's drive, the torso and the head (URDF speeds); for a removal the drive to where it stands, the planned
+  // arm motions, the retreat, the carry to the side table and back, and the drive to look again. A removal's plan is
+  // made here if needed and kept for Step until a removal changes the scene; an object the arm cannot take out
+  // costs +infinity.
   double ActionCost(const Action& action) const override;
   std::vector<int> RemovableObjects(int container) const override;
   // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
@@ -123,8 +145,12 @@ class MujocoWorld final : public World {
   // The camera that shows container c: the robot's head camera (where the world last posed the robot), or the
   // fixed camera of c without a robot.
   int ViewCamera(int container) const { return robot_camera_ >= 0 ? robot_camera_ : container; }
-  // For tests that break the physics on purpose (e.g. a NaN velocity).
+  // For tests that break the physics on purpose (e.g. a NaN velocity), or move fixed bodies into an arm's way.
   mjData* mutable_data() { return data_.get(); }
+  mjModel* mutable_model() { return model_.get(); }
+  // pr2-arm worlds: the plan Step would carry out to remove object o (a seen, not removed object), made now if the
+  // scene changed since it was last asked for (as ActionCost does).
+  const RemovalPlan& ArmPlan(int o) const { return PlanFor(o); }
   // Advances the physics by n steps, handing each to the frame listener.
   void Simulate(int steps);
 
@@ -149,11 +175,38 @@ class MujocoWorld final : public World {
   // Slides object o out of its cupboard's opening, then puts it down on the side table; returns how far any other
   // object moved meanwhile (metres).
   double CarryOut(int o);
+  // Puts object o down at the next side-table slot, at rest, turned as quat says, its centre above_floor above the
+  // table top (as high as it stood above its cupboard's floor).
+  void PutOnSideTable(int o, double above_floor, const Eigen::Vector4d& quat);
   int ReportedType(int object);
   int PoseRobotToLookAt(int container);  // returns the camera id to render
   // After the state changed by hand: everything derived (mj_forward), or in a view-only world what rendering needs.
   void UpdateDerived();
   void SetJoint(const char* name, double value);
+
+  // pr2-arm removals (env/mujoco/arm_removal.cc). Where the robot's base, torso and head stand: the durations of
+  // its moves are worked out from these.
+  struct RobotPlacement {
+    double x = 0.0, y = 0.0, torso = 0.0, head_pan = 0.0, head_tilt = 0.0;
+  };
+  void SetUpArm();                           // from the constructor: bindings, collision bits, look placements
+  RobotPlacement PlacementNow() const;       // as data_ has the robot
+  double TravelSeconds(const RobotPlacement& from, const RobotPlacement& to) const;
+  // Object o's removal plan for the scene as it is (made on first use, kept until a removal changes the scene).
+  const RemovalPlan& PlanFor(int o) const;
+  // What carrying out `plan` takes, in seconds, from where the robot stands now to looking into o's cupboard again:
+  // the planned (simulated) motions plus ArmDrivingSeconds, the moves that are charged but not simulated.
+  double ArmRemovalSeconds(int o, const RemovalPlan& plan) const;
+  double ArmDrivingSeconds(int o, const RemovalPlan& plan) const;
+  // Carries out object o's plan. On a failure (kDropped, kArmCollision) the world is put back as it was and *why
+  // says what happened.
+  Refusal ArmRemove(int o, const RemovalPlan& plan, std::string* why, double* disturbance);
+  // Runs the arm along t (the robot driven, the physics stepping); false and *why when it hits something fixed.
+  bool RunArm(const Trajectory& t, std::string* why);
+  bool ArmHitsFixed(std::string* why) const;
+  void DriveRobot();  // before every physics step of an arm removal: the robot's joints where the motion has them
+  // The object moving with the tool from now on (-1: none), its contacts with the robot off.
+  void Carry(int o);
 
   const Domain& domain_;
   MujocoWorldOptions options_;
@@ -182,6 +235,29 @@ class MujocoWorld final : public World {
   int camera_ = -1;  // of the last render
   int removed_count_ = 0;
   FrameListener* listener_ = nullptr;
+  uint64_t seed_ = 0;
+
+  // pr2-arm state.
+  std::unique_ptr<ArmManipulator> arm_;
+  struct CachedPlan {
+    int scene = -1;  // removed_count_ when it was made
+    RemovalPlan plan;
+    Eigen::Vector3d object_at = Eigen::Vector3d::Zero();  // where the object stood (world frame)
+  };
+  mutable std::map<int, CachedPlan> plans_;  // by object
+  mutable double arm_planning_pending_ = 0.0;  // planning seconds not yet reported by a step
+  std::vector<RobotPlacement> look_placements_;  // by container
+  RobotPlacement robot_at_;                      // where the last action left the robot
+  double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;  // the URDF's velocity limits
+  std::vector<int> robot_qpos_, robot_dof_;  // every robot joint (all joints but the objects' free ones)
+  std::vector<int> robot_actuator_;          // by robot joint: its position servo, or -1
+  std::vector<uint8_t> robot_geom_;          // by geom
+  bool driving_ = false;
+  std::vector<double> drive_qpos_, drive_qvel_;  // by robot joint, while driving_
+  int carried_ = -1;
+  Eigen::Vector3d carried_pos_ = Eigen::Vector3d::Zero();  // in the tool frame
+  Eigen::Vector4d carried_quat_ = Eigen::Vector4d(1, 0, 0, 0);
+  MjDataPtr undo_;  // the state before an arm removal, put back if it fails
 };
 
 // "mujoco": suites give a "mujoco" block (docs/formats.md); "cost_model" is honoured. Loads the catalog's object

@@ -88,7 +88,7 @@ bool ArmCollisionChecker::Valid(const Eigen::VectorXd& q) {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
-    if (b1 == ignored_body_ || b2 == ignored_body_) continue;
+    if ((b1 == touched_body_ || b2 == touched_body_) && c.dist > -kTouchPenetration) continue;
     if (!moving_body_[static_cast<size_t>(b1)] && !moving_body_[static_cast<size_t>(b2)]) continue;
     // The held object starts where it rested, on the floor board and touching its neighbours: only a real
     // penetration of it counts.

@@ -20,6 +20,8 @@
 
 namespace rummage {
 
+constexpr double kTouchPenetration = 0.005;  // metres
+
 class ArmCollisionChecker {
  public:
   ArmCollisionChecker(const mjModel* world, const ArmInModel& arm, double clearance = 0.005);
@@ -31,8 +33,10 @@ class ArmCollisionChecker {
   void Hold(int body, const mjData* world);
   void Release();
   int held() const { return held_body_; }
-  // Contacts with this body are not collisions (the object the gripper is about to touch); -1: none.
-  void Ignore(int body) { ignored_body_ = body; }
+  // The body the gripper is about to touch (-1: none): contacts with it count only when the arm would sink more
+  // than kTouchPenetration into it. A face grasp's finger tips press 3 mm into the front face; fingers that would
+  // cut through the object's sides (a straddle too tight for it) still collide.
+  void Touch(int body) { touched_body_ = body; }
 
   bool Valid(const Eigen::VectorXd& q);
   long checks() const { return checks_; }
@@ -50,7 +54,7 @@ class ArmCollisionChecker {
   MjModelPtr model_;
   MjDataPtr data_;
   std::vector<uint8_t> moving_body_;  // bodies the arm moves (and the held one)
-  int held_body_ = -1, held_qpos_ = -1, ignored_body_ = -1;
+  int held_body_ = -1, held_qpos_ = -1, touched_body_ = -1;
   Eigen::Vector3d held_pos_ = Eigen::Vector3d::Zero();   // in the tool frame
   Eigen::Vector4d held_quat_ = Eigen::Vector4d(1, 0, 0, 0);
   std::vector<int> geom_contype_, geom_conaffinity_;     // of the copy, with nothing held

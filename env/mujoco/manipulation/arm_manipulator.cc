@@ -71,6 +71,8 @@ ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
   base_yaw_ = Joint(world, "base_yaw", options_.source);
   torso_ = Joint(world, "torso_lift_joint", options_.source);
   torso_max_ = world->jnt_range[2 * torso_ + 1];
+  head_pan_ = mj_name2id(world, mjOBJ_JOINT, "head_pan_joint");
+  head_tilt_ = mj_name2id(world, mjOBJ_JOINT, "head_tilt_joint");
   home_ = Tucked(arm().chain, options_.side == "l" ? 1.0 : -1.0);
   // Each finger travels finger_open from the middle; the fingers are 1 cm thick.
   finger_gap_ = 2.0 * arm().finger_open - 0.01;
@@ -80,12 +82,22 @@ ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
 
 void ArmManipulator::SetStand(mjData* d, const StandPose& stand, bool ctrl) const {
   const mjModel* m = checker_.model();
-  const std::pair<int, double> joints[] = {{base_x_, stand.x}, {base_y_, stand.y}, {base_yaw_, stand.yaw}, {torso_, stand.torso}};
+  const std::pair<int, double> joints[] = {{base_x_, stand.x},         {base_y_, stand.y},
+                                           {base_yaw_, stand.yaw},     {torso_, stand.torso},
+                                           {head_pan_, kRemovalHeadPan}, {head_tilt_, kRemovalHeadTilt}};
   for (const auto& [joint, value] : joints) {
+    if (joint < 0) continue;
     d->qpos[m->jnt_qposadr[joint]] = value;
     if (!ctrl) continue;
     const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, mj_id2name(m, mjOBJ_JOINT, joint));
     if (actuator >= 0) d->ctrl[actuator] = value;
+  }
+}
+
+void ArmManipulator::SetFingers(mjData* d, double opening, bool ctrl) const {
+  for (size_t i = 0; i < arm().finger_qpos.size(); ++i) {
+    d->qpos[arm().finger_qpos[i]] = opening;
+    if (ctrl) d->ctrl[arm().finger_actuator[i]] = opening;
   }
 }
 
@@ -96,15 +108,20 @@ Trajectory ArmManipulator::Timed(const std::vector<Eigen::VectorXd>& waypoints) 
 
 std::vector<StandPose> ArmManipulator::Stands(const Box3& box, const Eigen::Vector3d& interior_min) const {
   // Facing the opening (+y); the arm's shoulder (0.188 m to the side of the base centre) in line with the object
-  // or a little inside; the base 0.38-0.55 m back from the opening (its front edge is 0.325 m ahead of its
+  // or a little inside; the base at least 0.40 m back from the opening (its front edge is 0.325 m ahead of its
   // centre); the shoulder (0.79 m up with the torso down) about 12 cm above the interior floor, so that the arm can
   // reach in level above the floor board, or as near that as the torso goes.
   const double side = options_.side == "l" ? -1.0 : 1.0;  // facing +y, the right arm is at +x
   const double cx = 0.5 * (box.min[0] + box.max[0]);
+  // The set-back: the base's centre about 0.6 m behind the object's front face, where the arm reaches forward
+  // without folding into the torso, and 0.1 m either side of that; never nearer the opening than 0.40 m.
+  const double preferred = std::max(0.40, 0.60 - (box.min[1] - interior_min.y()));
+  std::vector<double> backs{preferred, preferred + 0.10};
+  if (preferred - 0.10 >= 0.40 - 1e-9) backs.push_back(preferred - 0.10);
   std::vector<StandPose> stands;
   for (const double above : {0.12, 0.20}) {
     const double torso = std::clamp(interior_min.z() + above - 0.79, 0.0, torso_max_);
-    for (const double back : {0.40, 0.50}) {
+    for (const double back : backs) {
       for (const double lateral : {0.188, 0.10, 0.28}) {
         stands.push_back({cx - side * lateral, interior_min.y() - back, M_PI / 2, torso});
       }
@@ -161,7 +178,7 @@ std::vector<Eigen::VectorXd> ArmManipulator::Line(const Eigen::VectorXd& q, cons
 PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
                                     const Eigen::VectorXd& to, uint64_t seed) {
   checker_.Release();
-  checker_.Ignore(-1);
+  checker_.Touch(-1);
   checker_.SyncScene(world);
   SetStand(checker_.data(), stand);
   return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
@@ -191,27 +208,30 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
     checker_.Release();
     checker_.SyncScene(world);
     SetStand(d, stand);
-    checker_.Ignore(-1);
+    checker_.Touch(-1);
     if (!checker_.Valid(home_)) continue;  // the tucked arm must fit where the robot stands
     reached(1);
     for (const Grasp& g : grasps) {
-      // The grasp itself touches the object: ignore it there and on the approach.
-      checker_.Ignore(body);
+      // Open to straddle the object; closed to press on its face (open fingers would reach past it into its
+      // neighbours, which stand 1 mm away).
+      SetFingers(d, g.opening);
+      // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
+      checker_.Touch(body);
       const IkResult at = SolveIk(m, d, arm(), g.grasp, seeds, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
       if (!at.ok) continue;
       reached(2);
-      checker_.Ignore(-1);
+      checker_.Touch(-1);
       const IkResult before = SolveIk(m, d, arm(), g.pregrasp, {at.q}, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
       if (!before.ok) continue;
       reached(3);
-      checker_.Ignore(body);
+      checker_.Touch(body);
       std::vector<Eigen::VectorXd> approach = Line(before.q, g.grasp, 8);
       if (approach.empty()) continue;
       reached(4);
       // Holding it: up by at most 1 cm (within the headroom), then straight out along -y.
       arm().Set(d, approach.back());
       mj_kinematics(m, d);
-      checker_.Ignore(-1);
+      checker_.Touch(-1);
       checker_.Hold(body, d);
       ToolPose lifted = ToolPoseIn(d, arm());
       lifted.position.z() += std::clamp(headroom - 0.002, 0.0, 0.01);
@@ -243,8 +263,22 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
         plan.why = std::string("no path from the tucked arm to the grasp (") + PlanStatusName(path.status) + ")";
         continue;
       }
+      // Back to the tucked arm once the object is put down: the base backed up, the object gone from the scene.
+      checker_.SyncScene(world);
+      StandPose behind = stand;
+      behind.y -= retreat;
+      SetStand(d, behind);
+      const int object_qpos = m->jnt_qposadr[m->body_jntadr[body]];
+      d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
+      const PlanResult home = planner_->Plan(out.back(), home_, seed + 1);
+      if (!home.ok()) {
+        plan.failure = Refusal::kNoPath;
+        plan.why = std::string("no path from the emptied hand back to the tucked arm (") + PlanStatusName(home.status) + ")";
+        continue;
+      }
       plan.failure = Refusal::kNone;
       plan.why.clear();
+      plan.to_home = home.waypoints;
       plan.to_pregrasp = path.waypoints;
       plan.approach = std::move(approach);
       plan.lift = std::move(out);

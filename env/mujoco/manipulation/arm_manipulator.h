@@ -48,6 +48,8 @@ struct RemovalPlan {
   std::vector<Eigen::VectorXd> to_pregrasp, approach, lift;
   // Then the base backs up this far (metres, -y), the arm held still, until the object is 3 cm out of the opening.
   double base_retreat = 0.0;
+  // Once the object is put down, the arm goes from lift.back() to the tucked arm (OMPL), the base still backed up.
+  std::vector<Eigen::VectorXd> to_home;
   double planning_seconds = 0.0;  // wall time, all of it (IK, checks, OMPL)
   bool ok() const { return failure == Refusal::kNone; }
 };
@@ -74,8 +76,12 @@ class ArmManipulator {
                       const Eigen::VectorXd& to, uint64_t seed);
   // The time-parameterised trajectory through waypoints (the URDF's velocity limits, options' acceleration).
   Trajectory Timed(const std::vector<Eigen::VectorXd>& waypoints) const;
-  // Poses the robot's base and torso in d (qpos; with ctrl, the servos' targets too).
+  // Poses the robot for a removal in d: its base, torso and head (kRemovalHeadPan/Tilt) (qpos; with ctrl, the
+  // servos' targets too).
   void SetStand(mjData* d, const StandPose& stand, bool ctrl = false) const;
+  // The gripper: each finger `opening` from the middle (0: closed, arm().finger_open: open). A plan's grasp is
+  // checked open when it straddles the object, closed otherwise.
+  void SetFingers(mjData* d, double opening, bool ctrl = false) const;
 
  private:
   // Straight tool line from q (at its tool pose) to `to`, by IK in `steps` steps, each segment checked; empty if
@@ -89,6 +95,7 @@ class ArmManipulator {
   std::unique_ptr<JointSpacePlanner> planner_;
   Eigen::VectorXd home_;
   int base_x_ = -1, base_y_ = -1, base_yaw_ = -1, torso_ = -1;  // joint ids
+  int head_pan_ = -1, head_tilt_ = -1;                           // joint ids; -1 for a robot without them
   double torso_max_ = 0.0;
   double finger_gap_ = 0.0;
 };

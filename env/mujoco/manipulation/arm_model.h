@@ -34,6 +34,9 @@ constexpr int kShoulderJoints = 3;
 // The PR2's tucked arms, in which it looks and drives (MujocoWorld) and every arm removal starts and ends: the
 // shoulder panned out to the side (left +, right -), the elbow folded.
 constexpr double kTuckedShoulderPan = 1.8, kTuckedElbowFlex = -2.0;
+// The head while an arm removal runs (planned and executed alike, so a plan does not depend on where the last look
+// turned the head): straight ahead, tilted down towards the opening.
+constexpr double kRemovalHeadPan = 0.0, kRemovalHeadTilt = 0.5;
 
 // Throws InputError(source, "joint <name>" / "link <name>", ...) when a joint or link of the chain, or an actuator
 // of a joint, is not in the model. robot_root: the robot's root body.

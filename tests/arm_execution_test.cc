@@ -1,0 +1,285 @@
+// The MuJoCo world's pr2-arm removals (env/mujoco/arm_removal.cc): the arm takes objects out onto the side table
+// with the physics running; its failures are refusals that leave the world as it was; costs are seconds and the
+// estimate matches what is executed; everything repeats by seed; bad suite options are refused by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "benchmark/runner/suite.h"
+#include "env/kitchen_domains.h"
+#include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/scene_mjcf.h"
+#include "env/shelf_sim/shelf_world.h"
+#include "planners/policy_registry.h"
+#include "tests/egl_fixture.h"
+#include "tests/test_helpers.h"
+
+namespace rummage {
+namespace {
+
+using testing::KitchenCatalog;
+using testing::KitchenObjects;
+const auto Type = testing::KitchenType;
+using ArmExecutionTest = testing::EglTest;
+
+// Cupboards at counter height, where the PR2's arm reaches in.
+MujocoWorldOptions ArmWorldOptions() {
+  MujocoWorldOptions options;
+  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  options.floor_height = 1.0;
+  options.removal = RemovalStrategy::kPr2Arm;
+  return options;
+}
+
+std::vector<double> Qpos(const MujocoWorld& world) {
+  return std::vector<double>(world.data()->qpos, world.data()->qpos + world.model()->nq);
+}
+
+void LookEverywhere(MujocoWorld& world) {
+  for (int c = 0; c < world.num_containers(); ++c) ASSERT_TRUE(world.Step(Action::Look(c)).ok);
+}
+
+bool ArmRefusal(Refusal r) {
+  return r == Refusal::kNoIk || r == Refusal::kNoPath || r == Refusal::kDropped || r == Refusal::kArmCollision;
+}
+
+// The half height of object o's domain box.
+double HalfHeight(const Domain& domain, int o) {
+  const Box3& box = domain.objects[static_cast<size_t>(o)].box;
+  return 0.5 * (box.max[2] - box.min[2]);
+}
+
+// Every removable object of a domain, in turn: those the arm takes out end up standing on their side-table slot;
+// the others stay where they were; the neighbours move by less than 2 cm; the cost is the executed seconds and
+// matches what ActionCost said before (the cached plan); a refused removal leaves every pose unchanged.
+TEST_F(ArmExecutionTest, TheArmTakesObjectsOutOntoTheSideTable) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(1, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+  world.Reset(11);
+  LookEverywhere(world);
+  int removed = 0, refused = 0;
+  for (int c = 0; c < world.num_containers() && removed < 3; ++c) {
+    for (int o : world.RemovableObjects(c)) {
+      if (removed >= 3) break;
+      const double estimate = world.ActionCost(Action::Remove(o));
+      const std::vector<double> before = Qpos(world);
+      const double time_before = world.data()->time;
+      const StepResult step = world.Step(Action::Remove(o));
+      if (!step.ok) {
+        ++refused;
+        std::cerr << "object " << o << ": " << RefusalName(step.info.refusal) << ": " << step.info.refusal_text << "\n";
+        EXPECT_TRUE(ArmRefusal(step.info.refusal)) << RefusalName(step.info.refusal);
+        EXPECT_FALSE(step.info.refusal_text.empty());
+        EXPECT_EQ(Qpos(world), before) << "a refused removal moved something";
+        EXPECT_EQ(world.data()->time, time_before);
+        EXPECT_FALSE(world.IsRemoved(o));
+        EXPECT_EQ(world.ActionCost(Action::Remove(o)), std::numeric_limits<double>::infinity());
+        continue;
+      }
+      ASSERT_TRUE(std::isfinite(estimate));
+      EXPECT_TRUE(world.IsRemoved(o));
+      EXPECT_GT(step.cost, 5.0);  // seconds: reaching in, backing out, carrying, tucking
+      EXPECT_EQ(step.info.motion_s, step.cost);
+      EXPECT_NEAR(step.cost, estimate, 1e-9) << "the estimate is the cached plan's own timing";
+      EXPECT_EQ(step.info.extras.at("arm_cost_estimate_s"), estimate);
+      EXPECT_GT(world.data()->time - time_before, 2.0);  // the motion was simulated
+      EXPECT_LT(step.info.disturbance_m, 0.02) << "object " << o;
+      // On its slot, upright, at rest.
+      const Eigen::Vector3d slot = SideTableSlot(removed);
+      const int q = world.model()->jnt_qposadr[world.model()->body_jntadr[mj_name2id(
+          world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())]];
+      const double* p = world.data()->qpos + q;
+      EXPECT_NEAR(p[0], slot.x(), 0.02);
+      EXPECT_NEAR(p[1], slot.y(), 0.02);
+      EXPECT_NEAR(p[2] - slot.z(), HalfHeight(domain, o), 0.02);
+      EXPECT_GT(1.0 - 2.0 * (p[4] * p[4] + p[5] * p[5]), 0.99);  // its z axis (quaternion w, x, y, z) still up
+      ++removed;
+    }
+  }
+  std::cerr << removed << " removed by the arm, " << refused << " refused\n";
+  EXPECT_GE(removed, 3);
+}
+
+// Each way an arm removal can fail is a typed refusal with a reason, and the world is unchanged afterwards.
+TEST_F(ArmExecutionTest, EachFailureKindIsARefusalThatLeavesTheWorldAsItWas) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(1, 4, Type("cup"));
+  const auto first_planned = [](MujocoWorld& world) {
+    for (int c = 0; c < world.num_containers(); ++c) {
+      for (int o : world.RemovableObjects(c)) {
+        if (world.ArmPlan(o).ok()) return o;
+      }
+    }
+    return -1;
+  };
+  const auto expect_refused = [](MujocoWorld& world, int o, Refusal kind, const char* text) {
+    const std::vector<double> before = Qpos(world);
+    const StepResult step = world.Step(Action::Remove(o));
+    EXPECT_FALSE(step.ok);
+    EXPECT_EQ(step.info.refusal, kind) << RefusalName(step.info.refusal) << ": " << step.info.refusal_text;
+    EXPECT_NE(step.info.refusal_text.find(text), std::string::npos) << step.info.refusal_text;
+    EXPECT_EQ(Qpos(world), before);
+    EXPECT_FALSE(world.IsRemoved(o));
+  };
+  {  // Out of reach: cupboards far above the arm.
+    MujocoWorldOptions high = ArmWorldOptions();
+    high.floor_height = 2.0;
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), high);
+    LookEverywhere(world);
+    const std::vector<int> removable = world.RemovableObjects(0);
+    ASSERT_FALSE(removable.empty());
+    expect_refused(world, removable[0], Refusal::kNoIk, "grasp");
+  }
+  {  // No time to plan a path.
+    MujocoWorldOptions hurried = ArmWorldOptions();
+    hurried.arm.planner.time_limit = 1e-7;
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), hurried);
+    LookEverywhere(world);
+    int o = -1;
+    for (int c = 0; c < world.num_containers() && o < 0; ++c) {
+      for (int candidate : world.RemovableObjects(c)) {
+        if (world.ArmPlan(candidate).failure == Refusal::kNoPath) {
+          o = candidate;
+          break;
+        }
+      }
+    }
+    ASSERT_GE(o, 0) << "no removal ran out of planning time";
+    expect_refused(world, o, Refusal::kNoPath, "path");
+  }
+  {  // The object is gone from where the removal was planned: the grasp closes on nothing.
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+    LookEverywhere(world);
+    const int o = first_planned(world);
+    ASSERT_GE(o, 0);
+    const int q = world.model()->jnt_qposadr[world.model()->body_jntadr[mj_name2id(
+        world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())]];
+    world.mutable_data()->qpos[q + 0] += 5.0;  // to the floor far beside the cupboards
+    world.mutable_data()->qpos[q + 2] = 0.1;
+    mj_forward(world.model(), world.mutable_data());
+    expect_refused(world, o, Refusal::kDropped, "before it could hold it");
+  }
+  {  // The side table moved into the arm's way.
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+    LookEverywhere(world);
+    const int o = first_planned(world);
+    ASSERT_GE(o, 0);
+    const RemovalPlan& plan = world.ArmPlan(o);
+    mjModel* m = world.mutable_model();
+    const int table = mj_name2id(m, mjOBJ_BODY, "side_table");
+    const int top = mj_name2id(m, mjOBJ_GEOM, "side_table_top");
+    ASSERT_GE(table, 0);
+    ASSERT_GE(top, 0);
+    const Eigen::Vector3d at = Eigen::Map<const Eigen::Vector3d>(world.data()->geom_xpos + 3 * top);
+    const Eigen::Vector3d shift = plan.grasp.pregrasp.position - at;
+    for (int a = 0; a < 3; ++a) m->body_pos[3 * table + a] += shift[a];
+    mj_forward(m, world.mutable_data());
+    expect_refused(world, o, Refusal::kArmCollision, "side_table");
+    for (int a = 0; a < 3; ++a) m->body_pos[3 * table + a] -= shift[a];
+  }
+}
+
+// The same seed gives the same removals, poses and costs, whether or not a policy asked ActionCost first.
+TEST_F(ArmExecutionTest, RemovalsRepeatBySeedWhateverWasAskedBefore) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(2, 4, Type("cup"));
+  const auto run = [&](bool ask_costs) {
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+    world.Reset(5);
+    LookEverywhere(world);
+    std::vector<double> costs;
+    for (int c = 0; c < world.num_containers() && costs.size() < 2; ++c) {
+      const std::vector<int> removable = world.RemovableObjects(c);
+      if (ask_costs) {  // as a cost-aware policy asks, here about this cupboard's objects and the next one's
+        for (int other : {c, (c + 1) % world.num_containers()}) {
+          for (int o : world.RemovableObjects(other)) world.ActionCost(Action::Remove(o));
+        }
+      }
+      for (int o : removable) {
+        const StepResult step = world.Step(Action::Remove(o));
+        costs.push_back(step.ok ? step.cost : -static_cast<double>(step.info.refusal));
+        if (step.ok) break;
+      }
+    }
+    std::vector<double> state = Qpos(world);
+    state.insert(state.end(), costs.begin(), costs.end());
+    state.push_back(world.data()->time);
+    return state;
+  };
+  const std::vector<double> plain = run(false);
+  EXPECT_EQ(run(false), plain);
+  EXPECT_EQ(run(true), plain);
+}
+
+// Looks cost the drive, the torso and the head: nothing to look where the robot already looks, more farther away.
+TEST_F(ArmExecutionTest, LooksCostTheRobotsTravel) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+  const StepResult first = world.Step(Action::Look(0));
+  ASSERT_TRUE(first.ok);
+  EXPECT_EQ(first.info.motion_s, first.cost);
+  EXPECT_EQ(world.ActionCost(Action::Look(0)), 0.0);
+  const double next = world.ActionCost(Action::Look(1)), far = world.ActionCost(Action::Look(3));
+  EXPECT_GT(next, 0.0);
+  EXPECT_GT(far, next);
+  const StepResult step = world.Step(Action::Look(1));
+  EXPECT_EQ(step.cost, next);
+  // A scripted world's looks are free and its removals follow the cost model.
+  MujocoWorldOptions scripted = ArmWorldOptions();
+  scripted.removal = RemovalStrategy::kScripted;
+  MujocoWorld plain(domain, KitchenCatalog(), KitchenObjects(), scripted);
+  EXPECT_EQ(plain.ActionCost(Action::Look(3)), 0.0);
+  EXPECT_EQ(plain.ActionCost(Action::Remove(0)), 1.0);
+}
+
+std::string SuiteWith(const std::string& mujoco_extra) {
+  return R"({"name": "arm", "version": 1, "world": "mujoco", "catalog": ")" +
+         testing::SourcePath("models/objects/catalog.json") +
+         R"(", "generator": {"name": "kitchen", "containers": 4, "training_containers": 9},
+    "mujoco": {"robot_urdf": ")" + testing::SourcePath("models/robots/pr2/pr2.urdf") + R"(", "robot_extras": ")" +
+         testing::SourcePath("models/robots/pr2/pr2_mjcf.json") + R"(")" + mujoco_extra + R"(},
+    "policies": [{"name": "systematic"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})";
+}
+
+TEST_F(ArmExecutionTest, BadArmSuiteOptionsAreRefusedWithFileAndField) {
+  PolicyRegistry policies;
+  RegisterBuiltinPolicies(policies);
+  WorldRegistry worlds;
+  RegisterShelfWorld(worlds);
+  RegisterMujocoWorld(worlds);
+  const auto load = [&](const std::string& extra) {
+    const std::string path = testing::WriteTempFile("arm_suite.json", SuiteWith(extra));
+    return [&policies, &worlds, path] { LoadSuite(path, policies, worlds); };
+  };
+  const std::string file = "arm_suite.json";
+  testing::ExpectInputError(load(R"(, "removal": "teleport")"), {file, "mujoco.removal", "unknown removal \"teleport\""});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm": "middle")"), {file, "mujoco.arm", "\"r\" or \"l\""});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner": "teleport")"),
+                            {file, "mujoco.arm_planner", "unknown planner 'teleport'"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_time_limit": 0)"), {file, "mujoco.arm_time_limit"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"nope": 1})"),
+                            {file, "mujoco.arm_planner_params.nope"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"range": "fast"})"),
+                            {file, "mujoco.arm_planner_params.range", "fast"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": [1])"),
+                            {file, "mujoco.arm_planner_params", "must be an object"});
+  // A good one loads.
+  const std::string good = testing::WriteTempFile(
+      "arm_suite_good.json", SuiteWith(R"(, "removal": "pr2-arm", "arm_planner": "rrt", "arm_planner_params": {"range": 0.4})"));
+  EXPECT_NO_THROW(LoadSuite(good, policies, worlds));
+  // Without a robot there is no arm.
+  const std::string bare = testing::WriteTempFile(
+      "arm_suite_bare.json",
+      R"({"name": "arm", "version": 1, "world": "mujoco", "catalog": ")" + testing::SourcePath("models/objects/catalog.json") +
+          R"(", "generator": {"name": "kitchen", "containers": 4, "training_containers": 9}, "mujoco": {"removal": "pr2-arm"},
+          "policies": [{"name": "systematic"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})");
+  testing::ExpectInputError([&] { LoadSuite(bare, policies, worlds); }, {"arm_suite_bare.json", "mujoco.removal", "need the robot"});
+}
+
+}  // namespace
+}  // namespace rummage
