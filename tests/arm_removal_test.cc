@@ -171,6 +171,7 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
       check.Release();
       check.SyncScene(world.data());
       replay.SetStand(check.data(), plan.stand);
+      replay.SetFingers(check.data(), plan.grasp.opening);  // the gripper as the removal has it
       const auto replayed = [&](const std::vector<Eigen::VectorXd>& path, const char* what) {
         for (size_t k = 0; k + 1 < path.size(); ++k) {
           for (int i = 0; i <= 50; ++i) {

@@ -25,6 +25,12 @@
 // step per kind; a bad qpos/qvel/qacc marks the step physics_unstable. A missed object still blocks removals behind
 // it (the truth decides what can be pulled out; Step refuses with Refusal::kBlocked); looking again may detect it.
 // Removal costs follow the suite's cost model, as in the shelf world; looks are free.
+//
+// With removal kPr2Arm (env/mujoco/arm_removal.cc) the PR2's arm does the removals instead of the script: the
+// robot's geoms collide, each removal is planned (ArmManipulator: stand, grasp, IK, approach, lift, retreat, OMPL
+// paths) and carried out with the physics running, and every action costs the seconds the robot moves. Step's
+// info then also has motion_s and arm_planning_s, and the arm's failures are the refusals kNoIk, kNoPath, kDropped
+// and kArmCollision.
 #pragma once
 
 #include <array>

@@ -33,6 +33,8 @@ IkResult SolveIk(const mjModel* m, mjData* d, const ArmInModel& arm, const ToolP
   std::vector<mjtNum> jacp(static_cast<size_t>(3 * m->nv)), jacr(static_cast<size_t>(3 * m->nv));
   for (const Eigen::VectorXd& seed : seeds) {
     Eigen::VectorXd q = arm.chain.Clamp(seed);
+    double seed_best = INFINITY;
+    int stalled = 0;
     for (int it = 0; it <= settings.iterations; ++it) {
       arm.Set(d, q);
       mj_kinematics(m, d);
@@ -47,6 +49,14 @@ IkResult SolveIk(const mjModel* m, mjData* d, const ArmInModel& arm, const ToolP
       }
       if (pe + ae < best.position_error + best.angle_error) best = {false, q, pe, ae};
       if (it == settings.iterations) break;
+      // A seed whose error stopped falling (against a joint limit, or at a local minimum) will not get there: the
+      // next seed. Most of a failing removal plan's time was spent finishing such seeds.
+      if (pe + ae < 0.99 * seed_best) {
+        seed_best = pe + ae;
+        stalled = 0;
+      } else if (++stalled >= settings.stall_iterations) {
+        break;
+      }
       mj_comPos(m, d);  // the Jacobians read cdof
       mj_jacBody(m, d, jacp.data(), jacr.data(), arm.tool_body);
       Eigen::Matrix<double, 6, Eigen::Dynamic> j(6, n);

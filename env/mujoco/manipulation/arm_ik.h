@@ -24,6 +24,7 @@ struct IkSettings {
   double position_tolerance = 1e-3; // metres
   double angle_tolerance = 0.01;    // radians
   double max_step = 0.2;            // radians per joint per iteration
+  int stall_iterations = 15;        // a seed is given up after this many iterations without 1 % less error
 };
 
 struct IkResult {

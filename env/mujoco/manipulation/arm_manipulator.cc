@@ -253,8 +253,9 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       checker_.Release();
       if (!clear) continue;
       // Tucked -> pregrasp, the object an obstacle.
-      checker_.SyncScene(world);
+      checker_.SyncScene(world);  // (the world's gripper: set it as this grasp has it again)
       SetStand(d, stand);
+      SetFingers(d, g.opening);
       const PlanResult path = planner_->Plan(home_, before.q, seed);
       plan.stand = stand;
       plan.grasp = g;
@@ -268,6 +269,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       StandPose behind = stand;
       behind.y -= retreat;
       SetStand(d, behind);
+      SetFingers(d, g.opening);
       const int object_qpos = m->jnt_qposadr[m->body_jntadr[body]];
       d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
       const PlanResult home = planner_->Plan(out.back(), home_, seed + 1);
