@@ -26,9 +26,7 @@ using ArmExecutionTest = testing::EglTest;
 
 // Cupboards at counter height, where the PR2's arm reaches in.
 MujocoWorldOptions ArmWorldOptions() {
-  MujocoWorldOptions options;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
+  MujocoWorldOptions options = testing::Pr2WorldOptions();
   options.floor_height = 1.0;
   options.removal = RemovalStrategy::kPr2Arm;
   return options;

@@ -20,12 +20,7 @@ using testing::KitchenObjects;
 const auto Type = testing::KitchenType;
 using ArmRemovalTest = testing::EglTest;
 
-MujocoWorldOptions Pr2Options() {
-  MujocoWorldOptions options;
-  options.robot_urdf = testing::SourcePath("models/robots/pr2/pr2.urdf");
-  options.robot_extras = testing::SourcePath("models/robots/pr2/pr2_mjcf.json");
-  return options;
-}
+MujocoWorldOptions Pr2Options() { return testing::Pr2WorldOptions(); }
 
 ArmOptions Arm() {
   ArmOptions options;

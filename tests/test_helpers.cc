@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "env/mujoco/mujoco_world.h"
+
 #include "core/error.h"
 #include "inference/prior_fit.h"
 
@@ -114,6 +116,13 @@ std::vector<int> SeenIds(const Observation& observation) {
 const ObjectLibrary& KitchenObjects() {
   static const ObjectLibrary objects = ObjectLibrary::Load(KitchenCatalog(), SourcePath("models/objects/catalog.json"));
   return objects;
+}
+
+MujocoWorldOptions Pr2WorldOptions() {
+  MujocoWorldOptions options;
+  options.robot_urdf = SourcePath("models/robots/pr2/pr2.urdf");
+  options.robot_extras = SourcePath("models/robots/pr2/pr2_mjcf.json");
+  return options;
 }
 
 }  // namespace rummage::testing

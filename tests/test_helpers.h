@@ -13,6 +13,10 @@
 #include "inference/catalog.h"
 #include "inference/composition_prior.h"
 
+namespace rummage {
+struct MujocoWorldOptions;  // env/mujoco/mujoco_world.h
+}  // namespace rummage
+
 namespace rummage::testing {
 
 // A random well-conditioned prior over `types` types: mu in [-1, 1], Sigma = A A^T / d + 0.3 I.
@@ -44,5 +48,7 @@ std::vector<int> SeenIds(const Observation& observation);
 
 // The shipped catalog's MJCF object assets.
 const ObjectLibrary& KitchenObjects();
+// A MuJoCo world with the PR2 (the repository's URDF and MJCF extras), everything else at its defaults.
+MujocoWorldOptions Pr2WorldOptions();
 
 }  // namespace rummage::testing

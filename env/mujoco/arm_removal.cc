@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/error.h"
 #include "env/mujoco/mujoco_world.h"
@@ -105,6 +106,12 @@ void MujocoWorld::SetUpArm() {
     robot_dof_.push_back(m->jnt_dofadr[j]);
     robot_actuator_.push_back(mj_name2id(m, mjOBJ_ACTUATOR, mj_id2name(m, mjOBJ_JOINT, j)));
   }
+  const auto drive_index = [&](int qpos) {
+    return static_cast<size_t>(std::find(robot_qpos_.begin(), robot_qpos_.end(), qpos) - robot_qpos_.begin());
+  };
+  for (int qpos : arm_->arm().qpos) arm_drive_index_.push_back(drive_index(qpos));
+  for (int qpos : arm_->arm().finger_qpos) finger_drive_index_.push_back(drive_index(qpos));
+  base_y_drive_index_ = drive_index(m->jnt_qposadr[JointId(m, "base_y")]);
   // The torso's and the head's speeds, as the URDF states them.
   const auto urdf = LoadCheckedUrdf(options_.robot_urdf);
   const auto speed = [&](const char* name, double* value) {
@@ -247,11 +254,9 @@ bool MujocoWorld::RunArm(const Trajectory& t, std::string* why) {
   for (int k = 1; k <= steps; ++k) {
     const Eigen::VectorXd q = t.Position(k * dt), qd = t.Velocity(k * dt);
     for (int i = 0; i < arm.chain.dof(); ++i) {
-      for (size_t j = 0; j < robot_qpos_.size(); ++j) {
-        if (robot_qpos_[j] != arm.qpos[static_cast<size_t>(i)]) continue;
-        drive_qpos_[j] = q[i];
-        drive_qvel_[j] = qd[i];
-      }
+      const size_t j = arm_drive_index_[static_cast<size_t>(i)];
+      drive_qpos_[j] = q[i];
+      drive_qvel_[j] = qd[i];
     }
     StepPhysics();
     if (ArmHitsFixed(why)) return false;
@@ -304,10 +309,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   if (plan.grasp.straddle) {  // the fingers close on its sides, stopping 2 mm short of pressing into them
     const Box3 box = CurrentBox(o);
     const double closed = std::min(arm_->arm().finger_open, 0.5 * (box.max[0] - box.min[0]) + kFingerHalfWidth + 0.002);
-    std::vector<size_t> fingers;
-    for (int finger : arm_->arm().finger_qpos) {
-      fingers.push_back(static_cast<size_t>(std::find(robot_qpos_.begin(), robot_qpos_.end(), finger) - robot_qpos_.begin()));
-    }
+    const std::vector<size_t>& fingers = finger_drive_index_;
     const int steps = StepsFor(kCloseSeconds, model_->opt.timestep);
     const double from = plan.grasp.opening;
     for (size_t j = 0; j < drive_qvel_.size(); ++j) drive_qvel_[j] = 0.0;
@@ -324,9 +326,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   if (!RunArm(arm_->Timed(plan.lift), &hit)) return fail(Refusal::kArmCollision, "lifting, " + hit);
   // Out of the opening: the base backs up, the arm holding the object still.
   const double dt = model_->opt.timestep;
-  const int base_y = JointId(model_.get(), "base_y");
-  const size_t y = static_cast<size_t>(std::find(robot_qpos_.begin(), robot_qpos_.end(), model_->jnt_qposadr[base_y]) -
-                                       robot_qpos_.begin());
+  const size_t y = base_y_drive_index_;
   const double y0 = drive_qpos_[y];
   const int steps = StepsFor(plan.base_retreat / kBaseRetreatSpeed, dt);
   drive_qvel_[y] = -kBaseRetreatSpeed;
@@ -348,6 +348,36 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
     *disturbance = std::max(*disturbance, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
   }
   return Refusal::kNone;
+}
+
+bool MujocoWorld::ArmRemovalStep(int o, StepResult* result) {
+  const RemovalPlan& plan = PlanFor(o);
+  const double planning = std::exchange(arm_planning_pending_, 0.0);
+  const auto refuse = [&](Refusal kind, const std::string& text) {
+    *result = StepResult::Refused(kind, "remove: " + text);
+    result->info.arm_planning_s = planning;
+    result->info.sim_time = data_->time;
+    return false;
+  };
+  if (!plan.ok()) return refuse(plan.failure, plan.why);
+  const double estimate = ArmRemovalSeconds(o, plan), driving = ArmDrivingSeconds(o, plan);
+  const double start = data_->time;
+  std::string why;
+  const Refusal refusal = ArmRemove(o, plan, &why, &result->info.disturbance_m);
+  if (refusal != Refusal::kNone) {
+    // The same scene gives the same plan and the same failure: it is kept, so asking again is refused at once.
+    plans_[o].plan.failure = refusal;
+    plans_[o].plan.why = why;
+    return refuse(refusal, why);
+  }
+  const double dt = model_->opt.timestep;
+  const double settle = static_cast<int>(options_.settle_seconds / dt) * dt;
+  // The executed duration: what the physics ran of the motion, and the drives charged but not simulated.
+  result->cost = driving + (data_->time - start - settle);
+  result->info.motion_s = result->cost;
+  result->info.arm_planning_s = planning;
+  result->info.extras["arm_cost_estimate_s"] = estimate;  // what ActionCost said before the removal
+  return true;
 }
 
 }  // namespace rummage

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <limits>
 #include <tuple>
-#include <utility>
 
 #include "core/error.h"
 #include "core/json_io.h"
@@ -494,43 +493,6 @@ StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warn
       result.info.motion_s = result.cost;
       robot_at_ = look_placements_[static_cast<size_t>(action.container)];
     }
-  } else if (arm) {
-    const int o = action.object;
-    std::string why;
-    Refusal refusal = domain_.RemovalRefusal(o, seen_, removed_, &why);
-    if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
-    const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
-    const Box3 was = CurrentBox(o);
-    const RemovalPlan& plan = PlanFor(o);
-    const double planning = std::exchange(arm_planning_pending_, 0.0);
-    const auto refused = [&](Refusal kind, const std::string& text) {
-      StepResult r = StepResult::Refused(kind, "remove: " + text);
-      r.info.arm_planning_s = planning;
-      r.info.sim_time = data_->time;
-      return r;
-    };
-    if (!plan.ok()) return refused(plan.failure, plan.why);
-    const double estimate = ArmRemovalSeconds(o, plan), driving = ArmDrivingSeconds(o, plan);
-    const double start = data_->time;
-    refusal = ArmRemove(o, plan, &why, &result.info.disturbance_m);
-    if (refusal != Refusal::kNone) {
-      // The same scene gives the same plan and the same failure: it is kept, so asking again is refused at once.
-      plans_[o].plan.failure = refusal;
-      plans_[o].plan.why = why;
-      return refused(refusal, why);
-    }
-    const double simulated = data_->time - start;
-    const double settle = static_cast<int>(options_.settle_seconds / model_->opt.timestep) * model_->opt.timestep;
-    removed_[static_cast<size_t>(o)] = true;
-    ++removed_count_;
-    result.observation = Look(object.container, &result.info);
-    result.observation.free_space.push_back({object.container, was});
-    robot_at_ = look_placements_[static_cast<size_t>(object.container)];
-    // The executed duration: what the physics ran of the motion, and the drives charged but not simulated.
-    result.cost = driving + (simulated - settle);
-    result.info.motion_s = result.cost;
-    result.info.arm_planning_s = planning;
-    result.info.extras["arm_cost_estimate_s"] = estimate;  // what ActionCost said before the removal
   } else {
     const int o = action.object;
     std::string why;
@@ -538,15 +500,20 @@ StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warn
     if (refusal != Refusal::kNone) return StepResult::Refused(refusal, "remove: " + why);
     const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
     const Box3 was = CurrentBox(o);
-    // The robot stands at the cupboard it takes from (it may have looked elsewhere last), so its head camera
-    // watches the removal.
-    camera_ = PoseRobotToLookAt(object.container);
-    result.info.disturbance_m = CarryOut(o);
+    if (arm) {
+      if (!ArmRemovalStep(o, &result)) return result;  // refused, the world as it was
+    } else {
+      // The robot stands at the cupboard it takes from (it may have looked elsewhere last), so its head camera
+      // watches the removal.
+      camera_ = PoseRobotToLookAt(object.container);
+      result.info.disturbance_m = CarryOut(o);
+      result.cost = ActionCost(action);
+    }
     removed_[static_cast<size_t>(o)] = true;
     ++removed_count_;
     result.observation = Look(object.container, &result.info);
     result.observation.free_space.push_back({object.container, was});
-    result.cost = ActionCost(action);
+    if (arm) robot_at_ = look_placements_[static_cast<size_t>(object.container)];
   }
   result.info.sim_time = data_->time;
   result.info.physics_unstable = warnings.Unstable();

@@ -204,6 +204,9 @@ class MujocoWorld final : public World {
   // the planned (simulated) motions plus ArmDrivingSeconds, the moves that are charged but not simulated.
   double ArmRemovalSeconds(int o, const RemovalPlan& plan) const;
   double ArmDrivingSeconds(int o, const RemovalPlan& plan) const;
+  // Step's pr2-arm removal of o (a removal Domain::RemovalRefusal allows): plans (or takes the cached plan),
+  // carries it out and fills in the cost and info; false with *result the refusal when the arm cannot.
+  bool ArmRemovalStep(int o, StepResult* result);
   // Carries out object o's plan. On a failure (kDropped, kArmCollision) the world is put back as it was and *why
   // says what happened.
   Refusal ArmRemove(int o, const RemovalPlan& plan, std::string* why, double* disturbance);
@@ -257,6 +260,8 @@ class MujocoWorld final : public World {
   double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;  // the URDF's velocity limits
   std::vector<int> robot_qpos_, robot_dof_;  // every robot joint (all joints but the objects' free ones)
   std::vector<int> robot_actuator_;          // by robot joint: its position servo, or -1
+  std::vector<size_t> arm_drive_index_, finger_drive_index_;  // robot joint index of each arm joint, each finger
+  size_t base_y_drive_index_ = 0;
   std::vector<uint8_t> robot_geom_;          // by geom
   bool driving_ = false;
   std::vector<double> drive_qpos_, drive_qvel_;  // by robot joint, while driving_
