@@ -49,9 +49,12 @@ struct Group {
   std::map<std::string, int> arm_failures;
 };
 
-// The refusals that are the arm's failing to take an object out (env/world.h).
+// The refusals that are the arm's failing to take an object out, as records spell them (RefusalName, env/world.h).
 bool ArmFailure(const std::string& kind) {
-  return kind == "no_ik" || kind == "no_path" || kind == "dropped" || kind == "arm_collision";
+  for (const Refusal arm : {Refusal::kNoIk, Refusal::kNoPath, Refusal::kDropped, Refusal::kArmCollision}) {
+    if (kind == RefusalName(arm)) return true;
+  }
+  return false;
 }
 
 }  // namespace
