@@ -29,6 +29,7 @@ struct SceneArgs {
   int64_t generate = -1;
   uint64_t seed = 2013;
   int shelves_per_unit = 1;
+  std::string layout = "row";
   bool json = false;
 
   void AddTo(CLI::App* cmd) {
@@ -43,6 +44,8 @@ struct SceneArgs {
     extras->needs(urdf);
     cmd->add_option("--shelves-per-unit", shelves_per_unit, "1: a cupboard per container; 2-3: stacked shelf units")
         ->capture_default_str();
+    cmd->add_option("--layout", layout, "row: cupboards side by side; ring: up to four around the robot (N, S, E, W)")
+        ->capture_default_str();
   }
 
   // The MuJoCo world's options these flags set, checked by the options' own IsValid (the one place their bounds
@@ -54,6 +57,7 @@ struct SceneArgs {
     options.robot_urdf = robot_urdf;
     options.robot_extras = robot_extras;
     options.shelves_per_unit = shelves_per_unit;
+    if (!ParseSceneArrangement(layout, &options.layout)) throw InputError("--layout", "", "must be row or ring (not '" + layout + "')");
     std::string error, field;
     if (!options.IsValid(&error, &field)) {
       std::string flag = "--" + field;
@@ -83,7 +87,7 @@ void RegisterScene(CLI::App& app) {
     const ObjectLibrary objects = ObjectLibrary::Load(catalog, args->catalog);
     const Domain domain = args->LoadDomain(catalog);
     SceneOptions options;
-    options.shelves_per_unit = args->WorldOptions().shelves_per_unit;
+    options.layout = args->WorldOptions().Layout();
     if (!args->robot_urdf.empty()) options.robot_mjcf = UrdfToMjcf(args->robot_urdf, args->robot_extras);
     const std::string mjcf = DomainToMjcf(domain, objects, options);
     const MjModelPtr model = LoadMjcfString(mjcf, "the scene");  // it must compile

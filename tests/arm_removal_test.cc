@@ -28,16 +28,6 @@ ArmOptions Arm() {
   return options;
 }
 
-Box3 WorldBox(const MujocoWorld& world, const Domain& domain, int o) {
-  Box3 box = domain.objects[static_cast<size_t>(o)].box;
-  const Eigen::Vector3d origin = world.ContainerOrigin(domain.objects[static_cast<size_t>(o)].container);
-  for (int a = 0; a < 3; ++a) {
-    box.min[a] += origin[a];
-    box.max[a] += origin[a];
-  }
-  return box;
-}
-
 // Poses of random configurations are reached from other seeds; a pose out of the arm's reach is reported as not
 // reached, with the error of the best try.
 TEST_F(ArmRemovalTest, IkReachesReachablePosesAndReportsUnreachableOnes) {
@@ -86,11 +76,6 @@ MujocoWorldOptions CounterPr2Options() {
   MujocoWorldOptions options = Pr2Options();
   options.floor_height = 1.0;
   return options;
-}
-
-Eigen::Vector3d InteriorMax(const MujocoWorld& world, const Domain& domain, int c) {
-  const auto& in = domain.containers[static_cast<size_t>(c)].interior;
-  return world.ContainerOrigin(c) + Eigen::Vector3d(in[0], in[1], in[2]);
 }
 
 TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWithTheTool) {
@@ -145,11 +130,11 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
   int planned = 0, front = 0;
   for (int c = 0; c < 4; ++c) {
     for (int o : domain.RemovableObjects(c, seen, removed)) {
-      const Box3 box = WorldBox(world, domain, o);
-      if (box.min[1] - world.ContainerOrigin(c).y() > 0.12) continue;  // the front rows
+      const Box3& box = domain.objects[static_cast<size_t>(o)].box;  // the cupboard's frame
+      if (box.min[1] > 0.12) continue;  // the front rows
       ++front;
       const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
-      const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.ContainerOrigin(c), InteriorMax(world, domain, c), 5);
+      const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), domain.containers[static_cast<size_t>(c)].interior, 5);
       if (!plan.ok()) {
         EXPECT_TRUE(plan.failure == Refusal::kNoIk || plan.failure == Refusal::kNoPath);
         EXPECT_FALSE(plan.why.empty());
@@ -179,7 +164,7 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
       replayed(plan.to_pregrasp, "the path to the grasp");
       check.Touch(body);
       replayed(plan.approach, "the approach");
-      const RemovalPlan again = arm.PlanRemoval(world.data(), body, box, world.ContainerOrigin(c), InteriorMax(world, domain, c), 5);
+      const RemovalPlan again = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), domain.containers[static_cast<size_t>(c)].interior, 5);
       ASSERT_TRUE(again.ok());
       ASSERT_EQ(again.to_pregrasp.size(), plan.to_pregrasp.size());
       for (size_t k = 0; k < plan.to_pregrasp.size(); ++k) EXPECT_EQ(again.to_pregrasp[k], plan.to_pregrasp[k]);

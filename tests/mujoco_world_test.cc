@@ -78,15 +78,15 @@ TEST_F(MujocoWorldTest, ObjectsOnShelvesSettleStably) {
 TEST_F(MujocoWorldTest, ShelfUnitsStackContainersAndTheRobotSeesIntoEachShelf) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
   const Domain domain = generator.Generate(2013, 5, Type("cup"));
-  const SceneLayout layout = LayoutScene(domain, 3);
+  const SceneLayout layout = LayoutScene(domain, {SceneArrangement::kRow, 3});
   for (size_t c = 0; c < domain.containers.size(); ++c) {
-    const Eigen::Vector3d& o = layout.container_origins[c];
+    const Eigen::Vector3d& o = layout.frames[c].origin;
     if (c % 3 == 0) {
       EXPECT_EQ(o.z(), kShelfUnitFloorHeight);
       EXPECT_EQ(layout.base_heights[c], 0.0);
       continue;
     }
-    const Eigen::Vector3d& below = layout.container_origins[c - 1];
+    const Eigen::Vector3d& below = layout.frames[c - 1].origin;
     EXPECT_NEAR(o.z(), below.z() + domain.containers[c - 1].interior[2] + 2 * kWallThickness, 1e-12);
     EXPECT_NEAR(o.x() + domain.containers[c].interior[0] / 2, below.x() + domain.containers[c - 1].interior[0] / 2, 1e-12);
   }
@@ -132,8 +132,8 @@ TEST_F(MujocoWorldTest, ThePr2RaisesItsTorsoForHighShelves) {
   EXPECT_EQ(world.data()->qpos[world.model()->jnt_qposadr[mj_name2id(world.model(), mjOBJ_JOINT, "base_y")]],
             -options.stand_off);  // tall shelves: no need to step back
   // Level with the top shelf's interior centre, up to the torso's range and the head tilt's small effect.
-  const double centre = LayoutScene(domain, 3).container_origins[2].z() + 0.20;
-  EXPECT_NEAR(high.observation.clouds.at(0).origin.z() + LayoutScene(domain, 3).container_origins[2].z(), centre, 0.05);
+  const double centre = world.ContainerOrigin(2).z() + 0.20;
+  EXPECT_NEAR(high.observation.clouds.at(0).origin.z() + world.ContainerOrigin(2).z(), centre, 0.05);
 }
 
 // A low, short shelf seen from above: the board over its opening would hide its back, so the PR2 steps back until
@@ -514,7 +514,7 @@ TEST_F(MujocoWorldTest, CompilingWithSmallPhysicsMemoryChangesNothingButTheSizes
     MujocoWorldOptions options = Pr2Options(shelves);
     options.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
     const MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
-    SceneOptions scene{options.width, options.height, options.robot_mjcf, shelves, 0.0, 0, {}};
+    SceneOptions scene{options.width, options.height, options.robot_mjcf, options.Layout(), 0, {}};
     const MjModelPtr full = LoadMjcfString(DomainToMjcf(domain, KitchenObjects(), scene), "full");
     const mjModel* m = world.model();
     EXPECT_EQ(m->njmax, full->njmax);

@@ -38,16 +38,20 @@ TEST(ObjectLibraryTest, EveryCatalogTypeHasAPlausibleAssetOfItsSize) {
 }
 
 // Each object of a generated scene is its asset: the asset's mass, and a footprint kClearance narrower than its
-// domain box (turned with it).
+// domain box (turned with it), in a row of cupboards and in a ring of four, whose frames turn.
 TEST(ObjectLibraryTest, ScenesInstantiateTheAssetsInTheirDomainBoxes) {
-  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  KitchenDomainOptions four;
+  four.containers = 4;
+  const KitchenDomainGenerator generator(KitchenCatalog(), four, "test");
   int turned = 0;
-  for (uint64_t index = 0; index < 4; ++index) {
+  for (uint64_t index = 0; index < 8; ++index) {
     const Domain domain = generator.Generate(7, index, testing::KitchenType("cup"));
-    const MjModelPtr model = LoadMjcfString(DomainToMjcf(domain, KitchenObjects()), "scene");
+    SceneOptions options;
+    options.layout.arrangement = index % 2 == 0 ? SceneArrangement::kRow : SceneArrangement::kRing;
+    const MjModelPtr model = LoadMjcfString(DomainToMjcf(domain, KitchenObjects(), options), "scene");
     MjDataPtr data(mj_makeData(model.get()));
     mj_forward(model.get(), data.get());
-    const SceneLayout layout = LayoutScene(domain);
+    const SceneLayout layout = LayoutScene(domain, options.layout);
     for (size_t i = 0; i < domain.objects.size(); ++i) {
       const DomainObject& o = domain.objects[i];
       const int body = mj_name2id(model.get(), mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
@@ -64,12 +68,12 @@ TEST(ObjectLibraryTest, ScenesInstantiateTheAssetsInTheirDomainBoxes) {
         lo = lo.cwiseMin(centre - extent);
         hi = hi.cwiseMax(centre + extent);
       }
-      const Eigen::Vector3d& origin = layout.container_origins[static_cast<size_t>(o.container)];
+      const Box3 local = layout.frames[static_cast<size_t>(o.container)].BoxToLocal({{lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}});
       for (int a = 0; a < 2; ++a) {
-        EXPECT_GE(lo[a] - origin[a], o.box.min[a] + kClearance / 2 - 2e-4) << "object " << i << " axis " << a;
-        EXPECT_LE(hi[a] - origin[a], o.box.max[a] - kClearance / 2 + 2e-4) << "object " << i << " axis " << a;
+        EXPECT_GE(local.min[a], o.box.min[a] + kClearance / 2 - 2e-4) << "object " << i << " axis " << a;
+        EXPECT_LE(local.max[a], o.box.max[a] - kClearance / 2 + 2e-4) << "object " << i << " axis " << a;
       }
-      EXPECT_NEAR(lo.z() - origin.z(), 0.0, 1e-9) << "object " << i << " stands on the floor";
+      EXPECT_NEAR(local.min[2], 0.0, 1e-9) << "object " << i << " stands on the floor";
       const ObjectType& type = KitchenCatalog().type(static_cast<size_t>(o.type));
       turned += type.size[0] != type.size[1] && std::abs((o.box.max[0] - o.box.min[0]) - type.size[1]) < 1e-9;
     }

@@ -67,23 +67,18 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
       state.ResumeTiming();
       const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
       for (int c = 0; c < 4; ++c) {
-        const Eigen::Vector3d lo = world.ContainerOrigin(c);
         const auto& in = domain.containers[static_cast<size_t>(c)].interior;
         for (int o : domain.RemovableObjects(c, seen, removed)) {
-          Box3 box = domain.objects[static_cast<size_t>(o)].box;
-          for (int a = 0; a < 3; ++a) {
-            box.min[a] += lo[a];
-            box.max[a] += lo[a];
-          }
+          const Box3& box = domain.objects[static_cast<size_t>(o)].box;  // the cupboard's frame
           const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
-          const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, lo, lo + Eigen::Vector3d(in[0], in[1], in[2]), 1);
+          const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
           ++attempted;
           removal_ms.push_back(1000.0 * plan.planning_seconds);
           if (!plan.ok()) {
             if (std::getenv("RUMMAGE_ARM_DEBUG")) {
               std::fprintf(stderr, "domain %d object %d (%s) size %.3f x %.3f x %.3f, front %.3f in: %s\n", k, o,
                            KitchenCatalog().type(static_cast<size_t>(domain.objects[static_cast<size_t>(o)].type)).name.c_str(),
-                           box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2], box.min[1] - lo[1],
+                           box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2], box.min[1],
                            plan.why.c_str());
             }
             continue;

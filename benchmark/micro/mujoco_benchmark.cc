@@ -41,7 +41,7 @@ const Domain& BenchDomain() {
 void BM_RenderBare(benchmark::State& state) {
   Egl();
   const int width = static_cast<int>(state.range(0)), height = width * 3 / 4;
-  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects(), {width, height, "", 1, 0.0, 0, {}}), "bench");
+  const MjModelPtr model = LoadMjcfString(DomainToMjcf(BenchDomain(), KitchenObjects(), {width, height, "", {}, 0, {}}), "bench");
   const MjDataPtr data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
   OffscreenRenderer renderer(model.get(), width, height);

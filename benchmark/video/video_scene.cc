@@ -32,12 +32,12 @@ void KinematicReplayScene::Replay(const Action& action, const StepResult& result
   if (action.kind != Action::Kind::kRemove || !result.ok) return;
   const DomainObject& object = domain_.objects[static_cast<size_t>(action.object)];
   double* q = data_->qpos + qpos_of_object_[static_cast<size_t>(action.object)];
-  const Eigen::Vector3d origin = layout_.container_origins[static_cast<size_t>(object.container)];
+  const ContainerFrame& frame = layout_.frames[static_cast<size_t>(object.container)];
   const double depth = object.box.max[1] - object.box.min[1];
   const double headroom =
       domain_.containers[static_cast<size_t>(object.container)].interior[2] - object.box.max[2];
   const Eigen::Vector3d p0(q[0], q[1], q[2]);
-  const auto [start, p1, p2] = ScriptedRemovalPath(p0, headroom, depth, origin.y());  // the MuJoCo world's path
+  const auto [start, p1, p2] = ScriptedRemovalPath(p0, headroom, depth, frame);  // the MuJoCo world's path
   const auto show = [&](const Eigen::Vector3d& p) {
     for (int a = 0; a < 3; ++a) q[a] = p[a];
     mj_kinematics(model_.get(), data_.get());
@@ -52,7 +52,7 @@ void KinematicReplayScene::Replay(const Action& action, const StepResult& result
     }
   }
   const Eigen::Vector3d slot = SideTableSlot(removed_++);
-  show(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - origin.z())));  // as high above the table as it stood
+  show(Eigen::Vector3d(slot.x(), slot.y(), slot.z() + (p0.z() - frame.origin.z())));  // as high above the table as it stood
 }
 
 std::unique_ptr<VideoScene> SceneToFilm(World& world, const Domain& domain, const ObjectLibrary* objects, int width,

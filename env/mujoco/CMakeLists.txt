@@ -9,6 +9,7 @@ add_library(rummage_mujoco
   png_image.cc
   mujoco_world.cc
   arm_removal.cc
+  container_frame.cc
   object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc

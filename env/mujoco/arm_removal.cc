@@ -111,6 +111,7 @@ void MujocoWorld::SetUpArm() {
   };
   for (int qpos : arm_->arm().qpos) arm_drive_index_.push_back(drive_index(qpos));
   for (int qpos : arm_->arm().finger_qpos) finger_drive_index_.push_back(drive_index(qpos));
+  base_x_drive_index_ = drive_index(m->jnt_qposadr[JointId(m, "base_x")]);
   base_y_drive_index_ = drive_index(m->jnt_qposadr[JointId(m, "base_y")]);
   // The torso's and the head's speeds, as the URDF states them.
   const auto urdf = LoadCheckedUrdf(options_.robot_urdf);
@@ -132,12 +133,16 @@ void MujocoWorld::SetUpArm() {
 MujocoWorld::RobotPlacement MujocoWorld::PlacementNow() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
-  return {JointValue(m, d, "base_x"), JointValue(m, d, "base_y"), JointValue(m, d, "torso_lift_joint"),
+  return {JointValue(m, d, "base_x"),           JointValue(m, d, "base_y"),
+          JointValue(m, d, "base_yaw"),         JointValue(m, d, "torso_lift_joint"),
           JointValue(m, d, "head_pan_joint"), JointValue(m, d, "head_tilt_joint")};
 }
 
 double MujocoWorld::TravelSeconds(const RobotPlacement& from, const RobotPlacement& to) const {
-  return std::hypot(to.x - from.x, to.y - from.y) / kBaseSpeed + std::abs(to.torso - from.torso) / torso_speed_ +
+  // The base turns the short way round (its yaw joint has no limits).
+  const double turn = std::abs(std::remainder(to.yaw - from.yaw, 2.0 * M_PI));
+  return std::hypot(to.x - from.x, to.y - from.y) / kBaseSpeed + turn / kBaseTurnSpeed +
+         std::abs(to.torso - from.torso) / torso_speed_ +
          std::max(std::abs(to.head_pan - from.head_pan) / head_pan_speed_,
                   std::abs(to.head_tilt - from.head_tilt) / head_tilt_speed_);
 }
@@ -146,19 +151,12 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
   CachedPlan& cached = plans_[o];
   if (cached.scene == removed_count_) return cached.plan;
   const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
-  const Eigen::Vector3d origin = layout_.container_origins[static_cast<size_t>(object.container)];
-  const auto& in = domain_.containers[static_cast<size_t>(object.container)].interior;
-  Box3 box = CurrentBox(o);
-  for (int a = 0; a < 3; ++a) {
-    box.min[a] += origin[a];
-    box.max[a] += origin[a];
-  }
   const int object_body = mj_name2id(model_.get(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
   // Its own seed per object and scene, so a plan does not depend on which plans were asked for before.
   const uint64_t seed = seed_ * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(o) * 1315423911ULL +
                         static_cast<uint64_t>(removed_count_);
-  cached.plan = arm_->PlanRemoval(data_.get(), object_body, box, origin, origin + Eigen::Vector3d(in[0], in[1], in[2]),
-                                  seed);
+  cached.plan = arm_->PlanRemoval(data_.get(), object_body, CurrentBox(o), container_frame(object.container),
+                                  domain_.containers[static_cast<size_t>(object.container)].interior, seed);
   cached.scene = removed_count_;
   cached.object_at = Eigen::Vector3d(data_->qpos + qpos_of_object_[static_cast<size_t>(o)]);
   arm_planning_pending_ += cached.plan.planning_seconds;
@@ -166,9 +164,11 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
 }
 
 double MujocoWorld::ArmDrivingSeconds(int o, const RemovalPlan& plan) const {
-  const RobotPlacement stand{plan.stand.x, plan.stand.y, plan.stand.torso, kRemovalHeadPan, kRemovalHeadTilt};
+  const RobotPlacement stand{plan.stand.x, plan.stand.y, plan.stand.yaw, plan.stand.torso, kRemovalHeadPan, kRemovalHeadTilt};
   RobotPlacement backed = stand;
-  backed.y -= plan.base_retreat;
+  const StandPose behind = plan.Behind(plan.base_retreat);
+  backed.x = behind.x;
+  backed.y = behind.y;
   const Eigen::Vector3d slot = SideTableSlot(removed_count_);
   const int c = domain_.objects[static_cast<size_t>(o)].container;
   return TravelSeconds(robot_at_, stand) + 2.0 * std::hypot(slot.x() - backed.x, slot.y() - backed.y) / kBaseSpeed +
@@ -280,7 +280,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
   const int q = qpos_of_object_[static_cast<size_t>(o)];
   const Eigen::Vector4d quat(data_->qpos + q + 3);
-  const double above_floor = data_->qpos[q + 2] - layout_.container_origins[static_cast<size_t>(object.container)].z();
+  const double above_floor = data_->qpos[q + 2] - ContainerOrigin(object.container).z();
   // The robot at its stand, the arm tucked, everything at rest; from here on it is driven.
   arm_->SetStand(data_.get(), plan.stand, true);
   arm_->SetFingers(data_.get(), plan.grasp.opening, true);
@@ -326,17 +326,21 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   if (!RunArm(arm_->Timed(plan.lift), &hit)) return fail(Refusal::kArmCollision, "lifting, " + hit);
   // Out of the opening: the base backs up, the arm holding the object still.
   const double dt = model_->opt.timestep;
-  const size_t y = base_y_drive_index_;
-  const double y0 = drive_qpos_[y];
+  const size_t x = base_x_drive_index_, y = base_y_drive_index_;
   const int steps = StepsFor(plan.base_retreat / kBaseRetreatSpeed, dt);
-  drive_qvel_[y] = -kBaseRetreatSpeed;
+  drive_qvel_[x] = kBaseRetreatSpeed * plan.retreat_direction.x();
+  drive_qvel_[y] = kBaseRetreatSpeed * plan.retreat_direction.y();
   for (int k = 1; k <= steps; ++k) {
-    drive_qpos_[y] = y0 - std::min(plan.base_retreat, kBaseRetreatSpeed * k * dt);
+    const StandPose at = plan.Behind(std::min(plan.base_retreat, kBaseRetreatSpeed * k * dt));
+    drive_qpos_[x] = at.x;
+    drive_qpos_[y] = at.y;
     StepPhysics();
     if (ArmHitsFixed(&hit)) return fail(Refusal::kArmCollision, "backing out, " + hit);
   }
-  drive_qvel_[y] = 0.0;
-  drive_qpos_[y] = y0 - plan.base_retreat;
+  drive_qvel_[x] = drive_qvel_[y] = 0.0;
+  const StandPose backed = plan.Behind(plan.base_retreat);
+  drive_qpos_[x] = backed.x;
+  drive_qpos_[y] = backed.y;
   Carry(-1);
   // Carried to the side table (the drive there and back is charged, not simulated) and put down as it stood.
   PutOnSideTable(o, above_floor, quat);

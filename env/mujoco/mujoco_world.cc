@@ -31,6 +31,10 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
   if (!(max_range > 0.0)) return fail("max_range", "max_range must be positive");
   if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) return fail("settle_seconds", "settle_seconds must be in [0, 10]");
   if (shelves_per_unit < 1 || shelves_per_unit > 3) return fail("shelves_per_unit", "shelves_per_unit must be 1, 2 or 3");
+  if (layout == SceneArrangement::kRing && shelves_per_unit != 1) {
+    return fail("shelves_per_unit", "a ring layout has cupboards, not shelf units (shelves_per_unit 1)");
+  }
+  if (!(stand_off >= 0.5 && stand_off <= 3.0)) return fail("stand_off", "stand_off must be in [0.5, 3] metres");
   if (!(floor_height == 0.0 || (floor_height >= 0.3 && floor_height <= 2.0))) {
     return fail("floor_height", "floor_height must be 0 (the default) or in [0.3, 2] metres");
   }
@@ -53,12 +57,21 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
   return true;
 }
 
+LayoutOptions MujocoWorldOptions::Layout() const {
+  LayoutOptions layout_options;
+  layout_options.arrangement = layout;
+  layout_options.shelves_per_unit = shelves_per_unit;
+  layout_options.floor_height = floor_height;
+  layout_options.ring_radius = stand_off;  // so that every look is from the middle of the ring
+  return layout_options;
+}
+
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
                          const MujocoWorldOptions& options, Use use)
     : domain_(domain),
       options_(options),
       use_(use),
-      layout_(LayoutScene(domain, options.shelves_per_unit, options.floor_height)),
+      layout_(LayoutScene(domain, options.Layout())),
       num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
   std::string error, field;
@@ -73,8 +86,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   // Impossible geometry (overlaps, objects outside their cupboard or of the wrong size) would start the physics
   // in interpenetration: refuse it here too, not only when a domain is read from a file.
   domain.Validate(catalog, "mujoco world domain");
-  SceneOptions scene{options_.width, options_.height, robot, options_.shelves_per_unit, options_.floor_height,
-                     options_.max_contacts, {}};
+  SceneOptions scene{options_.width, options_.height, robot, options_.Layout(), options_.max_contacts, {}};
   // Compiled with small physics memory (the compiler makes and clears an mjData of the <size> it reads); this
   // world's own mjData then gets what its physics needs. The sizes change nothing else in the model
   // (tests/mujoco_world_test.cc).
@@ -166,11 +178,13 @@ double MujocoWorld::ActionCost(const Action& action) const {
 
 Box3 MujocoWorld::CurrentBox(int o) const {
   const int q = qpos_of_object_[static_cast<size_t>(o)];
-  Box3 box = domain_.objects[static_cast<size_t>(o)].box;
+  const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
+  const Eigen::Vector3d moved = container_frame(object.container).DirectionToLocal(
+      Eigen::Vector3d(data_->qpos + q) - Eigen::Vector3d(model_->qpos0 + q));
+  Box3 box = object.box;
   for (int a = 0; a < 3; ++a) {
-    const double moved = data_->qpos[q + a] - model_->qpos0[q + a];
-    box.min[a] += moved;
-    box.max[a] += moved;
+    box.min[a] += moved[a];
+    box.max[a] += moved[a];
   }
   return box;
 }
@@ -194,12 +208,16 @@ constexpr double kHeadStart[2] = {0.0, 0.5};  // pan, tilt (radians) where the h
 int MujocoWorld::PoseRobotToLookAt(int c) {
   if (robot_camera_ < 0) return c;
   const auto& in = domain_.containers[static_cast<size_t>(c)].interior;
-  const Eigen::Vector3d target =
-      layout_.container_origins[static_cast<size_t>(c)] + Eigen::Vector3d(in[0] / 2, in[1] / 2, in[2] / 2);
-  // Base in front of the opening, facing it (the PR2's forward is +x; yaw pi/2 turns it to +y). Arms tucked.
-  SetJoint("base_x", target.x());
-  SetJoint("base_y", -options_.stand_off);
-  SetJoint("base_yaw", M_PI / 2);
+  const ContainerFrame& frame = container_frame(c);
+  const Eigen::Vector3d target = frame.ToWorld(Eigen::Vector3d(in[0] / 2, in[1] / 2, in[2] / 2));
+  // Base in front of the opening, facing it (the PR2's forward is +x: it turns to the frame's +y). Arms tucked.
+  const auto stand = [&](double back) {
+    const Eigen::Vector3d base = frame.ToWorld(Eigen::Vector3d(in[0] / 2, -options_.stand_off - back, 0.0));
+    SetJoint("base_x", base.x());
+    SetJoint("base_y", base.y());
+  };
+  stand(0.0);
+  SetJoint("base_yaw", frame.InwardHeading());
   for (const char* side : {"l", "r"}) {
     const double s = side[0] == 'l' ? 1.0 : -1.0;
     SetJoint((std::string(side) + "_shoulder_pan_joint").c_str(), kTuckedShoulderPan * s);
@@ -225,12 +243,10 @@ int MujocoWorld::PoseRobotToLookAt(int c) {
   // Looking down into a shelf, the board above the opening hides the back of the floor unless the camera stands
   // far enough back: the line from the camera over the opening's top edge must reach the back wall at floor level,
   // i.e. a distance of at least depth * (camera height above the floor) / (opening height) - depth from the opening.
-  const Eigen::Vector3d eye = camera();
-  const double floor = layout_.container_origins[static_cast<size_t>(c)].z();
-  if (eye.z() > floor + in[2]) {
-    const double needed = in[1] * (eye.z() - floor) / in[2] - in[1] + kViewMargin;
-    const double back = std::clamp(needed - (-eye.y()), 0.0, kMaxStandOff - options_.stand_off);
-    SetJoint("base_y", -options_.stand_off - back);
+  const Eigen::Vector3d eye = frame.ToLocal(camera());
+  if (eye.z() > in[2]) {
+    const double needed = in[1] * eye.z() / in[2] - in[1] + kViewMargin;
+    stand(std::clamp(needed - (-eye.y()), 0.0, kMaxStandOff - options_.stand_off));
   }
   // Head: Gauss-Newton on (pan, tilt) so that the target lies on the optical axis (zero x, y in camera frame).
   double angles[2] = {kHeadStart[0], kHeadStart[1]};
@@ -355,10 +371,10 @@ Observation MujocoWorld::Look(int c, StepInfo* info) {
   info->missed_detections = missed;
   PointCloudSighting cloud;
   cloud.container = c;
-  const Eigen::Vector3d& origin = layout_.container_origins[static_cast<size_t>(c)];
+  const ContainerFrame& frame = container_frame(c);
   cloud.points = DepthToWorldPoints(frame_, model_.get(), data_.get(), camera, options_.cloud_stride);
-  for (Eigen::Vector3d& p : cloud.points) p -= origin;
-  cloud.origin = CameraPosition(data_.get(), camera) - origin;
+  for (Eigen::Vector3d& p : cloud.points) p = frame.ToLocal(p);
+  cloud.origin = frame.ToLocal(CameraPosition(data_.get(), camera));
   // Rays need to reach only the back of this cupboard: beyond it they would cost octree updates for nothing.
   const auto& in = domain_.containers[static_cast<size_t>(c)].interior;
   double reach = 0.0;
@@ -372,9 +388,15 @@ Observation MujocoWorld::Look(int c, StepInfo* info) {
 }
 
 std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
-                                                   double opening_y) {
+                                                   const ContainerFrame& frame) {
   const Eigen::Vector3d p1 = p0 + Eigen::Vector3d(0, 0, std::clamp(headroom - 0.002, 0.0, 0.01));
-  return {p0, p1, Eigen::Vector3d(p1.x(), opening_y - 0.03 - 0.5 * depth, p1.z())};
+  // Out along the world axis the frame's y lies on (s: which way is in), to the opening's plane and past it.
+  const Eigen::Vector3d inward = frame.DirectionToWorld(Eigen::Vector3d::UnitY());
+  const int axis = frame.quarter_turns % 2 == 0 ? 1 : 0;
+  const double s = inward[axis];
+  Eigen::Vector3d p2 = p1;
+  p2[axis] = frame.origin[axis] - s * 0.03 - s * 0.5 * depth;
+  return {p0, p1, p2};
 }
 
 void MujocoWorld::HoldStillAllBut(int c, int o) {
@@ -418,15 +440,16 @@ double MujocoWorld::CarryOut(int o) {
   const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
   std::vector<Eigen::Vector3d> start;
   for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
-  // Waypoints of the object's centre: up by at most 1 cm (less if the top board is nearer), then straight out (-y)
-  // until its back face is 3 cm in front of the opening. Joint velocities follow the path, so contacts see a
+  // Waypoints of the object's centre: up by at most 1 cm (less if the top board is nearer), then straight out of
+  // the opening until its back face is 3 cm in front of it. Joint velocities follow the path, so contacts see a
   // moving body; the orientation is held as it stood.
-  const Eigen::Vector3d origin = layout_.container_origins[static_cast<size_t>(object.container)];
+  const ContainerFrame& frame = container_frame(object.container);
+  const Eigen::Vector3d origin = frame.origin;
   const Eigen::Vector3d p0(data_->qpos + q);
   const Eigen::Vector4d quat(data_->qpos + q + 3);
   const double top = p0.z() + 0.5 * (object.box.max[2] - object.box.min[2]);  // at most the scaled body's top
   const double headroom = origin.z() + domain_.containers[static_cast<size_t>(object.container)].interior[2] - top;
-  const auto [start_point, p1, p2] = ScriptedRemovalPath(p0, headroom, object.box.max[1] - object.box.min[1], origin.y());
+  const auto [start_point, p1, p2] = ScriptedRemovalPath(p0, headroom, object.box.max[1] - object.box.min[1], frame);
   const double dt = model_->opt.timestep;
   const auto hold = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& velocity) {
     for (int a = 0; a < 3; ++a) {
@@ -562,7 +585,11 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   MujocoWorldOptions options;
   block.ExpectOnlyKeys({"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
                         "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts",
-                        "floor_height", "removal", "arm", "arm_planner", "arm_planner_params", "arm_time_limit"});
+                        "floor_height", "layout", "stand_off", "removal", "arm", "arm_planner", "arm_planner_params",
+                        "arm_time_limit"});
+  if (block.Has("layout") && !ParseSceneArrangement(block["layout"].AsString(), &options.layout)) {
+    block["layout"].Fail("unknown layout \"" + block["layout"].AsString() + "\" (row, ring)");
+  }
   if (block.Has("removal") && !ParseRemovalStrategy(block["removal"].AsString(), &options.removal)) {
     block["removal"].Fail("unknown removal \"" + block["removal"].AsString() + "\" (scripted, pr2-arm)");
   }
@@ -596,7 +623,8 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   for (const auto& [key, value] : {std::pair{"settle_seconds", &options.settle_seconds},
                                    std::pair{"miss_rate", &options.miss_rate},
                                    std::pair{"confusion_rate", &options.confusion_rate},
-                                   std::pair{"floor_height", &options.floor_height}}) {
+                                   std::pair{"floor_height", &options.floor_height},
+                                   std::pair{"stand_off", &options.stand_off}}) {
     if (block.Has(key)) *value = block[key].AsFiniteDouble();
   }
   std::string error, field;

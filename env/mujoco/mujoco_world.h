@@ -57,12 +57,12 @@ class WarningCounter;  // env/mujoco/physics_health.h
 // The scripted removal's speeds (metres per second): up by at most 1 cm, then straight out of the opening.
 constexpr double kScriptedLiftSpeed = 0.1, kScriptedSlideSpeed = 0.5;
 
-// The scripted removal's waypoints for an object whose centre stands at p0 (world frame): p0, up by at most 1 cm
-// (2 mm less than the headroom between its top and the board above), then straight out (-y) until its back face
-// (depth deep) is 3 cm in front of the opening at y = opening_y. The world slides objects along it; a video replay
-// animates it.
+// The scripted removal's waypoints for an object whose centre stands at p0 (world frame) in the container whose
+// frame is `frame`: p0, up by at most 1 cm (2 mm less than the headroom between its top and the board above), then
+// straight out of the opening (the frame's -y) until its back face (depth deep) is 3 cm in front of it. The world
+// slides objects along it; a video replay animates it.
 std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
-                                                   double opening_y);
+                                                   const ContainerFrame& frame);
 
 // How a removal is carried out. kScripted: the object slides out along ScriptedRemovalPath (fast suites). kPr2Arm:
 // the PR2's arm takes it out (env/mujoco/arm_removal.cc): the robot's geoms collide, removals are planned with OMPL
@@ -71,9 +71,10 @@ enum class RemovalStrategy { kScripted, kPr2Arm };
 const char* RemovalStrategyName(RemovalStrategy strategy);  // "scripted", "pr2-arm"
 bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy);
 
-// The PR2's speeds where its URDF states none: the base drives at kBaseSpeed, and backs out of a cupboard at
-// kBaseRetreatSpeed holding what it took.
+// The PR2's speeds where its URDF states none: the base drives at kBaseSpeed, turns at kBaseTurnSpeed, and backs
+// out of a cupboard at kBaseRetreatSpeed holding what it took.
 constexpr double kBaseSpeed = 0.5, kBaseRetreatSpeed = 0.25;  // m/s
+constexpr double kBaseTurnSpeed = 1.0;                         // rad/s
 
 struct MujocoWorldOptions {
   int width = 320, height = 240;  // camera resolution (the PR2's Kinect is 640 x 480)
@@ -89,6 +90,9 @@ struct MujocoWorldOptions {
   // per suite instead of once per world. Empty: the world converts it.
   std::string robot_mjcf;
   double stand_off = 1.2;         // metres between the robot's base centre and the cupboard opening
+  // kRow: cupboards side by side; kRing: up to four around the robot (N, S, E, W), their openings stand_off from
+  // the origin, so the robot looks into each from there by turning (LayoutScene).
+  SceneArrangement layout = SceneArrangement::kRow;
   int shelves_per_unit = 1;       // 1: a cupboard per container; 2-3: stacked into shelf units (LayoutScene)
   double floor_height = 0.0;      // metres, the interior floor of each cupboard (of a unit's lowest shelf); 0 = LayoutScene's
   double miss_rate = 0.0;         // noisy detector, see above; 0 and 0 = perfect recognition
@@ -101,6 +105,7 @@ struct MujocoWorldOptions {
   ArmOptions arm;
   // field (optional) gets the name of the offending option, as a suite's "mujoco" block spells it.
   bool IsValid(std::string* error, std::string* field = nullptr) const;
+  LayoutOptions Layout() const;  // the scene's arrangement, as these options say
 };
 
 class MujocoWorld final : public World {
@@ -135,8 +140,9 @@ class MujocoWorld final : public World {
 
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
-  // Where container c's interior frame (observations' coordinates) sits in the world.
-  const Eigen::Vector3d& ContainerOrigin(int c) const { return layout_.container_origins[static_cast<size_t>(c)]; }
+  // Where container c's interior frame (observations' coordinates) sits in the world, and its corner.
+  const ContainerFrame& container_frame(int c) const { return layout_.frames[static_cast<size_t>(c)]; }
+  const Eigen::Vector3d& ContainerOrigin(int c) const { return container_frame(c).origin; }
   const mjModel* model() const { return model_.get(); }
   const Frame& last_frame() const { return frame_; }  // what the last look perceived (depth, segmentation; no colour)
   // A picture of what the last look saw: the same camera and pose, colour with every effect on, the whole scene.
@@ -193,7 +199,7 @@ class MujocoWorld final : public World {
   // pr2-arm removals (env/mujoco/arm_removal.cc). Where the robot's base, torso and head stand: the durations of
   // its moves are worked out from these.
   struct RobotPlacement {
-    double x = 0.0, y = 0.0, torso = 0.0, head_pan = 0.0, head_tilt = 0.0;
+    double x = 0.0, y = 0.0, yaw = 0.0, torso = 0.0, head_pan = 0.0, head_tilt = 0.0;
   };
   void SetUpArm();                           // from the constructor: bindings, collision bits, look placements
   RobotPlacement PlacementNow() const;       // as data_ has the robot
@@ -261,7 +267,7 @@ class MujocoWorld final : public World {
   std::vector<int> robot_qpos_, robot_dof_;  // every robot joint (all joints but the objects' free ones)
   std::vector<int> robot_actuator_;          // by robot joint: its position servo, or -1
   std::vector<size_t> arm_drive_index_, finger_drive_index_;  // robot joint index of each arm joint, each finger
-  size_t base_y_drive_index_ = 0;
+  size_t base_x_drive_index_ = 0, base_y_drive_index_ = 0;
   std::vector<uint8_t> robot_geom_;          // by geom
   bool driving_ = false;
   std::vector<double> drive_qpos_, drive_qvel_;  // by robot joint, while driving_

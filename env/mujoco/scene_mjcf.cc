@@ -5,9 +5,41 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
+
 namespace rummage {
 
-SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit, double floor_height) {
+const char* SceneArrangementName(SceneArrangement arrangement) {
+  return arrangement == SceneArrangement::kRing ? "ring" : "row";
+}
+
+bool ParseSceneArrangement(const std::string& name, SceneArrangement* arrangement) {
+  if (name == "row") {
+    *arrangement = SceneArrangement::kRow;
+  } else if (name == "ring") {
+    *arrangement = SceneArrangement::kRing;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// A cupboard's outside (walls, top and plinth down to `base`), and the side table's top, in the world.
+Box3 CupboardBounds(const ContainerFrame& frame, const std::array<double, 3>& interior, double base) {
+  const double t = kWallThickness;
+  const Box3 local{{-t, 0.0, base - frame.origin.z()}, {interior[0] + t, interior[1] + t, interior[2] + t}};
+  return frame.BoxToWorld(local);
+}
+
+Box3 SideTableBounds() {
+  const double x0 = kFirstSlotX + 0.5 * kSlotPitch, x1 = kFirstSlotX - (kTableColumns - 0.5) * kSlotPitch;
+  const double y0 = kFirstSlotY + 0.5 * kSlotPitch, y1 = kFirstSlotY - (kTableRows - 0.5) * kSlotPitch;
+  return {{x1, y1, 0.0}, {x0, y0, kTableHeight}};
+}
+
+SceneLayout RowLayout(const Domain& domain, int shelves_per_unit, double floor_height) {
   SceneLayout layout;
   const size_t n = domain.containers.size(), k = static_cast<size_t>(std::max(1, shelves_per_unit));
   double x = 0.0;  // left edge of the next unit's widest interior
@@ -18,7 +50,7 @@ SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit, double floor
     double base = 0.0, floor = floor_height > 0.0 ? floor_height : k == 1 ? kInteriorFloorHeight : kShelfUnitFloorHeight;
     for (size_t c = first; c < last; ++c) {
       const auto& in = domain.containers[c].interior;
-      layout.container_origins.emplace_back(x + 0.5 * (width - in[0]), 0.0, floor);
+      layout.frames.push_back({Eigen::Vector3d(x + 0.5 * (width - in[0]), 0.0, floor), 0});
       layout.base_heights.push_back(base);
       base = floor + in[2] + kWallThickness;  // the top of this shelf's top board
       floor = base + kWallThickness;          // above the next shelf's own bottom board
@@ -26,6 +58,54 @@ SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit, double floor
     x += width + 2 * kWallThickness + kCupboardGap;
   }
   return layout;
+}
+
+// N, S, E, W: the turn that makes each frame's +y point away from the origin, and that direction.
+constexpr int kRingTurns[kMaxRingContainers] = {0, 2, 3, 1};
+
+SceneLayout RingLayout(const Domain& domain, double floor_height, double radius) {
+  const size_t n = domain.containers.size();
+  if (n > static_cast<size_t>(kMaxRingContainers)) {
+    throw InputError("scene layout", "layout", "a ring holds at most 4 cupboards (N, S, E, W), not " + std::to_string(n));
+  }
+  SceneLayout layout;
+  const double floor = floor_height > 0.0 ? floor_height : kInteriorFloorHeight;
+  for (size_t c = 0; c < n; ++c) {
+    const auto& in = domain.containers[c].interior;
+    ContainerFrame frame;
+    frame.quarter_turns = kRingTurns[c];
+    // The opening's middle at `radius` along the frame's +y from the origin: the corner is half a width to its side.
+    const Eigen::Vector3d inward = frame.DirectionToWorld(Eigen::Vector3d::UnitY());
+    const Eigen::Vector3d across = frame.DirectionToWorld(Eigen::Vector3d::UnitX());
+    frame.origin = radius * inward - 0.5 * in[0] * across + Eigen::Vector3d(0.0, 0.0, floor);
+    layout.frames.push_back(frame);
+    layout.base_heights.push_back(0.0);
+  }
+  // The cupboards, walls and all, must not overlap each other nor the side table.
+  const Box3 table = SideTableBounds();
+  for (size_t c = 0; c < n; ++c) {
+    const Box3 a = CupboardBounds(layout.frames[c], domain.containers[c].interior, 0.0);
+    const auto fail = [&](const std::string& what) {
+      throw InputError("scene layout", "stand_off",
+                       "in a ring of radius " + std::to_string(radius) + " m cupboard " + std::to_string(c) +
+                           " would overlap " + what + ": the cupboards are too wide for the ring");
+    };
+    if (a.Overlaps(table)) fail("the side table");
+    for (size_t b = 0; b < c; ++b) {
+      if (a.Overlaps(CupboardBounds(layout.frames[b], domain.containers[b].interior, 0.0))) fail("cupboard " + std::to_string(b));
+    }
+  }
+  return layout;
+}
+
+}  // namespace
+
+SceneLayout LayoutScene(const Domain& domain, const LayoutOptions& options) {
+  if (options.arrangement == SceneArrangement::kRow) return RowLayout(domain, options.shelves_per_unit, options.floor_height);
+  if (options.shelves_per_unit != 1) {
+    throw InputError("scene layout", "shelves_per_unit", "a ring has cupboards, not shelf units (shelves_per_unit 1)");
+  }
+  return RingLayout(domain, options.floor_height, options.ring_radius);
 }
 
 namespace {
@@ -45,55 +125,62 @@ std::string NonColliding(std::string text) {
   return text;
 }
 
-// A cupboard: a plinth from `base` up to the interior floor, back wall, side walls and top, open at the front (-y);
-// and a camera in front of the opening looking straight in (+y), so camera x = world x and camera y = world z.
-std::string CupboardMjcf(int c, const std::array<double, 3>& in, const Eigen::Vector3d& o, double base) {
+// A cupboard: a plinth from `base` up to the interior floor, back wall, side walls and top, open at the front (the
+// frame's -y); and a camera in front of the opening looking straight in (the frame's +y), its x axis the frame's.
+// Panels are laid out in the frame and placed in the world (a quarter turn swaps a panel's x and y sizes).
+std::string CupboardMjcf(int c, const std::array<double, 3>& in, const ContainerFrame& frame, double base) {
   const double t = kWallThickness, hw = in[0] / 2, hd = in[1] / 2, hh = in[2] / 2;
-  const double cx = o.x() + hw, cy = o.y() + hd, cz = o.z() + hh;
+  const double floor = frame.origin.z(), bottom = base - floor;  // heights in the frame
   const auto panel = [&](const char* part, double x, double y, double z, double sx, double sy, double sz) {
+    const Eigen::Vector3d p = frame.ToWorld({x, y, z});
+    if (frame.quarter_turns % 2 == 1) std::swap(sx, sy);
     return fmt::format("      <geom name=\"cupboard_{}_{}\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n",
-                       c, part, x, y, z, sx, sy, sz);
+                       c, part, p.x(), p.y(), p.z(), sx, sy, sz);
   };
   std::string xml = fmt::format("    <body name=\"cupboard_{}\">\n", c);
-  xml += panel("plinth", cx, cy + t / 2, 0.5 * (base + o.z()), hw + t, hd + t / 2, 0.5 * (o.z() - base));
-  xml += panel("back", cx, o.y() + in[1] + t / 2, cz, hw + t, t / 2, hh);
-  xml += panel("left", o.x() - t / 2, cy, cz, t / 2, hd, hh);
-  xml += panel("right", o.x() + in[0] + t / 2, cy, cz, t / 2, hd, hh);
-  xml += panel("top", cx, cy + t / 2, o.z() + in[2] + t / 2, hw + t, hd + t / 2, t / 2);
+  xml += panel("plinth", hw, hd + t / 2, 0.5 * bottom, hw + t, hd + t / 2, -0.5 * bottom);
+  xml += panel("back", hw, in[1] + t / 2, hh, hw + t, t / 2, hh);
+  xml += panel("left", -t / 2, hd, hh, t / 2, hd, hh);
+  xml += panel("right", in[0] + t / 2, hd, hh, t / 2, hd, hh);
+  xml += panel("top", hw, hd + t / 2, in[2] + t / 2, hw + t, hd + t / 2, t / 2);
   xml += "    </body>\n";
-  xml += fmt::format("    <camera name=\"look_{}\" pos=\"{} {} {}\" xyaxes=\"1 0 0 0 0 1\" fovy=\"45\"/>\n", c, cx,
-                     o.y() - 0.8, cz);
+  const Eigen::Vector3d eye = frame.ToWorld({hw, -0.8, hh}), x_axis = frame.DirectionToWorld(Eigen::Vector3d::UnitX());
+  xml += fmt::format("    <camera name=\"look_{}\" pos=\"{} {} {}\" xyaxes=\"{} {} 0 0 0 1\" fovy=\"45\"/>\n", c, eye.x(),
+                     eye.y(), eye.z(), x_axis.x(), x_axis.y());
   return xml;
 }
 
 // The side table removed objects are put down on, left of the cupboard row and clear of the robot's stand.
 std::string SideTableMjcf() {
-  const double x0 = kFirstSlotX + 0.5 * kSlotPitch, x1 = kFirstSlotX - (kTableColumns - 0.5) * kSlotPitch;
-  const double y0 = kFirstSlotY + 0.5 * kSlotPitch, y1 = kFirstSlotY - (kTableRows - 0.5) * kSlotPitch;
-  const double t = 0.03;
+  const Box3 b = SideTableBounds();
+  const double t = 0.03, cx = 0.5 * (b.min[0] + b.max[0]), cy = 0.5 * (b.min[1] + b.max[1]);
+  const double hx = 0.5 * (b.max[0] - b.min[0]), hy = 0.5 * (b.max[1] - b.min[1]);
   return fmt::format(
       "    <body name=\"side_table\">\n"
       "      <geom name=\"side_table_top\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n"
       "      <geom name=\"side_table_base\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" material=\"wood\"/>\n"
       "    </body>\n",
-      0.5 * (x0 + x1), 0.5 * (y0 + y1), kTableHeight - t / 2, 0.5 * (x0 - x1), 0.5 * (y0 - y1), t / 2,
-      0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (kTableHeight - t), 0.5 * (x0 - x1) - 0.1, 0.5 * (y0 - y1) - 0.1,
+      cx, cy, kTableHeight - t / 2, hx, hy, t / 2, cx, cy, 0.5 * (kTableHeight - t), hx - 0.1, hy - 0.1,
       0.5 * (kTableHeight - t));
 }
 
-// One domain object from its asset (see DomainToMjcf's comment for the scaling and the turn).
-std::string ObjectMjcf(size_t id, const DomainObject& object, const ObjectAsset& asset, const Eigen::Vector3d& o) {
+// One domain object from its asset (see DomainToMjcf's comment for the scaling and the turn), placed in its
+// container's frame.
+std::string ObjectMjcf(size_t id, const DomainObject& object, const ObjectAsset& asset, const ContainerFrame& frame) {
   const Box3& b = object.box;
   const double bx = b.max[0] - b.min[0], by = b.max[1] - b.min[1];
   const bool turned = std::abs(bx - asset.extent.y()) + 1e-9 < std::abs(bx - asset.extent.x());
   const double scale = std::min((bx - kClearance) / (turned ? asset.extent.y() : asset.extent.x()),
                                 (by - kClearance) / (turned ? asset.extent.x() : asset.extent.y()));
-  const Eigen::Vector3d centre(o.x() + 0.5 * (b.min[0] + b.max[0]), o.y() + 0.5 * (b.min[1] + b.max[1]),
-                               o.z() + b.min[2] + 0.5 * scale * asset.extent.z());
+  const Eigen::Vector3d centre = frame.ToWorld({0.5 * (b.min[0] + b.max[0]), 0.5 * (b.min[1] + b.max[1]),
+                                                b.min[2] + 0.5 * scale * asset.extent.z()});
+  // The body's quarter turns about z: the asset's own (turned) and the container's.
+  static const char* const kQuarterTurnQuats[] = {"1 0 0 0", "0.7071067811865476 0 0 0.7071067811865476", "0 0 0 1",
+                                                  "0.7071067811865476 0 0 -0.7071067811865476"};
   const auto v3 = [](const Eigen::Vector3d& v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); };
   const auto v4 = [](const Eigen::Vector4d& v) { return fmt::format("{} {} {} {}", v[0], v[1], v[2], v[3]); };
   std::string xml = fmt::format("    <body name=\"object_{}\" pos=\"{}\" quat=\"{}\">\n      <freejoint/>\n", id,
-                                v3(centre), turned ? "0.7071067811865476 0 0 0.7071067811865476" : "1 0 0 0");
+                                v3(centre), kQuarterTurnQuats[(frame.quarter_turns + (turned ? 1 : 0)) & 3]);
   xml += fmt::format("      <inertial pos=\"{}\" quat=\"{}\" mass=\"{}\" diaginertia=\"{}\"/>\n", v3(scale * asset.com),
                      v4(asset.inertia_quat), asset.mass, v3(scale * scale * asset.inertia));
   static const char* const kTypeNames[] = {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box"};
@@ -151,7 +238,7 @@ SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options) {
 }
 
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
-  const SceneLayout layout = LayoutScene(domain, options.shelves_per_unit, options.floor_height);
+  const SceneLayout layout = LayoutScene(domain, options.layout);
   const SceneSizes sizes = options.sizes ? *options.sizes : PhysicsSizes(domain, options);
   std::string xml = fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
@@ -169,13 +256,13 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       options.offscreen_width,
       options.offscreen_height);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
-    xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.container_origins[c],
+    xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.frames[c],
                         layout.base_heights[c]);
   }
   xml += SideTableMjcf();
   for (size_t i = 0; i < domain.objects.size(); ++i) {
     const DomainObject& object = domain.objects[i];
-    xml += ObjectMjcf(i, object, objects.asset(object.type), layout.container_origins[static_cast<size_t>(object.container)]);
+    xml += ObjectMjcf(i, object, objects.asset(object.type), layout.frames[static_cast<size_t>(object.container)]);
   }
   if (!options.robot_mjcf.empty()) xml += NonColliding(Section(options.robot_mjcf, "worldbody"));
   xml += "  </worldbody>\n";

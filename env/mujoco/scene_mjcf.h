@@ -2,12 +2,17 @@
 // opening, standing in a row, holding the domain's objects (each instantiated from its object-library asset), a side
 // table where removed objects are put down, and one camera looking into each cupboard.
 //
-// World frame: container c's interior starts at its origin (x_c, 0, z_c) and extends along +x (width), +y (depth,
-// the opening at y = 0 faces -y) and +z, so container-frame coordinates are world coordinates minus that origin.
-// With one shelf per unit every container is a cupboard of its own, its interior floor at kInteriorFloorHeight;
-// with k > 1, consecutive containers are stacked k high into shelf units (the bottom shelf's floor at
-// kShelfUnitFloorHeight, each shelf centred over the one below), so the robot looks into some from above and into
-// others from below. Bodies and geoms are named object_<id>, cupboards cupboard_<c>, cameras look_<c>.
+// Container frames: container c's interior starts at its corner and extends along the frame's +x (width), +y (depth,
+// away from the opening at y = 0) and +z (ContainerFrame). Two arrangements:
+// - kRow: cupboards side by side along world +x, every opening facing -y, so a frame is its corner's translation
+//   only. With one shelf per unit every container is a cupboard of its own, its interior floor at
+//   kInteriorFloorHeight; with k > 1, consecutive containers are stacked k high into shelf units (the bottom shelf's
+//   floor at kShelfUnitFloorHeight, each shelf centred over the one below), so the robot looks into some from above
+//   and into others from below.
+// - kRing: up to four cupboards around the world origin, their openings ring_radius from it and facing it, in the
+//   order N (at +y), S, E (at +x), W, as in the paper's PR2 demonstration (Fig. 7): a robot at the origin looks into
+//   each by turning. The side table stays where it is for a row, in the south-west corner, clear of all four.
+// Bodies and geoms are named object_<id>, cupboards cupboard_<c>, cameras look_<c>.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +22,7 @@
 #include <vector>
 
 #include "env/domain.h"
+#include "env/mujoco/container_frame.h"
 #include "env/mujoco/object_library.h"
 
 namespace rummage {
@@ -33,14 +39,28 @@ constexpr double kSlotPitch = 0.35;
 constexpr int kTableColumns = 10, kTableRows = 6;
 constexpr double kFirstSlotX = -1.0, kFirstSlotY = -1.5;
 
+enum class SceneArrangement { kRow, kRing };
+const char* SceneArrangementName(SceneArrangement arrangement);  // "row", "ring"
+bool ParseSceneArrangement(const std::string& name, SceneArrangement* arrangement);
+constexpr int kMaxRingContainers = 4;
+
 struct SceneLayout {
-  std::vector<Eigen::Vector3d> container_origins;  // world position of each container's interior corner
+  std::vector<ContainerFrame> frames;  // by container
   std::vector<double> base_heights;  // where each cupboard's plinth starts: the floor, or the top of the shelf below
 };
 
-// shelves_per_unit >= 1. floor_height: the lowest interior floor of every unit (metres); 0 = kInteriorFloorHeight
-// for cupboards, kShelfUnitFloorHeight for shelf units.
-SceneLayout LayoutScene(const Domain& domain, int shelves_per_unit = 1, double floor_height = 0.0);
+struct LayoutOptions {
+  SceneArrangement arrangement = SceneArrangement::kRow;
+  int shelves_per_unit = 1;   // >= 1; kRing: 1
+  // The lowest interior floor of every unit (metres); 0 = kInteriorFloorHeight for cupboards, kShelfUnitFloorHeight
+  // for shelf units.
+  double floor_height = 0.0;
+  double ring_radius = 1.2;   // kRing: metres from the origin to each opening
+};
+
+// Throws InputError("scene layout", field, ...) for a ring of more than kMaxRingContainers containers, of shelf
+// units, or whose cupboards would overlap.
+SceneLayout LayoutScene(const Domain& domain, const LayoutOptions& options = {});
 
 // Where the k-th removed object is put down (centre of its footprint, on the table top or the floor).
 Eigen::Vector3d SideTableSlot(int k);
@@ -56,8 +76,7 @@ struct SceneOptions {
   // UrdfToMjcf's output, or empty: adds the robot's bodies and actuators, its geoms kept out of collisions (it is
   // placed kinematically).
   std::string robot_mjcf;
-  int shelves_per_unit = 1;  // see LayoutScene
-  double floor_height = 0.0; // see LayoutScene
+  LayoutOptions layout;      // see LayoutScene
   int max_contacts = 0;      // MuJoCo's contact buffer (nconmax); 0 = sized by the number of objects
   // Written into <size>; empty: PhysicsSizes (what the scene's physics needs).
   std::optional<SceneSizes> sizes;

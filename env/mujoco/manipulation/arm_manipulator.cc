@@ -106,24 +106,25 @@ Trajectory ArmManipulator::Timed(const std::vector<Eigen::VectorXd>& waypoints) 
                     Eigen::VectorXd::Constant(arm().chain.dof(), options_.max_acceleration));
 }
 
-std::vector<StandPose> ArmManipulator::Stands(const Box3& box, const Eigen::Vector3d& interior_min) const {
-  // Facing the opening (+y); the arm's shoulder (0.188 m to the side of the base centre) in line with the object
-  // or a little inside; the base at least 0.40 m back from the opening (its front edge is 0.325 m ahead of its
-  // centre); the shoulder (0.79 m up with the torso down) about 12 cm above the interior floor, so that the arm can
-  // reach in level above the floor board, or as near that as the torso goes.
+std::vector<StandPose> ArmManipulator::Stands(const Box3& box, const ContainerFrame& frame) const {
+  // In the cupboard's frame: facing the opening (+y); the arm's shoulder (0.188 m to the side of the base centre)
+  // in line with the object or a little inside; the base at least 0.40 m back from the opening (its front edge is
+  // 0.325 m ahead of its centre); the shoulder (0.79 m up with the torso down) about 12 cm above the interior floor,
+  // so that the arm can reach in level above the floor board, or as near that as the torso goes.
   const double side = options_.side == "l" ? -1.0 : 1.0;  // facing +y, the right arm is at +x
   const double cx = 0.5 * (box.min[0] + box.max[0]);
   // The set-back: the base's centre about 0.6 m behind the object's front face, where the arm reaches forward
   // without folding into the torso, and 0.1 m either side of that; never nearer the opening than 0.40 m.
-  const double preferred = std::max(0.40, 0.60 - (box.min[1] - interior_min.y()));
+  const double preferred = std::max(0.40, 0.60 - box.min[1]);
   std::vector<double> backs{preferred, preferred + 0.10};
   if (preferred - 0.10 >= 0.40 - 1e-9) backs.push_back(preferred - 0.10);
   std::vector<StandPose> stands;
   for (const double above : {0.12, 0.20}) {
-    const double torso = std::clamp(interior_min.z() + above - 0.79, 0.0, torso_max_);
+    const double torso = std::clamp(frame.origin.z() + above - 0.79, 0.0, torso_max_);
     for (const double back : backs) {
       for (const double lateral : {0.188, 0.10, 0.28}) {
-        stands.push_back({cx - side * lateral, interior_min.y() - back, M_PI / 2, torso});
+        const Eigen::Vector3d base = frame.ToWorld(Eigen::Vector3d(cx - side * lateral, -back, 0.0));
+        stands.push_back({base.x(), base.y(), frame.InwardHeading(), torso});
       }
     }
   }
@@ -184,27 +185,37 @@ PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand,
   return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
 }
 
-RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box3& box,
-                                        const Eigen::Vector3d& interior_min, const Eigen::Vector3d& interior_max,
-                                        uint64_t seed) {
+RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box3& box, const ContainerFrame& frame,
+                                        const std::array<double, 3>& interior, uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
   RemovalPlan plan;
   plan.failure = Refusal::kNoIk;
   plan.why = "no reachable, collision-free grasp";
   const mjModel* m = checker_.model();
   mjData* d = checker_.data();
-  const std::vector<Grasp> grasps = SideGrasps(box, interior_min, interior_max, finger_gap_);
+  // The grasps are worked out in the cupboard's frame, then placed in the world.
+  std::vector<Grasp> grasps = SideGrasps(box, Eigen::Vector3d::Zero(), Eigen::Vector3d(interior[0], interior[1], interior[2]),
+                                         finger_gap_);
+  const Eigen::Matrix3d turn = frame.Rotation();
+  for (Grasp& g : grasps) {
+    for (ToolPose* pose : {&g.grasp, &g.pregrasp}) {
+      pose->position = frame.ToWorld(pose->position);
+      pose->rotation = turn * pose->rotation;
+    }
+  }
+  const Eigen::Vector3d out_of_opening = frame.DirectionToWorld(-Eigen::Vector3d::UnitY());
+  plan.retreat_direction = Eigen::Vector2d(out_of_opening.x(), out_of_opening.y());
   const std::vector<Eigen::VectorXd> seeds = IkSeeds(seed);
-  const double headroom = interior_max.z() - box.max[2];
+  const double headroom = interior[2] - box.max[2];
   // Out of the opening: the object's back face 3 cm in front of it, as the scripted removal takes it.
-  const double retreat = box.max[1] - interior_min.y() + 0.03;
+  const double retreat = box.max[1] + 0.03;
   // How far the best attempt got, for the refusal's text.
   static const char* const kStages[] = {"the tucked arm at every stand", "an IK solution of a grasp",
                                         "an IK solution of its pregrasp", "the straight approach",
                                         "the lift", "a retreat out of the opening"};
   int furthest = 0;
   const auto reached = [&](int stage) { furthest = std::max(furthest, stage); };
-  for (const StandPose& stand : Stands(box, interior_min)) {
+  for (const StandPose& stand : Stands(box, frame)) {
     checker_.Release();
     checker_.SyncScene(world);
     SetStand(d, stand);
@@ -228,7 +239,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       std::vector<Eigen::VectorXd> approach = Line(before.q, g.grasp, 8);
       if (approach.empty()) continue;
       reached(4);
-      // Holding it: up by at most 1 cm (within the headroom), then straight out along -y.
+      // Holding it: up by at most 1 cm (within the headroom), then straight out of the opening.
       arm().Set(d, approach.back());
       mj_kinematics(m, d);
       checker_.Touch(-1);
@@ -245,9 +256,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       // alone would fold it into the torso. Checked every centimetre of the way.
       bool clear = true;
       for (double back = 0.01; clear && back < retreat + 0.01; back += 0.01) {
-        StandPose behind = stand;
-        behind.y -= std::min(back, retreat);
-        SetStand(d, behind);
+        SetStand(d, stand.Moved(plan.retreat_direction, std::min(back, retreat)));
         clear = checker_.Valid(out.back());
       }
       checker_.Release();
@@ -266,9 +275,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       }
       // Back to the tucked arm once the object is put down: the base backed up, the object gone from the scene.
       checker_.SyncScene(world);
-      StandPose behind = stand;
-      behind.y -= retreat;
-      SetStand(d, behind);
+      SetStand(d, stand.Moved(plan.retreat_direction, retreat));
       SetFingers(d, g.opening);
       const int object_qpos = m->jnt_qposadr[m->body_jntadr[body]];
       d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/box.h"
+#include "env/mujoco/container_frame.h"
 #include "env/mujoco/manipulation/arm_collision.h"
 #include "env/mujoco/manipulation/arm_ik.h"
 #include "env/mujoco/manipulation/grasps.h"
@@ -36,6 +37,10 @@ struct ArmOptions {
 // Where the robot stands for a removal: base position and heading, torso height.
 struct StandPose {
   double x = 0.0, y = 0.0, yaw = 0.0, torso = 0.0;
+  // Moved `distance` metres along the unit (x, y) direction `along`, heading and torso kept.
+  StandPose Moved(const Eigen::Vector2d& along, double distance) const {
+    return {x + distance * along.x(), y + distance * along.y(), yaw, torso};
+  }
 };
 
 struct RemovalPlan {
@@ -46,12 +51,16 @@ struct RemovalPlan {
   // Joint waypoints: tucked -> pregrasp (OMPL), pregrasp -> grasp (a straight tool line), grasp -> lifted (straight
   // up, holding the object).
   std::vector<Eigen::VectorXd> to_pregrasp, approach, lift;
-  // Then the base backs up this far (metres, -y), the arm held still, until the object is 3 cm out of the opening.
+  // Then the base backs up this far (metres) along retreat_direction (out of the opening: the cupboard frame's -y
+  // in the world), the arm held still, until the object is 3 cm out of the opening.
   double base_retreat = 0.0;
+  Eigen::Vector2d retreat_direction = Eigen::Vector2d(0.0, -1.0);
   // Once the object is put down, the arm goes from lift.back() to the tucked arm (OMPL), the base still backed up.
   std::vector<Eigen::VectorXd> to_home;
   double planning_seconds = 0.0;  // wall time, all of it (IK, checks, OMPL)
   bool ok() const { return failure == Refusal::kNone; }
+  // Where the base is `distance` metres into the retreat.
+  StandPose Behind(double distance) const { return stand.Moved(retreat_direction, distance); }
 };
 
 class ArmManipulator {
@@ -67,10 +76,11 @@ class ArmManipulator {
   ArmCollisionChecker& checker() { return checker_; }
   JointSpacePlanner& planner() { return *planner_; }
 
-  // Plans taking object `body` (its box and its cupboard's interior in world coordinates) out of its cupboard in
-  // the scene `world` shows. Deterministic in seed.
-  RemovalPlan PlanRemoval(const mjData* world, int body, const Box3& box, const Eigen::Vector3d& interior_min,
-                          const Eigen::Vector3d& interior_max, uint64_t seed);
+  // Plans taking object `body` out of its cupboard in the scene `world` shows: box is where the object stands now
+  // and interior the cupboard's size, both in the cupboard's frame, placed in the world by `frame`. Deterministic
+  // in seed.
+  RemovalPlan PlanRemoval(const mjData* world, int body, const Box3& box, const ContainerFrame& frame,
+                          const std::array<double, 3>& interior, uint64_t seed);
   // An OMPL path for the arm with the robot standing at `stand` in the scene `world` shows, holding nothing.
   PlanResult PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
                       const Eigen::VectorXd& to, uint64_t seed);
@@ -87,7 +97,8 @@ class ArmManipulator {
   // Straight tool line from q (at its tool pose) to `to`, by IK in `steps` steps, each segment checked; empty if
   // IK or a check fails.
   std::vector<Eigen::VectorXd> Line(const Eigen::VectorXd& q, const ToolPose& to, int steps);
-  std::vector<StandPose> Stands(const Box3& box, const Eigen::Vector3d& interior_min) const;
+  // Where to stand for an object whose box (the cupboard's frame) is `box`, placed in the world by `frame`.
+  std::vector<StandPose> Stands(const Box3& box, const ContainerFrame& frame) const;
   std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
 
   ArmOptions options_;
