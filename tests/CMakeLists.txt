@@ -28,6 +28,7 @@ add_executable(rummage_tests
   motion_planning_test.cc
   arm_removal_test.cc
   arm_execution_test.cc
+  ring_layout_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)
