@@ -42,6 +42,12 @@ rummage_set_warnings(rummage_bench_runner)
 
 add_subdirectory(video)
 
+# The paper's PR2 demonstration (rummage demo pr2): the MuJoCo world, a policy and the model together.
+add_library(rummage_pr2_demo demos/pr2_search.cc)
+add_library(rummage::pr2_demo ALIAS rummage_pr2_demo)
+target_link_libraries(rummage_pr2_demo PUBLIC rummage::planners rummage::mujoco rummage::inference PRIVATE fmt::fmt)
+rummage_set_warnings(rummage_pr2_demo)
+
 if(RUMMAGE_BUILD_BENCHMARKS)
   add_subdirectory(micro)
 endif()

@@ -27,7 +27,7 @@ source scripts/sanitizer-env.sh
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 # Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render), or
 # builds MuJoCo worlds, which make their renderers (the arm's tests).
-rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest"
+rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest|Pr2DemoTest"
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection.

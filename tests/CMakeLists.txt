@@ -29,10 +29,11 @@ add_executable(rummage_tests
   arm_removal_test.cc
   arm_execution_test.cc
   ring_layout_test.cc
+  pr2_demo_test.cc
   hardening_test.cc
   video_decode.cc
   video_test.cc)
-target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage_motion rummage::shelf_sim rummage::mujoco rummage::video urdfdom::urdfdom_model PkgConfig::FFMPEG
+target_link_libraries(rummage_tests PRIVATE rummage::inference rummage::reports rummage::planners rummage_motion rummage::shelf_sim rummage::mujoco rummage::video rummage::pr2_demo urdfdom::urdfdom_model PkgConfig::FFMPEG
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(rummage_tests PRIVATE
   RUMMAGE_CLI_PATH="$<TARGET_FILE:rummage>"

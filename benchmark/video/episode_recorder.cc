@@ -315,18 +315,31 @@ void EpisodeRecorder::DrawPanel() {
 }
 
 RgbImage EpisodeRecorder::Strip(int n) const {
-  RgbImage strip;
-  if (strip_.empty() || n <= 0) return strip;
+  if (strip_.empty() || n <= 0) return {};
   const int count = std::min<int>(n, static_cast<int>(strip_.size()));
+  std::vector<size_t> picks;
+  for (int k = 0; k < count; ++k) {
+    // Evenly spread over the kept frames, the first and the last included.
+    picks.push_back(count == 1 ? strip_.size() - 1
+                               : static_cast<size_t>(std::lround(static_cast<double>(k) * (strip_.size() - 1) / (count - 1))));
+  }
+  return Strip(picks);
+}
+
+RgbImage EpisodeRecorder::Strip(const std::vector<size_t>& picks) const {
+  std::vector<const RgbImage*> frames;
+  for (size_t pick : picks) {
+    if (pick < strip_.size()) frames.push_back(&strip_[pick]);
+  }
+  RgbImage strip;
+  if (frames.empty()) return strip;
+  const int count = static_cast<int>(frames.size());
   const int w = strip_.front().width, h = strip_.front().height, gap = 4;
   strip.width = count * w + (count - 1) * gap;
   strip.height = h;
   strip.rgb.assign(static_cast<size_t>(3 * strip.width * h), 255);
   for (int k = 0; k < count; ++k) {
-    // Evenly spread over the kept frames, the first and the last included.
-    const size_t pick = count == 1 ? strip_.size() - 1
-                                   : static_cast<size_t>(std::lround(static_cast<double>(k) * (strip_.size() - 1) / (count - 1)));
-    const RgbImage& frame = strip_[pick];
+    const RgbImage& frame = *frames[static_cast<size_t>(k)];
     for (int y = 0; y < h; ++y) {
       std::copy_n(frame.rgb.data() + static_cast<size_t>(3 * y * w), static_cast<size_t>(3 * w),
                   strip.rgb.data() + static_cast<size_t>(3 * (y * strip.width + k * (w + gap))));

@@ -82,6 +82,10 @@ class EpisodeRecorder final : public EpisodeObserver {
   // Up to n frames of the episode side by side (one kept after each step, then evenly picked, the last included),
   // each at half the video's size: the README's strip.
   RgbImage Strip(int n) const;
+  // The kept frames `picks` (indices: the frame after each step in order, then the end's) side by side; indices
+  // past the last frame are left out.
+  RgbImage Strip(const std::vector<size_t>& picks) const;
+  size_t kept_frames() const { return strip_.size(); }
 
  private:
   struct ContainerView;  // a container's top view and its P, as last drawn

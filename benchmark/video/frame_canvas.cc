@@ -88,13 +88,23 @@ mjvCamera OverviewCamera(const mjModel* model, const mjData* data, double aspect
   mjvCamera camera;
   mjv_defaultFreeCamera(model, &camera);
   if (!bounds(true, lo, hi) && !bounds(false, lo, hi)) return camera;  // nothing but the floor
+  const double t = std::tan(0.5 * model->vis.global.fovy * M_PI / 180.0);
+  if (lo[0] < 0.0 && hi[0] > 0.0 && lo[1] < 0.0 && hi[1] > 0.0) {
+    // Cupboards all round the robot (the ring layout): from above and behind its south-west, looking at the middle,
+    // so the openings of N and E and the robot between them are in view.
+    camera.lookat[0] = camera.lookat[1] = 0.0;
+    camera.lookat[2] = 0.5 * (lo[2] + hi[2]);
+    camera.azimuth = 60.0;
+    camera.elevation = -60.0;
+    camera.distance = 1.25 * std::max(hi[0] - lo[0], hi[1] - lo[1]) / (2.0 * t * std::min(1.0, aspect));
+    return camera;
+  }
   // Looking along +y at the openings' plane, from above the robot's head, the whole row in view.
   camera.lookat[0] = 0.5 * (lo[0] + hi[0]);
   camera.lookat[1] = lo[1];
   camera.lookat[2] = 0.5 * (lo[2] + hi[2]);
   camera.azimuth = 90.0;
   camera.elevation = -20.0;
-  const double t = std::tan(0.5 * model->vis.global.fovy * M_PI / 180.0);
   camera.distance = 1.1 * std::max(0.5 * (hi[0] - lo[0]) / (aspect * t), 0.5 * (hi[2] - lo[2]) / t);
   return camera;
 }
