@@ -71,6 +71,49 @@ TEST_F(ArmRemovalTest, IkReachesReachablePosesAndReportsUnreachableOnes) {
   EXPECT_GT(no.position_error, 1.0);
 }
 
+// A solution refused by accept slides through the arm's null space: the tool stays on its pose while the raised body
+// (the elbow) goes up, until accept takes it; without the slide the same refusal is final.
+TEST_F(ArmRemovalTest, IkSlidesARefusedSolutionUpThroughTheNullSpace) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), Pr2Options());
+  ArmManipulator arm(world.model(), Arm());
+  const mjModel* m = arm.checker().model();
+  mjData* d = arm.checker().data();
+  arm.checker().SyncScene(world.data());
+  arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});
+  const int elbow = mj_name2id(m, mjOBJ_BODY, "r_elbow_flex_link");
+  ASSERT_GE(elbow, 0);
+  Eigen::VectorXd forward(7);
+  forward << 0.0, 0.2, 0.0, -1.2, 0.0, -0.6, 0.0;
+  arm.arm().Set(d, forward);
+  mj_kinematics(m, d);
+  const ToolPose goal = ToolPoseIn(d, arm.arm());
+  const IkResult plain = SolveIk(m, d, arm.arm(), goal, {forward});
+  ASSERT_TRUE(plain.ok);
+  const double elbow_at = d->xpos[3 * elbow + 2];
+  // Refuse any solution whose elbow is not 3 cm higher than the plain one's.
+  const auto higher = [&](const Eigen::VectorXd& q) {
+    arm.arm().Set(d, q);
+    mj_kinematics(m, d);
+    return d->xpos[3 * elbow + 2] > elbow_at + 0.03;
+  };
+  EXPECT_FALSE(SolveIk(m, d, arm.arm(), goal, {forward}, {}, higher).ok);
+  IkSettings slide;
+  slide.raise_body = elbow;
+  slide.slide_iterations = 40;
+  const IkResult raised = SolveIk(m, d, arm.arm(), goal, {forward}, slide, higher);
+  ASSERT_TRUE(raised.ok);
+  EXPECT_EQ(raised.refused, 1);
+  EXPECT_TRUE(arm.arm().chain.WithinLimits(raised.q));
+  arm.arm().Set(d, raised.q);
+  mj_kinematics(m, d);
+  const ToolPose got = ToolPoseIn(d, arm.arm());
+  EXPECT_LT((got.position - goal.position).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(got.rotation * goal.rotation.transpose()).angle(), 0.01);
+  EXPECT_GT(d->xpos[3 * elbow + 2], elbow_at + 0.03);
+}
+
 // The cupboards at counter height, where the PR2's arm reaches in level above the floor board.
 MujocoWorldOptions CounterPr2Options() {
   MujocoWorldOptions options = Pr2Options();

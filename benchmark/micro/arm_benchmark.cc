@@ -53,11 +53,13 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
   static const std::unique_ptr<EglContext> egl = EglContext::Create();
   const int domains = static_cast<int>(state.range(0));
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
-  std::vector<double> removal_ms, motion_ms;
+  std::vector<double> removal_ms, motion_ms, solve_ms, simplify_ms;
   int planned = 0, attempted = 0;
   for (auto _ : state) {
     removal_ms.clear();
     motion_ms.clear();
+    solve_ms.clear();
+    simplify_ms.clear();
     planned = attempted = 0;
     for (int k = 0; k < domains; ++k) {
       state.PauseTiming();
@@ -86,8 +88,10 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
           ++planned;
           // The motion alone, planned again from the tucked arm to the same pregrasp.
           const auto t0 = std::chrono::steady_clock::now();
-          benchmark::DoNotOptimize(arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1));
+          const PlanResult path = arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1);
           motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+          solve_ms.push_back(1000.0 * path.planning_seconds);  // of which OMPL's solve
+          simplify_ms.push_back(1000.0 * path.simplify_seconds);  // and the simplification
         }
       }
     }
@@ -98,6 +102,8 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
   state.counters["removal_p90_ms"] = Quantile(removal_ms, 0.9);
   state.counters["motion_median_ms"] = Quantile(motion_ms, 0.5);
   state.counters["motion_p90_ms"] = Quantile(motion_ms, 0.9);
+  state.counters["solve_median_ms"] = Quantile(solve_ms, 0.5);
+  state.counters["simplify_median_ms"] = Quantile(simplify_ms, 0.5);
 }
 BENCHMARK(BM_ArmPlanRemovals)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

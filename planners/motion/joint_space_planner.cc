@@ -97,6 +97,8 @@ class SeededSimplifier final : public og::PathSimplifier {
   SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) { rng_.setLocalSeed(seed); }
 };
 
+constexpr int kSimplifyRounds = 5;
+
 std::string UnknownPlanner(const std::string& name) {
   std::string known;
   for (const auto& [n, unused] : Planners()) known += (known.empty() ? "" : ", ") + n;
@@ -267,7 +269,16 @@ PlanResult JointSpacePlanner::Plan(const Eigen::VectorXd& start, const Eigen::Ve
       og::PathGeometric path = *problem->getSolutionPath()->as<og::PathGeometric>();
       if (m.settings.simplify) {
         SeededSimplifier simplifier(m.si, static_cast<uint32_t>(Rng(seed ^ 0x5151ULL)()));
-        simplifier.simplifyMax(path);
+        // Shortcuts and vertex reduction until neither helps (at most kSimplifyRounds rounds), then close vertices
+        // merged. simplifyMax's B-spline smoothing is left out: it took 7 of every 8 ms of the arm's plans
+        // (BM_ArmPlanRemovals) and left the path with dozens of waypoints, each a stop of the rest-to-rest
+        // trajectory (trajectory.h).
+        for (int round = 0; round < kSimplifyRounds; ++round) {
+          const bool shorter = simplifier.shortcutPath(path);
+          const bool fewer = simplifier.reduceVertices(path);
+          if (!shorter && !fewer) break;
+        }
+        simplifier.collapseCloseVertices(path);
       }
       result.simplify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       for (size_t i = 0; i < path.getStateCount(); ++i) result.waypoints.push_back(m.Get(path.getState(i)));

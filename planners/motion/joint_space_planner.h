@@ -2,7 +2,7 @@
 // joint limits (planners/motion/arm_chain.h), validity is whatever the caller says a configuration is (the MuJoCo
 // world checks its live scene, env/mujoco/manipulation/arm_collision.h), the planner is any of OMPL's geometric
 // planners chosen by name (RRTConnect by default) with its parameters checked against what it declares, and the
-// path found is simplified by OMPL's PathSimplifier.
+// path found is simplified by OMPL's PathSimplifier (shortcuts and vertex reduction; no B-spline smoothing).
 //
 // Determinism: every plan seeds its own state samplers and its simplifier from the seed it is given, so
 // RRTConnect (whose only randomness is its sampler) gives the same path for the same seed, start, goal and

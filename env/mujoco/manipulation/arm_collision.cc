@@ -93,8 +93,13 @@ bool ArmCollisionChecker::Valid(const Eigen::VectorXd& q) {
     // The held object starts where it rested, on the floor board and touching its neighbours: only a real
     // penetration of it counts.
     if ((b1 == held_body_ || b2 == held_body_) && c.dist > -kHeldPenetration) continue;
-    last_contact_ = std::string(mj_id2name(model_.get(), mjOBJ_BODY, b1) ? mj_id2name(model_.get(), mjOBJ_BODY, b1) : "world") +
-                    " / " + (mj_id2name(model_.get(), mjOBJ_BODY, b2) ? mj_id2name(model_.get(), mjOBJ_BODY, b2) : "world");
+    // Each side by its geom's name where it has one (cupboard_0_top), else by its body's.
+    const auto name = [&](int geom, int body) {
+      const char* g = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
+      const char* b = mj_id2name(model_.get(), mjOBJ_BODY, body);
+      return std::string(g != nullptr ? g : b != nullptr ? b : "world");
+    };
+    last_contact_ = name(c.geom1, b1) + " / " + name(c.geom2, b2);
     return false;
   }
   return true;

@@ -25,12 +25,19 @@ struct IkSettings {
   double angle_tolerance = 0.01;    // radians
   double max_step = 0.2;            // radians per joint per iteration
   int stall_iterations = 15;        // a seed is given up after this many iterations without 1 % less error
+  // The arm's redundancy: a solution that accept refuses (e.g. the forearm on a cupboard's floor board) slides
+  // through the null space of the tool's pose, raising raise_body (e.g. the elbow) by up to slide_step radians per
+  // joint per iteration, for up to slide_iterations iterations, accept asked again after each. -1 / 0: off.
+  int raise_body = -1;
+  int slide_iterations = 0;
+  double slide_step = 0.05;
 };
 
 struct IkResult {
   bool ok = false;
   Eigen::VectorXd q;
   double position_error = 0.0, angle_error = 0.0;  // of q, the best found if not ok
+  int refused = 0;  // solutions that reached the goal but that accept refused (e.g. colliding)
 };
 
 // Solves in the scratch data d (whose other joints stay where they are), trying the seeds in order; a solution

@@ -74,6 +74,7 @@ ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
   head_pan_ = mj_name2id(world, mjOBJ_JOINT, "head_pan_joint");
   head_tilt_ = mj_name2id(world, mjOBJ_JOINT, "head_tilt_joint");
   home_ = Tucked(arm().chain, options_.side == "l" ? 1.0 : -1.0);
+  elbow_body_ = mj_name2id(world, mjOBJ_BODY, (options_.side + "_elbow_flex_link").c_str());
   // Each finger travels finger_open from the middle; the fingers are 1 cm thick.
   finger_gap_ = 2.0 * arm().finger_open - 0.01;
   planner_ = std::make_unique<JointSpacePlanner>(
@@ -215,6 +216,13 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
                                         "the lift", "a retreat out of the opening"};
   int furthest = 0;
   const auto reached = [&](int stage) { furthest = std::max(furthest, stage); };
+  // Grasps deep in a cupboard: the first solutions often rest the forearm on the floor board's edge, and raising
+  // the elbow through the arm's redundancy lifts it clear.
+  IkSettings grasp_ik;
+  grasp_ik.raise_body = elbow_body_;
+  grasp_ik.slide_iterations = elbow_body_ >= 0 ? 20 : 0;
+  int colliding = 0, unreachable = 0;  // grasp poses (at every stand) whose IK reached them but collided, or did not
+  std::string hit;                     // the first such collision
   for (const StandPose& stand : Stands(box, frame)) {
     checker_.Release();
     checker_.SyncScene(world);
@@ -228,8 +236,17 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       SetFingers(d, g.opening);
       // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
       checker_.Touch(body);
-      const IkResult at = SolveIk(m, d, arm(), g.grasp, seeds, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
-      if (!at.ok) continue;
+      const IkResult at = SolveIk(m, d, arm(), g.grasp, seeds, grasp_ik, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+      if (!at.ok) {
+        // Why, for the refusal's text: reached but colliding (what it hit), or out of reach.
+        if (at.refused > 0) {
+          ++colliding;
+          if (hit.empty()) hit = checker_.last_contact();
+        } else {
+          ++unreachable;
+        }
+        continue;
+      }
       reached(2);
       checker_.Touch(-1);
       const IkResult before = SolveIk(m, d, arm(), g.pregrasp, {at.q}, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
@@ -299,6 +316,10 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
   if (plan.failure == Refusal::kNoIk) {
     plan.why = furthest == 0 ? std::string("the tucked arm collides at every stand")
                              : std::string("no grasp with ") + kStages[furthest] + " both reachable and collision-free";
+    if (colliding + unreachable > 0) {
+      plan.why += " (grasp poses: " + std::to_string(colliding) + " reached but colliding" +
+                  (hit.empty() ? "" : ", e.g. " + hit) + "; " + std::to_string(unreachable) + " out of reach)";
+    }
   }
   plan.planning_seconds = Seconds(start);
   return plan;

@@ -109,6 +109,7 @@ class ArmManipulator {
   int head_pan_ = -1, head_tilt_ = -1;                           // joint ids; -1 for a robot without them
   double torso_max_ = 0.0;
   double finger_gap_ = 0.0;
+  int elbow_body_ = -1;  // raised through the arm's redundancy when a grasp's first IK solution collides
 };
 
 }  // namespace rummage
