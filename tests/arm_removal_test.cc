@@ -28,17 +28,27 @@ ArmOptions Arm() {
   return options;
 }
 
+// The PR2's right arm standing in front of a generated domain's cupboards, facing them as for a removal, its
+// collision checker showing the world: where the IK tests solve.
+struct StandingArm {
+  Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "test").Generate(0, 4, Type("cup"));
+  MujocoWorld world{domain, KitchenCatalog(), KitchenObjects(), Pr2Options()};
+  ArmManipulator arm{world.model(), Arm()};
+  const mjModel* m = arm.checker().model();
+  mjData* d = arm.checker().data();
+  StandingArm() {
+    arm.checker().SyncScene(world.data());
+    arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});
+  }
+};
+
 // Poses of random configurations are reached from other seeds; a pose out of the arm's reach is reported as not
 // reached, with the error of the best try.
 TEST_F(ArmRemovalTest, IkReachesReachablePosesAndReportsUnreachableOnes) {
-  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
-  const Domain domain = generator.Generate(0, 4, Type("cup"));
-  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), Pr2Options());
-  ArmManipulator arm(world.model(), Arm());
-  const mjModel* m = arm.checker().model();
-  mjData* d = arm.checker().data();
-  arm.checker().SyncScene(world.data());
-  arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});  // facing the cupboards, as for a removal
+  StandingArm standing;
+  ArmManipulator& arm = standing.arm;
+  const mjModel* m = standing.m;
+  mjData* d = standing.d;
   Rng rng(3);
   const ArmChain& chain = arm.arm().chain;
   int reached = 0;
@@ -74,14 +84,10 @@ TEST_F(ArmRemovalTest, IkReachesReachablePosesAndReportsUnreachableOnes) {
 // A solution refused by accept slides through the arm's null space: the tool stays on its pose while the raised body
 // (the elbow) goes up, until accept takes it; without the slide the same refusal is final.
 TEST_F(ArmRemovalTest, IkSlidesARefusedSolutionUpThroughTheNullSpace) {
-  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
-  const Domain domain = generator.Generate(0, 4, Type("cup"));
-  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), Pr2Options());
-  ArmManipulator arm(world.model(), Arm());
-  const mjModel* m = arm.checker().model();
-  mjData* d = arm.checker().data();
-  arm.checker().SyncScene(world.data());
-  arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});
+  StandingArm standing;
+  ArmManipulator& arm = standing.arm;
+  const mjModel* m = standing.m;
+  mjData* d = standing.d;
   const int elbow = mj_name2id(m, mjOBJ_BODY, "r_elbow_flex_link");
   ASSERT_GE(elbow, 0);
   Eigen::VectorXd forward(7);
