@@ -164,11 +164,10 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
 }
 
 double MujocoWorld::ArmDrivingSeconds(int o, const RemovalPlan& plan) const {
-  const RobotPlacement stand{plan.stand.x, plan.stand.y, plan.stand.yaw, plan.stand.torso, kRemovalHeadPan, kRemovalHeadTilt};
-  RobotPlacement backed = stand;
-  const StandPose behind = plan.Behind(plan.base_retreat);
-  backed.x = behind.x;
-  backed.y = behind.y;
+  const StandPose& s = plan.stand;
+  const StandPose b = plan.Behind(plan.base_retreat);
+  const RobotPlacement stand{s.x, s.y, s.yaw, s.torso, kRemovalHeadPan, kRemovalHeadTilt};
+  const RobotPlacement backed{b.x, b.y, b.yaw, b.torso, kRemovalHeadPan, kRemovalHeadTilt};
   const Eigen::Vector3d slot = SideTableSlot(removed_count_);
   const int c = domain_.objects[static_cast<size_t>(o)].container;
   return TravelSeconds(robot_at_, stand) + 2.0 * std::hypot(slot.x() - backed.x, slot.y() - backed.y) / kBaseSpeed +

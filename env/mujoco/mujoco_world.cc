@@ -569,6 +569,7 @@ class MujocoWorldFactory final : public WorldFactory {
             {"height", options_.height},
             {"robot", !options_.robot_urdf.empty()},
             {"removal", RemovalStrategyName(options_.removal)},
+            {"layout", SceneArrangementName(options_.layout)},
             {"mujoco", mj_versionString()},
             {"rendering", ThreadRenderingInfo().ToJson()}};  // what renders here; every thread chooses alike
   }
