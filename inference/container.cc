@@ -6,10 +6,19 @@
 #include "core/json_io.h"
 
 namespace rummage {
+namespace {
+
+constexpr int kMaxCellsPerAxis = 1 << 30;  // far beyond IsValid's limits, far below INT_MAX
+
+}  // namespace
 
 std::array<int, 3> ContainerGeometry::Cells() const {
   std::array<int, 3> cells{};
-  for (int k = 0; k < 3; ++k) cells[k] = static_cast<int>(std::floor(interior[k] / resolution + 1e-6));
+  for (int k = 0; k < 3; ++k) {
+    // Saturated: a size of 1e54 metres would overflow an int (undefined), and IsValid refuses it as too many cells.
+    const double n = std::floor(interior[k] / resolution + 1e-6);
+    cells[k] = !(n >= 0.0) ? 0 : n >= kMaxCellsPerAxis ? kMaxCellsPerAxis : static_cast<int>(n);
+  }
   return cells;
 }
 

@@ -21,9 +21,9 @@ seed() {  # seed HARNESS FILE...
 }
 seed catalog models/objects/catalog.json
 seed training models/training/*.json
-seed container models/containers/*.json
+seed container models/containers/*.json tests/fuzz/regressions/container-*.json
 seed suite benchmark/suites/*.json
-seed urdf models/robots/pr2/pr2.urdf
+seed urdf models/robots/pr2/pr2.urdf tests/fuzz/regressions/urdf-*.urdf
 seed object_asset models/objects/mjcf/*.xml
 # Seeds the program writes: a fitted prior, a generated domain, trial records.
 rummage=$build/bin/rummage

@@ -262,6 +262,12 @@ TEST(UnobservedSpaceTest, RejectsImpossibleGeometry) {
                             {"tiny", "smaller than one cell"});
   testing::ExpectInputError([] { UnobservedSpace(ContainerGeometry{"huge", {9.0, 0.2, 0.1}, 0.01}); },
                             {"huge", "too many cells"});
+  // Sizes whose cell count does not fit an int (found by the container fuzzer: 0.40e55 m high) are refused the same
+  // way, not converted with undefined behaviour.
+  testing::ExpectInputError([] { UnobservedSpace(ContainerGeometry{"vast", {5.8, 0.4, 0.4e55}, 0.01}); },
+                            {"vast", "too many cells"});
+  const std::string file = testing::SourcePath("tests/fuzz/regressions/container-interior-1e54.json");
+  testing::ExpectInputError([&] { ContainerDescription::Load(file); }, {file, "too many cells"});
 }
 
 }  // namespace
