@@ -102,7 +102,7 @@ void RegisterPr2Demo(CLI::App* demo) {
                                EpisodeStatusName(result.episode.status), result.episode.removals.size(),
                                result.episode.motion_s, stem, recorder ? ", .mp4 and _strip.png" : "");
     }
-    const std::vector<std::string> departures = NarrativeDepartures(result);
+    const auto departures = out["narrative_departures"].get<std::vector<std::string>>();  // Pr2SearchJson's check
     if (!departures.empty()) {
       // The demo claims the paper's narrative: a run that departs from it says so and fails.
       std::string text;
