@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "core/random.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mujoco_world.h"
@@ -41,6 +42,68 @@ struct StandingArm {
     arm.SetStand(d, {0.5, -0.5, M_PI / 2, 0.2});
   }
 };
+
+// Over random cupboards and objects, some against a side wall: every grasp is a proper rotation pointing into the
+// cupboard with its pregrasp 8 cm back along the tool; face grasps press on the front face, finger tips on it and
+// the palm clear of the side walls where the face allows; the palm stays off the floor and top boards; the palm on
+// edge is offered for every object, straddles only for objects narrower than the open fingers.
+TEST(SideGraspsTest, GraspsPressOnTheFaceClearOfTheWallsAndBoards) {
+  Rng rng(77);
+  const double finger_gap = 0.08;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d in(0.3 + 0.4 * rng.Uniform(), 0.2 + 0.2 * rng.Uniform(), 0.14 + 0.26 * rng.Uniform());
+    const double w = 0.04 + 0.16 * rng.Uniform(), dep = 0.04 + 0.1 * rng.Uniform(), h = 0.06 + 0.07 * rng.Uniform();
+    const int where = trial % 3;  // against the left wall, the right wall, or anywhere
+    const double x0 = where == 0 ? 0.0 : where == 1 ? in.x() - w : rng.Uniform() * (in.x() - w);
+    const double y0 = rng.Uniform() * (in.y() - dep);
+    const Box3 object{{x0, y0, 0.0}, {x0 + w, y0 + dep, h}};
+    const std::vector<Grasp> grasps = SideGrasps(object, Eigen::Vector3d::Zero(), in, finger_gap);
+    int straddles = 0, on_edge = 0;
+    for (const Grasp& g : grasps) {
+      const Eigen::Matrix3d& r = g.grasp.rotation;
+      ASSERT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+      ASSERT_NEAR(r.determinant(), 1.0, 1e-9);
+      EXPECT_GT(r.col(0).y(), 0.75);  // into the cupboard: at most 0.6 rad down and 0.25 rad aside
+      EXPECT_LT((g.pregrasp.position - (g.grasp.position - kApproachDistance * r.col(0))).norm(), 1e-12);
+      EXPECT_EQ(g.pregrasp.rotation, r);
+      const bool rolled = std::abs(r.col(2).z()) < 0.5;  // the fingers open up and down: the palm on edge
+      const double across = 0.5 * (rolled ? kPalmThickness : kPalmWidth), up = 0.5 * (rolled ? kPalmWidth : kPalmThickness);
+      const Eigen::Vector3d& p = g.grasp.position;
+      if (in.z() >= 2 * up + 0.01) {
+        EXPECT_GE(p.z(), up + 0.005 - 1e-12);
+        EXPECT_LE(p.z(), in.z() - up - 0.005 + 1e-12);
+      }
+      if (g.straddle) {
+        ++straddles;
+        EXPECT_FALSE(rolled);
+        EXPECT_NEAR(p.x(), 0.5 * (object.min[0] + object.max[0]), 1e-12);
+        EXPECT_GT(g.opening, 0.5 * w);
+        continue;
+      }
+      on_edge += rolled ? 1 : 0;
+      EXPECT_EQ(g.opening, 0.0);
+      EXPECT_NEAR(p.y(), object.min[1] + 0.003, 1e-12);
+      const double tips = rolled ? 0.015 : 0.005;
+      EXPECT_GE(p.x(), object.min[0] + tips - 1e-12);
+      EXPECT_LE(p.x(), object.max[0] - tips + 1e-12);
+      // Clear of the walls wherever some point of the face is.
+      const double lo = std::max(object.min[0] + tips, across + 0.006), hi = std::min(object.max[0] - tips, in.x() - across - 0.006);
+      if (lo <= hi) {
+        EXPECT_GE(p.x(), lo - 1e-12) << "trial " << trial;
+        EXPECT_LE(p.x(), hi + 1e-12) << "trial " << trial;
+      }
+    }
+    EXPECT_GT(on_edge, 0);
+    EXPECT_EQ(straddles > 0, w < finger_gap - 0.01);
+    // A spice jar flush with the left wall: the palm on edge clears the wall, pressing left of the jar's middle.
+  }
+  const Box3 jar{{0.0, 0.2, 0.0}, {0.05, 0.25, 0.09}};
+  bool clear = false;
+  for (const Grasp& g : SideGrasps(jar, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.48, 0.34, 0.30), finger_gap)) {
+    if (std::abs(g.grasp.rotation.col(2).z()) < 0.5) clear = clear || g.grasp.position.x() >= 0.5 * kPalmThickness + 0.006 - 1e-12;
+  }
+  EXPECT_TRUE(clear);
+}
 
 // Poses of random configurations are reached from other seeds; a pose out of the arm's reach is reported as not
 // reached, with the error of the best try.

@@ -1,6 +1,6 @@
 // Where the gripper may take an object standing in a cupboard: side grasps through the opening. The tool points
 // into the cupboard (+y), level or tilted down (to keep the forearm clear of the floor board), square to the
-// opening or turned a little, at a few heights of the object. An object narrower than the open fingers may be
+// opening or turned a little, at a few heights of the object, the palm flat or (face grasps) on edge. An object narrower than the open fingers may be
 // straddled, the fingers opened just wide enough and their tips a few centimetres past its front face, where its
 // neighbours leave room; any object may be taken by its front face, the closed finger tips on it (objects stand
 // side by side, 1 mm apart, so fingers cannot reach round them), which only a hold that does not rely on friction
@@ -23,6 +23,8 @@ struct Grasp {
 };
 
 constexpr double kApproachDistance = 0.08;  // metres
+// The PR2's palm (r_wrist_roll_link's box): kPalmWidth along the fingers' opening, kPalmThickness across it.
+constexpr double kPalmWidth = 0.09, kPalmThickness = 0.05;
 
 // object: the object's box now, world frame; interior_min/max: its cupboard's interior, world frame. finger_gap:
 // how far apart the fingers' inner faces are when fully open. Ordered from the preferred grasp (level, square, at
