@@ -213,6 +213,69 @@ TEST_F(ArmExecutionTest, RemovalsRepeatBySeedWhateverWasAskedBefore) {
   EXPECT_EQ(run(true), plain);
 }
 
+// Either arm removes. A world with the left arm alone takes front objects out onto the side table, the right arm
+// staying tucked throughout. With both arms (the default), the right plans first, so the plans the right arm makes
+// are those of a right-arm world; an object neither arm can take, a can at the back of a 9 cm corridor between two
+// cereal boxes, is refused with both arms' reasons.
+TEST_F(ArmExecutionTest, EitherArmRemovesAndARefusalNamesBoth) {
+  const Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "bench").Generate(0, 4, Type("cup"));
+  MujocoWorldOptions left_only = ArmWorldOptions();
+  left_only.arms = "l";
+  MujocoWorld left(domain, KitchenCatalog(), KitchenObjects(), left_only);
+  left.Reset(3);
+  LookEverywhere(left);
+  const mjModel* m = left.model();
+  std::vector<int> right_joints;
+  for (const char* name : {"r_shoulder_pan_joint", "r_shoulder_lift_joint", "r_upper_arm_roll_joint", "r_elbow_flex_joint",
+                           "r_forearm_roll_joint", "r_wrist_flex_joint", "r_wrist_roll_joint"}) {
+    right_joints.push_back(m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, name)]);
+  }
+  const auto right_arm = [&](const MujocoWorld& w) {
+    std::vector<double> q;
+    for (int a : right_joints) q.push_back(w.data()->qpos[a]);
+    return q;
+  };
+  const std::vector<double> tucked = right_arm(left);
+  int removed = 0;
+  for (int c = 0; c < left.num_containers() && removed < 2; ++c) {
+    for (int o : left.RemovableObjects(c)) {
+      if (!left.ArmPlan(o).ok()) continue;
+      EXPECT_EQ(left.ArmPlan(o).side, "l");
+      const StepResult step = left.Step(Action::Remove(o));
+      ASSERT_TRUE(step.ok) << step.info.refusal_text;
+      EXPECT_TRUE(left.IsRemoved(o));
+      const int q = m->jnt_qposadr[m->body_jntadr[mj_name2id(m, mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())]];
+      const Eigen::Vector3d slot = SideTableSlot(removed);
+      EXPECT_NEAR(left.data()->qpos[q], slot.x(), 0.02);
+      EXPECT_NEAR(left.data()->qpos[q + 1], slot.y(), 0.02);
+      for (size_t j = 0; j < tucked.size(); ++j) EXPECT_NEAR(right_arm(left)[j], tucked[j], 1e-4) << "the right arm moved";
+      ++removed;
+      break;
+    }
+  }
+  EXPECT_EQ(removed, 2);
+
+  MujocoWorldOptions right_only = ArmWorldOptions();
+  right_only.arms = "r";
+  MujocoWorld both(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions()), right(domain, KitchenCatalog(), KitchenObjects(), right_only);
+  EXPECT_EQ(ArmWorldOptions().arms, "both");
+  both.Reset(3);
+  right.Reset(3);
+  int compared = 0;
+  for (int o : {0, 9, 10}) {  // front objects of cupboard 0
+    const RemovalPlan& r = right.ArmPlan(o);
+    if (!r.ok()) continue;
+    ++compared;
+    EXPECT_EQ(both.ArmPlan(o).side, "r");
+    EXPECT_EQ(both.ArmPlan(o).approach, r.approach);
+  }
+  EXPECT_GE(compared, 1);
+  const RemovalPlan& can = both.ArmPlan(5);
+  EXPECT_EQ(can.failure, Refusal::kNoIk);
+  EXPECT_EQ(can.why.rfind("right arm: ", 0), 0u) << can.why;
+  EXPECT_NE(can.why.find("; left arm: "), std::string::npos) << can.why;
+}
+
 // Looks cost the drive, the torso and the head: nothing to look where the robot already looks, more farther away.
 TEST_F(ArmExecutionTest, LooksCostTheRobotsTravel) {
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
@@ -256,7 +319,7 @@ TEST_F(ArmExecutionTest, BadArmSuiteOptionsAreRefusedWithFileAndField) {
   };
   const std::string file = "arm_suite.json";
   testing::ExpectInputError(load(R"(, "removal": "teleport")"), {file, "mujoco.removal", "unknown removal \"teleport\""});
-  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm": "middle")"), {file, "mujoco.arm", "\"r\" or \"l\""});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm": "middle")"), {file, "mujoco.arm", "\"r\", \"l\" or \"both\""});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner": "teleport")"),
                             {file, "mujoco.arm_planner", "unknown planner 'teleport'"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_time_limit": 0)"), {file, "mujoco.arm_time_limit"});

@@ -84,13 +84,17 @@ bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy) {
 }
 
 void MujocoWorld::SetUpArm() {
-  ArmOptions options = options_.arm;
-  options.urdf = options_.robot_urdf;
-  arm_ = std::make_unique<ArmManipulator>(model_.get(), options);
+  for (const std::string& side : options_.ArmSides()) {
+    ArmOptions options = options_.arm;
+    options.urdf = options_.robot_urdf;
+    options.side = side;
+    // Each arm's checker copies the model as it is now: the other arm is robot to it, tucked where the world has it.
+    arms_.push_back({std::make_unique<ArmManipulator>(model_.get(), options), {}, {}});
+  }
   mjModel* m = model_.get();
   robot_geom_.assign(static_cast<size_t>(m->ngeom), 0);
   std::vector<uint8_t> robot_body(static_cast<size_t>(m->nbody), 0);
-  for (int b : arm_->arm().robot_bodies) robot_body[static_cast<size_t>(b)] = 1;
+  for (int b : arms_.front().arm->arm().robot_bodies) robot_body[static_cast<size_t>(b)] = 1;
   for (int g = 0; g < m->ngeom; ++g) {
     if (robot_body[static_cast<size_t>(m->geom_bodyid[g])]) {
       robot_geom_[static_cast<size_t>(g)] = 1;
@@ -109,8 +113,10 @@ void MujocoWorld::SetUpArm() {
   const auto drive_index = [&](int qpos) {
     return static_cast<size_t>(std::find(robot_qpos_.begin(), robot_qpos_.end(), qpos) - robot_qpos_.begin());
   };
-  for (int qpos : arm_->arm().qpos) arm_drive_index_.push_back(drive_index(qpos));
-  for (int qpos : arm_->arm().finger_qpos) finger_drive_index_.push_back(drive_index(qpos));
+  for (ArmDrive& drive : arms_) {
+    for (int qpos : drive.arm->arm().qpos) drive.joints.push_back(drive_index(qpos));
+    for (int qpos : drive.arm->arm().finger_qpos) drive.fingers.push_back(drive_index(qpos));
+  }
   base_x_drive_index_ = drive_index(m->jnt_qposadr[JointId(m, "base_x")]);
   base_y_drive_index_ = drive_index(m->jnt_qposadr[JointId(m, "base_y")]);
   // The torso's and the head's speeds, as the URDF states them.
@@ -155,12 +161,35 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
   // Its own seed per object and scene, so a plan does not depend on which plans were asked for before.
   const uint64_t seed = seed_ * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(o) * 1315423911ULL +
                         static_cast<uint64_t>(removed_count_);
-  cached.plan = arm_->PlanRemoval(data_.get(), object_body, CurrentBox(o), container_frame(object.container),
-                                  domain_.containers[static_cast<size_t>(object.container)].interior, seed);
+  // The first arm's plan, else the next arm's. Refused by all: the first arm's refusal, with every arm's reason.
+  RemovalPlan refused;
+  for (size_t a = 0; a < arms_.size(); ++a) {
+    RemovalPlan plan = arms_[a].arm->PlanRemoval(data_.get(), object_body, CurrentBox(o), container_frame(object.container),
+                                                 domain_.containers[static_cast<size_t>(object.container)].interior, seed);
+    arm_planning_pending_ += plan.planning_seconds;
+    if (plan.ok()) {
+      refused = std::move(plan);
+      break;
+    }
+    const std::string why = arms_.size() > 1 ? (plan.side == "l" ? "left arm: " : "right arm: ") + plan.why : plan.why;
+    if (a == 0) {
+      refused = std::move(plan);
+      refused.why = why;
+    } else {
+      refused.why += "; " + why;
+    }
+  }
+  cached.plan = std::move(refused);
   cached.scene = removed_count_;
   cached.object_at = Eigen::Vector3d(data_->qpos + qpos_of_object_[static_cast<size_t>(o)]);
-  arm_planning_pending_ += cached.plan.planning_seconds;
   return cached.plan;
+}
+
+const MujocoWorld::ArmDrive& MujocoWorld::ArmFor(const RemovalPlan& plan) const {
+  for (const ArmDrive& drive : arms_) {
+    if (drive.arm->options().side == plan.side) return drive;
+  }
+  return arms_.front();  // a refused plan of no arm's: nothing runs
 }
 
 double MujocoWorld::ArmDrivingSeconds(int o, const RemovalPlan& plan) const {
@@ -177,10 +206,11 @@ double MujocoWorld::ArmDrivingSeconds(int o, const RemovalPlan& plan) const {
 double MujocoWorld::ArmRemovalSeconds(int o, const RemovalPlan& plan) const {
   const double dt = model_->opt.timestep;
   const auto simulated = [&](double seconds) { return StepsFor(seconds, dt) * dt; };
-  return ArmDrivingSeconds(o, plan) + simulated(arm_->Timed(Joined(plan.to_pregrasp, plan.approach)).duration()) +
+  const ArmManipulator& arm = *ArmFor(plan).arm;
+  return ArmDrivingSeconds(o, plan) + simulated(arm.Timed(Joined(plan.to_pregrasp, plan.approach)).duration()) +
          (plan.grasp.straddle ? simulated(kCloseSeconds) : 0.0) +
-         simulated(arm_->Timed(plan.lift).duration()) + simulated(plan.base_retreat / kBaseRetreatSpeed) +
-         simulated(arm_->Timed(plan.to_home).duration());
+         simulated(arm.Timed(plan.lift).duration()) + simulated(plan.base_retreat / kBaseRetreatSpeed) +
+         simulated(arm.Timed(plan.to_home).duration());
 }
 
 void MujocoWorld::DriveRobot() {
@@ -191,14 +221,15 @@ void MujocoWorld::DriveRobot() {
     // The servos aim where the joints are driven, so they add no force of their own to the contacts.
     if (robot_actuator_[j] >= 0) d->ctrl[robot_actuator_[j]] = drive_qpos_[j];
   }
-  if (carried_ < 0) return;
+  if (carried_ < 0 || active_arm_ == nullptr) return;
   // The held object where the tool has it now, moving as the tool moves.
   mj_kinematics(model_.get(), d);
-  const ToolPose tool = ToolPoseIn(d, arm_->arm());
+  const ArmInModel& arm = active_arm_->arm->arm();
+  const ToolPose tool = ToolPoseIn(d, arm);
   const int q = qpos_of_object_[static_cast<size_t>(carried_)], v = dof_of_object_[static_cast<size_t>(carried_)];
   const Eigen::Vector3d p = tool.position + tool.rotation * carried_pos_;
   double quat[4], turn[3];
-  mju_mulQuat(quat, d->xquat + 4 * arm_->arm().tool_body, carried_quat_.data());
+  mju_mulQuat(quat, d->xquat + 4 * arm.tool_body, carried_quat_.data());
   const double dt = model_->opt.timestep;
   Eigen::Map<Eigen::Vector3d>(d->qvel + v) = (p - Eigen::Map<const Eigen::Vector3d>(d->qpos + q)) / dt;
   mju_subQuat(turn, quat, d->qpos + q + 3);  // the turn from the last pose to this one, in the body's frame
@@ -217,11 +248,12 @@ void MujocoWorld::Carry(int o) {
   carried_ = o;
   if (o < 0) return;
   mj_kinematics(m, data_.get());
-  const ToolPose tool = ToolPoseIn(data_.get(), arm_->arm());
+  const ArmInModel& arm = active_arm_->arm->arm();
+  const ToolPose tool = ToolPoseIn(data_.get(), arm);
   const int body = mj_name2id(m, mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
   carried_pos_ = tool.rotation.transpose() * (Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * body) - tool.position);
   double inverse[4];
-  mju_negQuat(inverse, data_->xquat + 4 * arm_->arm().tool_body);
+  mju_negQuat(inverse, data_->xquat + 4 * arm.tool_body);
   mju_mulQuat(carried_quat_.data(), inverse, data_->xquat + 4 * body);
   for (int g = 0; g < m->ngeom; ++g) {
     if (object_of_geom_[static_cast<size_t>(g)] == o) m->geom_conaffinity[g] &= ~kRobotBit;
@@ -247,13 +279,13 @@ bool MujocoWorld::ArmHitsFixed(std::string* why) const {
 }
 
 bool MujocoWorld::RunArm(const Trajectory& t, std::string* why) {
-  const ArmInModel& arm = arm_->arm();
+  const ArmInModel& arm = active_arm_->arm->arm();
   const double dt = model_->opt.timestep;
   const int steps = StepsFor(t.duration(), dt);
   for (int k = 1; k <= steps; ++k) {
     const Eigen::VectorXd q = t.Position(k * dt), qd = t.Velocity(k * dt);
     for (int i = 0; i < arm.chain.dof(); ++i) {
-      const size_t j = arm_drive_index_[static_cast<size_t>(i)];
+      const size_t j = active_arm_->joints[static_cast<size_t>(i)];
       drive_qpos_[j] = q[i];
       drive_qvel_[j] = qd[i];
     }
@@ -281,9 +313,11 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   const Eigen::Vector4d quat(data_->qpos + q + 3);
   const double above_floor = data_->qpos[q + 2] - ContainerOrigin(object.container).z();
   // The robot at its stand, the arm tucked, everything at rest; from here on it is driven.
-  arm_->SetStand(data_.get(), plan.stand, true);
-  arm_->SetFingers(data_.get(), plan.grasp.opening, true);
-  arm_->arm().Set(data_.get(), arm_->home(), true);
+  active_arm_ = &ArmFor(plan);
+  const ArmManipulator& arm = *active_arm_->arm;
+  arm.SetStand(data_.get(), plan.stand, true);
+  arm.SetFingers(data_.get(), plan.grasp.opening, true);
+  arm.arm().Set(data_.get(), arm.home(), true);
   mj_forward(model_.get(), data_.get());
   drive_qpos_.resize(robot_qpos_.size());
   drive_qvel_.assign(robot_dof_.size(), 0.0);
@@ -298,7 +332,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
     return refusal;
   };
   std::string hit;
-  if (!RunArm(arm_->Timed(Joined(plan.to_pregrasp, plan.approach)), &hit)) return fail(Refusal::kArmCollision, "reaching in, " + hit);
+  if (!RunArm(arm.Timed(Joined(plan.to_pregrasp, plan.approach)), &hit)) return fail(Refusal::kArmCollision, "reaching in, " + hit);
   // Measured from where the object stood when the removal was planned: the grasp closes there.
   const double slip = (Eigen::Vector3d(data_->qpos + q) - plans_[o].object_at).norm();
   if (slip > kGraspSlip) {
@@ -307,8 +341,8 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   }
   if (plan.grasp.straddle) {  // the fingers close on its sides, stopping 2 mm short of pressing into them
     const Box3 box = CurrentBox(o);
-    const double closed = std::min(arm_->arm().finger_open, 0.5 * (box.max[0] - box.min[0]) + kFingerHalfWidth + 0.002);
-    const std::vector<size_t>& fingers = finger_drive_index_;
+    const double closed = std::min(arm.arm().finger_open, 0.5 * (box.max[0] - box.min[0]) + kFingerHalfWidth + 0.002);
+    const std::vector<size_t>& fingers = active_arm_->fingers;
     const int steps = StepsFor(kCloseSeconds, model_->opt.timestep);
     const double from = plan.grasp.opening;
     for (size_t j = 0; j < drive_qvel_.size(); ++j) drive_qvel_[j] = 0.0;
@@ -322,7 +356,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
     for (size_t j : fingers) drive_qvel_[j] = 0.0;
   }
   Carry(o);
-  if (!RunArm(arm_->Timed(plan.lift), &hit)) return fail(Refusal::kArmCollision, "lifting, " + hit);
+  if (!RunArm(arm.Timed(plan.lift), &hit)) return fail(Refusal::kArmCollision, "lifting, " + hit);
   // Out of the opening: the base backs up, the arm holding the object still.
   const double dt = model_->opt.timestep;
   const size_t x = base_x_drive_index_, y = base_y_drive_index_;
@@ -343,7 +377,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   Carry(-1);
   // Carried to the side table (the drive there and back is charged, not simulated) and put down as it stood.
   PutOnSideTable(o, above_floor, quat);
-  if (!RunArm(arm_->Timed(plan.to_home), &hit)) return fail(Refusal::kArmCollision, "tucking the arm, " + hit);
+  if (!RunArm(arm.Timed(plan.to_home), &hit)) return fail(Refusal::kArmCollision, "tucking the arm, " + hit);
   Simulate(static_cast<int>(options_.settle_seconds / dt));
   *disturbance = 0.0;
   for (size_t i = 0; i < domain_.objects.size(); ++i) {

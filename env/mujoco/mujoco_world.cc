@@ -42,6 +42,7 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
   if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) return fail("confusion_rate", "confusion_rate must be in [0, 1]");
   if (max_contacts < 0 || max_contacts > 1000000) return fail("max_contacts", "max_contacts must be in [0, 1000000]");
   if (robot_urdf.empty() != robot_extras.empty()) return fail("robot_urdf", "robot_urdf and robot_extras go together");
+  if (arms != "r" && arms != "l" && arms != "both") return fail("arm", "arm must be \"r\", \"l\" or \"both\"");
   if (removal == RemovalStrategy::kPr2Arm) {
     if (robot_urdf.empty()) return fail("removal", "pr2-arm removals need the robot (robot_urdf and robot_extras)");
     std::string arm_field;
@@ -55,6 +56,11 @@ bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
     }
   }
   return true;
+}
+
+std::vector<std::string> MujocoWorldOptions::ArmSides() const {
+  if (arms == "both") return {"r", "l"};
+  return {arms};
 }
 
 LayoutOptions MujocoWorldOptions::Layout() const {
@@ -164,7 +170,7 @@ void MujocoWorld::Simulate(int steps) {
 }
 
 double MujocoWorld::ActionCost(const Action& action) const {
-  const bool arm = arm_ != nullptr;
+  const bool arm = !arms_.empty();
   if (action.kind == Action::Kind::kLook) {
     if (!arm || action.container < 0 || action.container >= num_containers()) return 0.0;
     return TravelSeconds(robot_at_, look_placements_[static_cast<size_t>(action.container)]);
@@ -505,7 +511,7 @@ StepResult MujocoWorld::Step(const Action& action) {
 
 StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warnings) {
   StepResult result;
-  const bool arm = arm_ != nullptr;
+  const bool arm = !arms_.empty();
   if (action.kind == Action::Kind::kLook) {
     if (action.container < 0 || action.container >= num_containers()) {
       return StepResult::Refused(Refusal::kNoSuchContainer, "look: no such container");
@@ -563,7 +569,7 @@ class MujocoWorldFactory final : public WorldFactory {
   }
   std::string DependencyText() const override { return dependency_text_; }
   nlohmann::json Describe() const override {
-    return {{"name", name_},
+    nlohmann::json described = {{"name", name_},
             {"cost_model", CostModelName(options_.cost_model)},
             {"width", options_.width},
             {"height", options_.height},
@@ -572,6 +578,8 @@ class MujocoWorldFactory final : public WorldFactory {
             {"layout", SceneArrangementName(options_.layout)},
             {"mujoco", mj_versionString()},
             {"rendering", ThreadRenderingInfo().ToJson()}};  // what renders here; every thread chooses alike
+    if (options_.removal == RemovalStrategy::kPr2Arm) described["arm"] = options_.arms;
+    return described;
   }
 
  private:
@@ -595,7 +603,7 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
     block["removal"].Fail("unknown removal \"" + block["removal"].AsString() + "\" (scripted, pr2-arm)");
   }
   options.arm.source = suite_path;
-  if (block.Has("arm")) options.arm.side = block["arm"].AsString();
+  if (block.Has("arm")) options.arms = block["arm"].AsString();
   if (block.Has("arm_planner")) options.arm.planner.planner = block["arm_planner"].AsString();
   if (block.Has("arm_time_limit")) options.arm.planner.time_limit = block["arm_time_limit"].AsFiniteDouble();
   if (block.Has("arm_planner_params")) {
@@ -633,8 +641,10 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   if (options.removal == RemovalStrategy::kPr2Arm) {
     // The planner's parameters checked now against what it declares, not in the first trial.
     try {
-      const ArmChain chain = ReadArmChain(options.robot_urdf, "torso_lift_link", options.arm.side + "_gripper_tool_frame");
-      JointSpacePlanner(chain, [](const Eigen::VectorXd&) { return true; }, options.arm.planner, suite_path);
+      for (const std::string& side : options.ArmSides()) {
+        const ArmChain chain = ReadArmChain(options.robot_urdf, "torso_lift_link", side + "_gripper_tool_frame");
+        JointSpacePlanner(chain, [](const Eigen::VectorXd&) { return true; }, options.arm.planner, suite_path);
+      }
     } catch (const InputError& e) {
       if (e.source() != suite_path) throw;  // the URDF's own error names the URDF
       const std::string prefix = suite_path + ": " + e.field() + ": ";

@@ -100,9 +100,13 @@ struct MujocoWorldOptions {
   int max_contacts = 0;           // MuJoCo's contact buffer; 0 = sized by the number of objects
   CostModel cost_model = CostModel::kUnit;  // kScripted only: pr2-arm removals cost the seconds they take
   RemovalStrategy removal = RemovalStrategy::kScripted;
-  // kPr2Arm: the arm that removes ("r" or "l"), its planner (suite keys arm_planner, arm_planner_params,
-  // arm_time_limit) and the IK, collision and timing settings of ArmOptions (its urdf is robot_urdf).
+  // kPr2Arm: the arms that remove (suite key arm): "r", "l", or "both": the right arm plans first and the left
+  // where the right has no plan (an object against the left wall, or one the right reaches but finds no path to).
+  std::string arms = "both";
+  // kPr2Arm: each arm's planner (suite keys arm_planner, arm_planner_params, arm_time_limit) and the IK, collision
+  // and timing settings of ArmOptions (its urdf is robot_urdf, its side each of ArmSides()).
   ArmOptions arm;
+  std::vector<std::string> ArmSides() const;
   // field (optional) gets the name of the offending option, as a suite's "mujoco" block spells it.
   bool IsValid(std::string* error, std::string* field = nullptr) const;
   LayoutOptions Layout() const;  // the scene's arrangement, as these options say
@@ -253,7 +257,14 @@ class MujocoWorld final : public World {
   uint64_t seed_ = 0;
 
   // pr2-arm state.
-  std::unique_ptr<ArmManipulator> arm_;
+  // Each arm (ArmSides() order) with the robot joint index of each of its joints and fingers (robot_qpos_ order).
+  struct ArmDrive {
+    std::unique_ptr<ArmManipulator> arm;
+    std::vector<size_t> joints, fingers;
+  };
+  std::vector<ArmDrive> arms_;
+  const ArmDrive& ArmFor(const RemovalPlan& plan) const;  // the arm that made the plan
+  const ArmDrive* active_arm_ = nullptr;                   // the one moving, during an arm removal
   struct CachedPlan {
     int scene = -1;  // removed_count_ when it was made
     RemovalPlan plan;
@@ -266,7 +277,6 @@ class MujocoWorld final : public World {
   double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;  // the URDF's velocity limits
   std::vector<int> robot_qpos_, robot_dof_;  // every robot joint (all joints but the objects' free ones)
   std::vector<int> robot_actuator_;          // by robot joint: its position servo, or -1
-  std::vector<size_t> arm_drive_index_, finger_drive_index_;  // robot joint index of each arm joint, each finger
   size_t base_x_drive_index_ = 0, base_y_drive_index_ = 0;
   std::vector<uint8_t> robot_geom_;          // by geom
   bool driving_ = false;

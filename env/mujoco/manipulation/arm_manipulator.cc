@@ -190,6 +190,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
                                         const std::array<double, 3>& interior, uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
   RemovalPlan plan;
+  plan.side = options_.side;
   plan.failure = Refusal::kNoIk;
   plan.why = "no reachable, collision-free grasp";
   const mjModel* m = checker_.model();

@@ -46,6 +46,7 @@ struct StandPose {
 struct RemovalPlan {
   Refusal failure = Refusal::kNone;  // kNoIk (no grasp both reachable and collision-free) or kNoPath; kNone: planned
   std::string why;
+  std::string side;  // the arm's, "r" or "l"
   StandPose stand;
   Grasp grasp;
   // Joint waypoints: tucked -> pregrasp (OMPL), pregrasp -> grasp (a straight tool line), grasp -> lifted (straight
