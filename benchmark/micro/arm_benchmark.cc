@@ -36,9 +36,10 @@ MujocoWorldOptions CounterPr2() {
   return options;
 }
 
-ArmOptions Arm() {
+ArmOptions Arm(const std::string& side = "r") {
   ArmOptions options;
   options.urdf = RUMMAGE_SOURCE_DIR "/models/robots/pr2/pr2.urdf";
+  options.side = side;
   return options;
 }
 
@@ -65,7 +66,8 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
       state.PauseTiming();
       const Domain domain = generator.Generate(static_cast<uint64_t>(k), 4, static_cast<int>(*KitchenCatalog().Find("cup")));
       MujocoWorld world(domain, KitchenCatalog(), Objects(), CounterPr2());
-      ArmManipulator arm(world.model(), Arm());
+      // Both arms, as the world plans: the right first, the left where the right has no plan.
+      ArmManipulator right(world.model(), Arm("r")), left(world.model(), Arm("l"));
       state.ResumeTiming();
       const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
       for (int c = 0; c < 4; ++c) {
@@ -73,21 +75,34 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
         for (int o : domain.RemovableObjects(c, seen, removed)) {
           const Box3& box = domain.objects[static_cast<size_t>(o)].box;  // the cupboard's frame
           const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
-          const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
+          RemovalPlan plan = right.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
+          double planning = plan.planning_seconds;
+          if (!plan.ok()) {
+            RemovalPlan other = left.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
+            planning += other.planning_seconds;
+            if (other.ok()) plan = std::move(other);
+          }
           ++attempted;
-          removal_ms.push_back(1000.0 * plan.planning_seconds);
+          removal_ms.push_back(1000.0 * planning);
           if (!plan.ok()) {
             if (std::getenv("RUMMAGE_ARM_DEBUG")) {
-              std::fprintf(stderr, "domain %d object %d (%s) size %.3f x %.3f x %.3f, front %.3f in: %s\n", k, o,
+              std::fprintf(stderr, "domain %d object %d (%s) in cupboard %d (%.2f x %.2f x %.2f): %s\n", k, o,
                            KitchenCatalog().type(static_cast<size_t>(domain.objects[static_cast<size_t>(o)].type)).name.c_str(),
-                           box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2], box.min[1],
-                           plan.why.c_str());
+                           c, in[0], in[1], in[2], plan.why.c_str());
+              // The cupboard's contents, to see what the arm had to get past.
+              for (size_t j = 0; j < domain.objects.size(); ++j) {
+                const Box3& b = domain.objects[j].box;
+                if (domain.objects[j].container != c) continue;
+                std::fprintf(stderr, "  %s object %zu: x %.3f-%.3f, y %.3f-%.3f, height %.3f\n",
+                             static_cast<int>(j) == o ? "*" : " ", j, b.min[0], b.max[0], b.min[1], b.max[1], b.max[2]);
+              }
             }
             continue;
           }
           ++planned;
           // The motion alone, planned again from the tucked arm to the same pregrasp.
           const auto t0 = std::chrono::steady_clock::now();
+          ArmManipulator& arm = plan.side == "l" ? left : right;
           const PlanResult path = arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1);
           motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
           solve_ms.push_back(1000.0 * path.planning_seconds);  // of which OMPL's solve
