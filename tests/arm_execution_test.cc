@@ -131,6 +131,10 @@ TEST_F(ArmExecutionTest, EachFailureKindIsARefusalThatLeavesTheWorldAsItWas) {
     const std::vector<int> removable = world.RemovableObjects(0);
     ASSERT_FALSE(removable.empty());
     expect_refused(world, removable[0], Refusal::kNoIk, "grasp");
+    // Refused by both arms (the default): the right arm's refusal, with both arms' reasons.
+    const std::string& why = world.ArmPlan(removable[0]).why;
+    EXPECT_EQ(why.rfind("right arm: ", 0), 0u) << why;
+    EXPECT_NE(why.find("; left arm: "), std::string::npos) << why;
   }
   {  // No time to plan a path.
     MujocoWorldOptions hurried = ArmWorldOptions();
@@ -215,9 +219,8 @@ TEST_F(ArmExecutionTest, RemovalsRepeatBySeedWhateverWasAskedBefore) {
 
 // Either arm removes. A world with the left arm alone takes front objects out onto the side table, the right arm
 // staying tucked throughout. With both arms (the default), the right plans first, so the plans the right arm makes
-// are those of a right-arm world; an object neither arm can take, a can at the back of a 9 cm corridor between two
-// cereal boxes, is refused with both arms' reasons.
-TEST_F(ArmExecutionTest, EitherArmRemovesAndARefusalNamesBoth) {
+// are those of a right-arm world. (A refusal by both arms names both: EachFailureKindIsARefusalThatLeaves...)
+TEST_F(ArmExecutionTest, EitherArmRemovesTheRightArmFirst) {
   const Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "bench").Generate(0, 4, Type("cup"));
   MujocoWorldOptions left_only = ArmWorldOptions();
   left_only.arms = "l";
@@ -270,10 +273,6 @@ TEST_F(ArmExecutionTest, EitherArmRemovesAndARefusalNamesBoth) {
     EXPECT_EQ(both.ArmPlan(o).approach, r.approach);
   }
   EXPECT_GE(compared, 1);
-  const RemovalPlan& can = both.ArmPlan(5);
-  EXPECT_EQ(can.failure, Refusal::kNoIk);
-  EXPECT_EQ(can.why.rfind("right arm: ", 0), 0u) << can.why;
-  EXPECT_NE(can.why.find("; left arm: "), std::string::npos) << can.why;
 }
 
 // Looks cost the drive, the torso and the head: nothing to look where the robot already looks, more farther away.

@@ -162,24 +162,24 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
   const uint64_t seed = seed_ * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(o) * 1315423911ULL +
                         static_cast<uint64_t>(removed_count_);
   // The first arm's plan, else the next arm's. Refused by all: the first arm's refusal, with every arm's reason.
-  RemovalPlan refused;
+  RemovalPlan chosen;
   for (size_t a = 0; a < arms_.size(); ++a) {
     RemovalPlan plan = arms_[a].arm->PlanRemoval(data_.get(), object_body, CurrentBox(o), container_frame(object.container),
                                                  domain_.containers[static_cast<size_t>(object.container)].interior, seed);
     arm_planning_pending_ += plan.planning_seconds;
     if (plan.ok()) {
-      refused = std::move(plan);
+      chosen = std::move(plan);
       break;
     }
     const std::string why = arms_.size() > 1 ? (plan.side == "l" ? "left arm: " : "right arm: ") + plan.why : plan.why;
     if (a == 0) {
-      refused = std::move(plan);
-      refused.why = why;
+      chosen = std::move(plan);
+      chosen.why = why;
     } else {
-      refused.why += "; " + why;
+      chosen.why += "; " + why;
     }
   }
-  cached.plan = std::move(refused);
+  cached.plan = std::move(chosen);
   cached.scene = removed_count_;
   cached.object_at = Eigen::Vector3d(data_->qpos + qpos_of_object_[static_cast<size_t>(o)]);
   return cached.plan;

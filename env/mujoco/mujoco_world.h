@@ -101,7 +101,7 @@ struct MujocoWorldOptions {
   CostModel cost_model = CostModel::kUnit;  // kScripted only: pr2-arm removals cost the seconds they take
   RemovalStrategy removal = RemovalStrategy::kScripted;
   // kPr2Arm: the arms that remove (suite key arm): "r", "l", or "both": the right arm plans first and the left
-  // where the right has no plan (an object against the left wall, or one the right reaches but finds no path to).
+  // where the right has no plan (e.g. objects near the right wall that the right arm finds no path to).
   std::string arms = "both";
   // kPr2Arm: each arm's planner (suite keys arm_planner, arm_planner_params, arm_time_limit) and the IK, collision
   // and timing settings of ArmOptions (its urdf is robot_urdf, its side each of ArmSides()).
