@@ -569,15 +569,16 @@ class MujocoWorldFactory final : public WorldFactory {
   }
   std::string DependencyText() const override { return dependency_text_; }
   nlohmann::json Describe() const override {
+    // "rendering": what renders here; every thread chooses alike.
     nlohmann::json described = {{"name", name_},
-            {"cost_model", CostModelName(options_.cost_model)},
-            {"width", options_.width},
-            {"height", options_.height},
-            {"robot", !options_.robot_urdf.empty()},
-            {"removal", RemovalStrategyName(options_.removal)},
-            {"layout", SceneArrangementName(options_.layout)},
-            {"mujoco", mj_versionString()},
-            {"rendering", ThreadRenderingInfo().ToJson()}};  // what renders here; every thread chooses alike
+                                {"cost_model", CostModelName(options_.cost_model)},
+                                {"width", options_.width},
+                                {"height", options_.height},
+                                {"robot", !options_.robot_urdf.empty()},
+                                {"removal", RemovalStrategyName(options_.removal)},
+                                {"layout", SceneArrangementName(options_.layout)},
+                                {"mujoco", mj_versionString()},
+                                {"rendering", ThreadRenderingInfo().ToJson()}};
     if (options_.removal == RemovalStrategy::kPr2Arm) described["arm"] = options_.arms;
     return described;
   }

@@ -1,10 +1,11 @@
 // Where the gripper may take an object standing in a cupboard: side grasps through the opening. The tool points
 // into the cupboard (+y), level or tilted down (to keep the forearm clear of the floor board), square to the
-// opening or turned a little, at a few heights of the object, the palm flat or (face grasps) on edge. An object narrower than the open fingers may be
-// straddled, the fingers opened just wide enough and their tips a few centimetres past its front face, where its
-// neighbours leave room; any object may be taken by its front face, the closed finger tips on it (objects stand
-// side by side, 1 mm apart, so fingers cannot reach round them), which only a hold that does not rely on friction
-// can carry (the world's execution holds it rigidly from contact on, env/mujoco/arm_removal.cc).
+// opening or turned a little, at a few heights of the object, the palm flat or (face grasps) on edge. An object
+// narrower than the open fingers may be straddled, the fingers opened just wide enough and their tips a few
+// centimetres past its front face, where its neighbours leave room; any object may be taken by its front face, the
+// closed finger tips on it (objects stand side by side, 1 mm apart, so fingers cannot reach round them), which only
+// a hold that does not rely on friction can carry (the world's execution holds it rigidly from contact on,
+// env/mujoco/arm_removal.cc).
 #pragma once
 
 #include <Eigen/Core>
