@@ -95,8 +95,8 @@ TEST(SideGraspsTest, GraspsPressOnTheFaceClearOfTheWallsAndBoards) {
     }
     EXPECT_GT(on_edge, 0);
     EXPECT_EQ(straddles > 0, w < finger_gap - 0.01);
-    // A spice jar flush with the left wall: the palm on edge clears the wall, pressing left of the jar's middle.
   }
+  // A spice jar flush with the left wall: the palm on edge clears the wall, pressing right of the jar's middle.
   const Box3 jar{{0.0, 0.2, 0.0}, {0.05, 0.25, 0.09}};
   bool clear = false;
   for (const Grasp& g : SideGrasps(jar, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.48, 0.34, 0.30), finger_gap)) {

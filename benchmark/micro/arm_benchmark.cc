@@ -75,13 +75,9 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
         for (int o : domain.RemovableObjects(c, seen, removed)) {
           const Box3& box = domain.objects[static_cast<size_t>(o)].box;  // the cupboard's frame
           const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
-          RemovalPlan plan = right.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
-          double planning = plan.planning_seconds;
-          if (!plan.ok()) {
-            RemovalPlan other = left.PlanRemoval(world.data(), body, box, world.container_frame(c), in, 1);
-            planning += other.planning_seconds;
-            if (other.ok()) plan = std::move(other);
-          }
+          double planning = 0.0;
+          const RemovalPlan plan = PlanRemovalWithFirstArm({&right, &left}, world.data(), body, box,
+                                                           world.container_frame(c), in, 1, &planning);
           ++attempted;
           removal_ms.push_back(1000.0 * planning);
           if (!plan.ok()) {

@@ -161,25 +161,12 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
   // Its own seed per object and scene, so a plan does not depend on which plans were asked for before.
   const uint64_t seed = seed_ * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(o) * 1315423911ULL +
                         static_cast<uint64_t>(removed_count_);
-  // The first arm's plan, else the next arm's. Refused by all: the first arm's refusal, with every arm's reason.
-  RemovalPlan chosen;
-  for (size_t a = 0; a < arms_.size(); ++a) {
-    RemovalPlan plan = arms_[a].arm->PlanRemoval(data_.get(), object_body, CurrentBox(o), container_frame(object.container),
-                                                 domain_.containers[static_cast<size_t>(object.container)].interior, seed);
-    arm_planning_pending_ += plan.planning_seconds;
-    if (plan.ok()) {
-      chosen = std::move(plan);
-      break;
-    }
-    const std::string why = arms_.size() > 1 ? (plan.side == "l" ? "left arm: " : "right arm: ") + plan.why : plan.why;
-    if (a == 0) {
-      chosen = std::move(plan);
-      chosen.why = why;
-    } else {
-      chosen.why += "; " + why;
-    }
-  }
-  cached.plan = std::move(chosen);
+  std::vector<ArmManipulator*> arms;
+  for (const ArmDrive& drive : arms_) arms.push_back(drive.arm.get());
+  double planning = 0.0;
+  cached.plan = PlanRemovalWithFirstArm(arms, data_.get(), object_body, CurrentBox(o), container_frame(object.container),
+                                        domain_.containers[static_cast<size_t>(object.container)].interior, seed, &planning);
+  arm_planning_pending_ += planning;
   cached.scene = removed_count_;
   cached.object_at = Eigen::Vector3d(data_->qpos + qpos_of_object_[static_cast<size_t>(o)]);
   return cached.plan;

@@ -326,4 +326,28 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
   return plan;
 }
 
+RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, const mjData* world, int body,
+                                    const Box3& box, const ContainerFrame& frame, const std::array<double, 3>& interior,
+                                    uint64_t seed, double* planning_seconds) {
+  RemovalPlan chosen;
+  double seconds = 0.0;
+  for (size_t a = 0; a < arms.size(); ++a) {
+    RemovalPlan plan = arms[a]->PlanRemoval(world, body, box, frame, interior, seed);
+    seconds += plan.planning_seconds;
+    if (plan.ok()) {
+      chosen = std::move(plan);
+      break;
+    }
+    const std::string why = arms.size() > 1 ? (plan.side == "l" ? "left arm: " : "right arm: ") + plan.why : plan.why;
+    if (a == 0) {
+      chosen = std::move(plan);
+      chosen.why = why;
+    } else {
+      chosen.why += "; " + why;
+    }
+  }
+  if (planning_seconds != nullptr) *planning_seconds = seconds;
+  return chosen;
+}
+
 }  // namespace rummage

@@ -113,4 +113,11 @@ class ArmManipulator {
   int elbow_body_ = -1;  // raised through the arm's redundancy when a grasp's first IK solution collides
 };
 
+// Plans with the first of `arms` that can (e.g. the right arm, then the left where the right has no plan). Refused
+// by all: the first arm's refusal, its text naming every arm's reason when there are several. *planning_seconds
+// (optional) gets all the arms' planning time.
+RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, const mjData* world, int body,
+                                    const Box3& box, const ContainerFrame& frame, const std::array<double, 3>& interior,
+                                    uint64_t seed, double* planning_seconds = nullptr);
+
 }  // namespace rummage
