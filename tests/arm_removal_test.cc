@@ -227,6 +227,90 @@ TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWit
   EXPECT_EQ(checker.held(), -1);
 }
 
+// Focus leaves out only what the arm cannot touch: over random arm configurations at a stand in front of cupboard
+// 0, no arm geom (clearance included) gets farther from the shoulder than reach(), and every check, empty-handed
+// and holding an object with the base backed up, agrees with a check of the whole scene; the other cupboards'
+// objects and the side table are left out, none of cupboard 0's.
+TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
+  const Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "test").Generate(0, 4, Type("cup"));
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
+  ArmManipulator arm(world.model(), Arm());
+  ArmCollisionChecker& checker = arm.checker();
+  const mjModel* m = checker.model();
+  mjData* d = checker.data();
+  checker.SyncScene(world.data());
+  const Eigen::Vector3d origin = world.ContainerOrigin(0);
+  const StandPose stand{origin.x() + 0.1, origin.y() - 0.45, M_PI / 2, 1.0 + 0.12 - 0.79};
+  arm.SetStand(d, stand);
+  checker.Focus(0.0);
+  EXPECT_GT(checker.focused_out(), 0);
+  EXPECT_LT(checker.reach(), 1.6);  // a bound, but not a useless one (the PR2's arm is about 1 m long)
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    for (size_t o = 0; o < domain.objects.size(); ++o) {
+      if (body != mj_name2id(m, mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())) continue;
+      if (domain.objects[o].container == 0) EXPECT_TRUE(m->geom_contype[g] || m->geom_conaffinity[g]) << "object " << o;
+    }
+  }
+  const ArmChain& chain = arm.arm().chain;
+  Rng rng(7);
+  const auto random_q = [&] {
+    Eigen::VectorXd q(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) {
+      const ArmJoint& j = chain.joints[static_cast<size_t>(i)];
+      q[i] = j.lower + rng.Uniform() * (j.upper - j.lower);
+    }
+    return q;
+  };
+  std::vector<uint8_t> moving(static_cast<size_t>(m->nbody), 0);
+  for (int b : arm.arm().shoulder_bodies) moving[static_cast<size_t>(b)] = 1;
+  for (int b : arm.arm().distal_bodies) moving[static_cast<size_t>(b)] = 1;
+  double farthest = 0.0;
+  int valid = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const Eigen::VectorXd q = random_q();
+    const bool focused = checker.Valid(q);
+    const Eigen::Vector3d shoulder(d->xpos + 3 * arm.arm().shoulder_bodies.front());
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (!moving[static_cast<size_t>(m->geom_bodyid[g])]) continue;
+      farthest = std::max(farthest, (Eigen::Vector3d(d->geom_xpos + 3 * g) - shoulder).norm() + m->geom_rbound[g] +
+                                        m->geom_margin[g]);
+    }
+    checker.Focus(INFINITY);
+    ASSERT_EQ(checker.Valid(q), focused) << "configuration " << k << ": " << checker.last_contact();
+    valid += focused;
+    checker.Focus(0.0);
+  }
+  EXPECT_LE(farthest, checker.reach());
+  EXPECT_GT(valid, 100);  // both kinds of answer were compared
+  EXPECT_LT(valid, 1400);
+  // Holding cupboard 0's first object, the base backed up 0.3 m: focused by the object's diagonal and the retreat.
+  const int body = mj_name2id(m, mjOBJ_BODY, "object_0");
+  const Box3& box = domain.objects[0].box;
+  const double held_size = std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]);
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::VectorXd q = random_q();
+    const auto check = [&](double beyond) {
+      checker.SyncScene(world.data());
+      arm.SetStand(d, stand);
+      checker.Focus(beyond);
+      // The object in the hand: its centre half its depth ahead of the finger tips.
+      arm.arm().Set(d, q);
+      mj_kinematics(m, d);
+      const ToolPose tool = ToolPoseIn(d, arm.arm());
+      const int qpos = m->jnt_qposadr[m->body_jntadr[body]];
+      Eigen::Map<Eigen::Vector3d>(d->qpos + qpos) = tool.position + 0.5 * (box.max[1] - box.min[1]) * tool.rotation.col(0);
+      mj_kinematics(m, d);
+      checker.Hold(body, d);
+      arm.SetStand(d, stand.Moved({0.0, -1.0}, 0.3));
+      const bool ok = checker.Valid(q);
+      checker.Release();
+      return ok;
+    };
+    ASSERT_EQ(check(0.3 + held_size), check(INFINITY)) << "held, configuration " << k;
+  }
+}
+
 // Plans for every object that is free in front (nothing before it) in one domain's cupboards: most are planned,
 // every planned path is collision-free when replayed ten times as finely by a checker without clearance, and the
 // same seed gives the same plan.

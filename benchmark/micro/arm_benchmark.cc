@@ -1,15 +1,17 @@
 // The PR2 arm's planning, on generated kitchen domains with the cupboards at counter height (floor_height 1.0):
-//  - planning a removal of every object free in front (IK, straight approach, lift, retreat and the OMPL path from
-//    the tucked arm), with the median and 90th percentile over all of them, of the whole removal and of its OMPL
-//    motion alone;
-//  - the arm's collision check (set the arm, kinematics, mj_collision, filter) vs a bare mj_collision of the same
-//    scene.
-// RUMMAGE_ARM_DEBUG=1 in the environment prints every removal that could not be planned, with the object's size,
-// how deep it stands and why (stderr).
+//  - every cupboard emptied front to back by the scripted removal, each of its removals planned for the arms first
+//    (IK, straight approach, lift, retreat and the OMPL path from the tucked arm, either arm): the share planned,
+//    overall and of the objects free in front at the start, and the median and 90th percentile of the whole
+//    removal plan and of its OMPL motion alone;
+//  - the arm's collision check (set the arm, kinematics, mj_collision, filter), focused as planning does and of the
+//    whole scene, vs a bare mj_collision of the same scene.
+// RUMMAGE_ARM_DEBUG=1 in the environment prints every removal that could not be planned, with the cupboard's size,
+// what is still in it and why (stderr).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -49,19 +51,36 @@ double Quantile(std::vector<double> values, double q) {
   return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
 }
 
-// One iteration plans every front object of `domains` domains (4 cupboards each).
+// RUMMAGE_ARM_DEBUG: an unplanned removal, with the cupboard's size and what is still in it (stderr).
+void PrintRefusal(const Domain& domain, const MujocoWorld& world, int k, int c, int o, const RemovalPlan& plan) {
+  const auto& in = domain.containers[static_cast<size_t>(c)].interior;
+  std::fprintf(stderr, "domain %d object %d (%s) in cupboard %d (%.2f x %.2f x %.2f): %s\n", k, o,
+               KitchenCatalog().type(static_cast<size_t>(domain.objects[static_cast<size_t>(o)].type)).name.c_str(), c,
+               in[0], in[1], in[2], plan.why.c_str());
+  for (size_t j = 0; j < domain.objects.size(); ++j) {
+    if (domain.objects[j].container != c || world.IsRemoved(static_cast<int>(j))) continue;
+    const Box3 b = world.CurrentBox(static_cast<int>(j));
+    std::fprintf(stderr, "  %s object %zu: x %.3f-%.3f, y %.3f-%.3f, height %.3f\n",
+                 static_cast<int>(j) == o ? "*" : " ", j, b.min[0], b.max[0], b.min[1], b.max[1], b.max[2]);
+  }
+}
+
+// One iteration empties every cupboard of `domains` domains (4 cupboards each) front to back with the scripted
+// removal, and before each scripted removal plans the arms' removal of the same object in the same scene: the
+// share planned is the share of the scripted strategy's removals that the arms can also do. Each round plans every
+// object that nothing blocks, then slides them all out (the world looks again after each, seeing what was behind).
 void BM_ArmPlanRemovals(benchmark::State& state) {
   static const std::unique_ptr<EglContext> egl = EglContext::Create();
   const int domains = static_cast<int>(state.range(0));
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
   std::vector<double> removal_ms, motion_ms, solve_ms, simplify_ms;
-  int planned = 0, attempted = 0;
+  int planned = 0, attempted = 0, front_planned = 0, front_attempted = 0;
   for (auto _ : state) {
     removal_ms.clear();
     motion_ms.clear();
     solve_ms.clear();
     simplify_ms.clear();
-    planned = attempted = 0;
+    planned = attempted = front_planned = front_attempted = 0;
     for (int k = 0; k < domains; ++k) {
       state.PauseTiming();
       const Domain domain = generator.Generate(static_cast<uint64_t>(k), 4, static_cast<int>(*KitchenCatalog().Find("cup")));
@@ -69,46 +88,48 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
       // Both arms, as the world plans: the right first, the left where the right has no plan.
       ArmManipulator right(world.model(), Arm("r")), left(world.model(), Arm("l"));
       state.ResumeTiming();
-      const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
       for (int c = 0; c < 4; ++c) {
         const auto& in = domain.containers[static_cast<size_t>(c)].interior;
-        for (int o : domain.RemovableObjects(c, seen, removed)) {
-          const Box3& box = domain.objects[static_cast<size_t>(o)].box;  // the cupboard's frame
-          const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
-          double planning = 0.0;
-          const RemovalPlan plan = PlanRemovalWithFirstArm({&right, &left}, world.data(), body, box,
-                                                           world.container_frame(c), in, 1, &planning);
-          ++attempted;
-          removal_ms.push_back(1000.0 * planning);
-          if (!plan.ok()) {
-            if (std::getenv("RUMMAGE_ARM_DEBUG")) {
-              std::fprintf(stderr, "domain %d object %d (%s) in cupboard %d (%.2f x %.2f x %.2f): %s\n", k, o,
-                           KitchenCatalog().type(static_cast<size_t>(domain.objects[static_cast<size_t>(o)].type)).name.c_str(),
-                           c, in[0], in[1], in[2], plan.why.c_str());
-              // The cupboard's contents, to see what the arm had to get past.
-              for (size_t j = 0; j < domain.objects.size(); ++j) {
-                const Box3& b = domain.objects[j].box;
-                if (domain.objects[j].container != c) continue;
-                std::fprintf(stderr, "  %s object %zu: x %.3f-%.3f, y %.3f-%.3f, height %.3f\n",
-                             static_cast<int>(j) == o ? "*" : " ", j, b.min[0], b.max[0], b.min[1], b.max[1], b.max[2]);
-              }
+        state.PauseTiming();
+        world.Step(Action::Look(c));
+        state.ResumeTiming();
+        for (int round = 0;; ++round) {
+          const std::vector<int> free = world.RemovableObjects(c);
+          if (free.empty()) break;
+          for (int o : free) {
+            const Box3 box = world.CurrentBox(o);  // where it stands now, the cupboard's frame
+            const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
+            double planning = 0.0;
+            const RemovalPlan plan = PlanRemovalWithFirstArm({&right, &left}, world.data(), body, box,
+                                                             world.container_frame(c), in, 1, &planning);
+            ++attempted;
+            front_attempted += round == 0;
+            removal_ms.push_back(1000.0 * planning);
+            if (!plan.ok()) {
+              if (std::getenv("RUMMAGE_ARM_DEBUG")) PrintRefusal(domain, world, k, c, o, plan);
+              continue;
             }
-            continue;
+            ++planned;
+            front_planned += round == 0;
+            // The motion alone, planned again from the tucked arm to the same pregrasp.
+            const auto t0 = std::chrono::steady_clock::now();
+            ArmManipulator& arm = plan.side == "l" ? left : right;
+            const PlanResult path = arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1);
+            motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            solve_ms.push_back(1000.0 * path.planning_seconds);  // of which OMPL's solve
+            simplify_ms.push_back(1000.0 * path.simplify_seconds);  // and the simplification
           }
-          ++planned;
-          // The motion alone, planned again from the tucked arm to the same pregrasp.
-          const auto t0 = std::chrono::steady_clock::now();
-          ArmManipulator& arm = plan.side == "l" ? left : right;
-          const PlanResult path = arm.PlanPath(world.data(), plan.stand, arm.home(), plan.to_pregrasp.back(), 1);
-          motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-          solve_ms.push_back(1000.0 * path.planning_seconds);  // of which OMPL's solve
-          simplify_ms.push_back(1000.0 * path.simplify_seconds);  // and the simplification
+          state.PauseTiming();
+          for (int o : free) world.Step(Action::Remove(o));
+          state.ResumeTiming();
         }
       }
     }
   }
   state.counters["removals"] = attempted;
   state.counters["planned_share"] = attempted > 0 ? static_cast<double>(planned) / attempted : 0.0;
+  state.counters["front_removals"] = front_attempted;
+  state.counters["front_planned_share"] = front_attempted > 0 ? static_cast<double>(front_planned) / front_attempted : 0.0;
   state.counters["removal_median_ms"] = Quantile(removal_ms, 0.5);
   state.counters["removal_p90_ms"] = Quantile(removal_ms, 0.9);
   state.counters["motion_median_ms"] = Quantile(motion_ms, 0.5);
@@ -139,8 +160,10 @@ CheckScene& Scene() {
   return scene;
 }
 
+// Arg 1: focused as planning does (what the arm cannot reach from the stand left out); 0: the whole scene.
 void BM_ArmCollisionCheck(benchmark::State& state) {
   ArmManipulator& arm = *Scene().arm;
+  arm.checker().Focus(state.range(0) ? 0.0 : INFINITY);
   Rng rng(1);
   const ArmChain& chain = arm.arm().chain;
   std::vector<Eigen::VectorXd> qs;
@@ -153,8 +176,11 @@ void BM_ArmCollisionCheck(benchmark::State& state) {
   for (auto _ : state) valid += arm.checker().Valid(qs[k++ % qs.size()]);
   state.SetItemsProcessed(state.iterations());
   state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+  state.counters["geoms_left_out"] = arm.checker().focused_out();
+  state.counters["geoms"] = arm.checker().model()->ngeom;
+  state.counters["reach_m"] = arm.checker().reach();
 }
-BENCHMARK(BM_ArmCollisionCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ArmCollisionCheck)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 // The baseline: mj_collision of the world's own scene as compiled (poses computed once), nothing set or filtered.
 void BM_BareMjCollision(benchmark::State& state) {

@@ -169,13 +169,13 @@ class MujocoWorld final : public World {
   const RemovalPlan& ArmPlan(int o) const { return PlanFor(o); }
   // Advances the physics by n steps, handing each to the frame listener.
   void Simulate(int steps);
+  // Object o's domain box moved with its body since the scene was built (its cupboard's frame).
+  Box3 CurrentBox(int o) const;
 
  private:
   Observation Look(int container, StepInfo* info);
   StepResult StepUnguarded(const Action& action, WarningCounter& warnings);
   void StepPhysics();
-  // Object o's domain box moved with its body since the scene was built.
-  Box3 CurrentBox(int o) const;
   // Whether object o's centre is inside its own container's interior (by its current pose).
   bool InsideOwnContainer(int o) const;
   // Object o cannot stand between the camera and container c nor be reached from it: it was put down on the side

@@ -37,6 +37,43 @@ ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel&
   }
   geom_contype_.assign(m->geom_contype, m->geom_contype + m->ngeom);
   geom_conaffinity_.assign(m->geom_conaffinity, m->geom_conaffinity + m->ngeom);
+  all_contype_ = geom_contype_;
+  all_conaffinity_ = geom_conaffinity_;
+  // By the triangle inequality: each link's offsets added up along the chain from the shoulder, plus its farthest
+  // geom (bodies come parents first).
+  std::vector<double> along(static_cast<size_t>(m->nbody), 0.0);
+  for (int b = arm_.shoulder_bodies.front() + 1; b < m->nbody; ++b) {
+    if (!moving_body_[static_cast<size_t>(b)]) continue;
+    along[static_cast<size_t>(b)] = along[static_cast<size_t>(m->body_parentid[b])] +
+                                    Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * b).norm();
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    const auto b = static_cast<size_t>(m->geom_bodyid[g]);
+    if (!moving_body_[b]) continue;
+    reach_ = std::max(reach_, along[b] + Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * g).norm() +
+                                  m->geom_rbound[g] + m->geom_margin[g]);
+  }
+}
+
+void ArmCollisionChecker::Focus(double beyond) {
+  Release();
+  mjModel* m = model_.get();
+  mj_kinematics(m, data_.get());
+  const Eigen::Vector3d shoulder(data_->xpos + 3 * arm_.shoulder_bodies.front());
+  std::vector<uint8_t> robot(static_cast<size_t>(m->nbody), 0);
+  for (int b : arm_.robot_bodies) robot[static_cast<size_t>(b)] = 1;
+  geom_contype_ = all_contype_;
+  geom_conaffinity_ = all_conaffinity_;
+  focused_out_ = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    // rbound 0: a plane (unbounded).
+    if (robot[static_cast<size_t>(m->geom_bodyid[g])] || m->geom_rbound[g] <= 0.0) continue;
+    const double distance = (Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * g) - shoulder).norm();
+    if (distance <= reach_ + beyond + m->geom_rbound[g]) continue;
+    geom_contype_[static_cast<size_t>(g)] = geom_conaffinity_[static_cast<size_t>(g)] = 0;
+    ++focused_out_;
+  }
+  Release();  // the focused bits into the copy
 }
 
 void ArmCollisionChecker::SyncScene(const mjData* world) {

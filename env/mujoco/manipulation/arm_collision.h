@@ -38,6 +38,17 @@ class ArmCollisionChecker {
   // cut through the object's sides (a straddle too tight for it) still collide.
   void Touch(int body) { touched_body_ = body; }
 
+  // Leaves out of the checks what the arm cannot reach from where the robot now stands in the scratch data: scene
+  // geoms (not the robot's, not planes) whose bounding sphere is farther than reach() + beyond from the shoulder.
+  // beyond covers what else moves: the held object's size, the base backing up. Most of a check's time is
+  // MuJoCo's broadphase over every body with a collidable geom, so a scene's other cupboards and the side table
+  // cost every check something; left out, they cost nothing (BM_ArmCollisionCheck). Kept until the next Focus;
+  // Focus(INFINITY) checks everything again.
+  void Focus(double beyond);
+  // A bound on how far any point of the arm's geoms (clearance included) gets from its shoulder joint.
+  double reach() const { return reach_; }
+  int focused_out() const { return focused_out_; }  // scene geoms the last Focus left out
+
   bool Valid(const Eigen::VectorXd& q);
   long checks() const { return checks_; }
   // What the last invalid check hit: "r_forearm_roll_link / cupboard_0" (body names).
@@ -57,7 +68,10 @@ class ArmCollisionChecker {
   int held_body_ = -1, held_qpos_ = -1, touched_body_ = -1;
   Eigen::Vector3d held_pos_ = Eigen::Vector3d::Zero();   // in the tool frame
   Eigen::Vector4d held_quat_ = Eigen::Vector4d(1, 0, 0, 0);
-  std::vector<int> geom_contype_, geom_conaffinity_;     // of the copy, with nothing held
+  std::vector<int> geom_contype_, geom_conaffinity_;     // of the copy, with nothing held, focused
+  std::vector<int> all_contype_, all_conaffinity_;       // the same before any Focus
+  double reach_ = 0.0;
+  int focused_out_ = 0;
   long checks_ = 0;
   std::string last_contact_;
 };

@@ -183,6 +183,7 @@ PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand,
   checker_.Touch(-1);
   checker_.SyncScene(world);
   SetStand(checker_.data(), stand);
+  checker_.Focus(0.0);
   return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
 }
 
@@ -211,6 +212,9 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
   const double headroom = interior[2] - box.max[2];
   // Out of the opening: the object's back face 3 cm in front of it, as the scripted removal takes it.
   const double retreat = box.max[1] + 0.03;
+  // How far past the finger tips the held object reaches at most: its diagonal.
+  const double held_size = (Eigen::Vector3d(box.max[0], box.max[1], box.max[2]) -
+                            Eigen::Vector3d(box.min[0], box.min[1], box.min[2])).norm();
   // How far the best attempt got, for the refusal's text.
   static const char* const kStages[] = {"the tucked arm at every stand", "an IK solution of a grasp",
                                         "an IK solution of its pregrasp", "the straight approach",
@@ -228,6 +232,8 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
     checker_.Release();
     checker_.SyncScene(world);
     SetStand(d, stand);
+    // Out of the checks: what the arm cannot reach from here, holding the object, the base backed up.
+    checker_.Focus(retreat + held_size);
     checker_.Touch(-1);
     if (!checker_.Valid(home_)) continue;  // the tucked arm must fit where the robot stands
     reached(1);
