@@ -2,6 +2,11 @@
 
 namespace rummage {
 
+bool IsArmFailure(Refusal refusal) {
+  return refusal == Refusal::kNoIk || refusal == Refusal::kNoPath || refusal == Refusal::kDropped ||
+         refusal == Refusal::kArmCollision;
+}
+
 const char* RefusalName(Refusal refusal) {
   switch (refusal) {
     case Refusal::kNone: return "none";

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <set>
 
 namespace rummage {
 namespace {
@@ -106,6 +107,7 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
     failed = true;
   }
   int empty_looks = 0, relooks = 0, refused_in_a_row = 0;
+  std::set<int> arm_refused;
   while (!failed && !reported && !unstable) {
     if (static_cast<int>(result.removals.size()) >= options.max_removals) {
       result.status = EpisodeStatus::kBudget;
@@ -144,7 +146,10 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
       take_in(action, step, -1);
       context.last_refusal = step.info.refusal;
       context.last_error = step.info.refusal_text;
-      if (action.kind == Action::Kind::kRemove) context.refused_objects.push_back(action.object);
+      if (action.kind == Action::Kind::kRemove) {
+        context.refused_objects.push_back(action.object);
+        if (IsArmFailure(step.info.refusal)) arm_refused.insert(action.object);
+      }
       ++result.refusals;
       ++result.refusals_by_kind[RefusalName(step.info.refusal)];
       if (++refused_in_a_row >= kMaxRefusals) {
@@ -175,6 +180,8 @@ EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, con
       take_in(action, step, container);
     }
   }
+  for (const EpisodeResult::Removal& r : result.removals) arm_refused.erase(r.object);
+  result.arm_refused_objects = static_cast<int>(arm_refused.size());
   if (unstable) {
     result.status = EpisodeStatus::kPhysicsUnstable;
     result.detail = "the simulation diverged (bad qpos/qvel/qacc) and was reset by the engine";

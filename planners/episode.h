@@ -51,6 +51,9 @@ struct EpisodeResult {
   double cost = 0.0;
   int refusals = 0;
   std::map<std::string, int> refusals_by_kind;  // RefusalName -> count
+  // Objects whose removal the arm refused (IsArmFailure) and that were still not removed at the end: a refused
+  // removal is often asked for again after the next one, so refusals count attempts, and this counts objects.
+  int arm_refused_objects = 0;
   double max_disturbance_m = 0.0;
   double sim_time = 0.0;  // simulated seconds at the end (0 in worlds without time)
   double motion_s = 0.0;  // seconds the robot moved, summed over the steps carried out (StepInfo::motion_s)

@@ -249,7 +249,9 @@ TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
     const int body = m->geom_bodyid[g];
     for (size_t o = 0; o < domain.objects.size(); ++o) {
       if (body != mj_name2id(m, mjOBJ_BODY, ("object_" + std::to_string(o)).c_str())) continue;
-      if (domain.objects[o].container == 0) EXPECT_TRUE(m->geom_contype[g] || m->geom_conaffinity[g]) << "object " << o;
+      if (domain.objects[o].container == 0) {
+        EXPECT_TRUE(m->geom_contype[g] || m->geom_conaffinity[g]) << "object " << o;
+      }
     }
   }
   const ArmChain& chain = arm.arm().chain;

@@ -227,6 +227,38 @@ TEST(BenchRunnerTest, ASuiteWithoutLabelsReportsAndPlots) {
   EXPECT_NE(md.find("Paper (Wong"), std::string::npos);
 }
 
+// The report's robot-motion table counts the arm's refusals by attempt and by object: a record whose robot moved,
+// with 3 refused attempts at 1 object never taken out, next to 2 removals, gives 2/5 and 2/3.
+TEST(BenchRunnerTest, TheRobotMotionTableCountsRefusalsByAttemptAndByObject) {
+  const std::string suite = WriteTempFile("motion.json", SuiteText(1, 7, R"([{"name": "systematic"}])"));
+  const std::string dir = Dir("motion");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
+  std::ifstream in(dir + "/trials.jsonl");
+  std::string first;
+  std::getline(in, first);
+  in.close();
+  nlohmann::json record = nlohmann::json::parse(first);
+  record["motion_s"] = 100.0;
+  record["removals"] = nlohmann::json::array({{{"container", 0}, {"type", "cup"}}, {{"container", 0}, {"type", "cup"}}});
+  record["items_moved"] = 2;
+  record["refusals"] = 3;
+  record["refusals_by_kind"] = {{"no_ik", 2}, {"no_path", 1}};
+  record["arm_refused_objects"] = 1;
+  std::ofstream(dir + "/trials.jsonl", std::ios::trunc) << record.dump() << "\n";
+  const auto report = RunRummage("bench report " + dir + " --no-plots --json");
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+  ASSERT_EQ(summary.at("rows").size(), 1u);
+  const nlohmann::json& row = summary.at("rows")[0];
+  EXPECT_DOUBLE_EQ(row.at("removal_success").get<double>(), 2.0 / 5.0);
+  EXPECT_DOUBLE_EQ(row.at("object_success").get<double>(), 2.0 / 3.0);
+  EXPECT_EQ(row.at("arm_refused_objects").get<int>(), 1);
+  std::ifstream md_file(dir + "/report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| 2 | 3 | 40.0% | 1 | 66.7% | no_ik 2, no_path 1 |"), std::string::npos) << md;
+}
+
 // Records are read through one schema: a record of another schema version, a record twice, or records without
 // their context.json are refused, by resume and report alike, with one line naming the file and line.
 TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
@@ -256,6 +288,16 @@ TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
     const auto result = RunRummage(command);
     EXPECT_EQ(result.exit_code, 2) << command;
     EXPECT_NE(result.err.find("recorded twice"), std::string::npos) << result.err;
+  }
+  nlohmann::json overcounted = nlohmann::json::parse(first);
+  overcounted["arm_refused_objects"] = overcounted["refusals"].get<int>() + 1;
+  rewrite(overcounted.dump() + "\n");
+  for (const std::string& command : {"bench run " + suite + " -o " + dir + " --no-progress", "bench report " + dir}) {
+    const auto result = RunRummage(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.err.find("trials.jsonl: line 1.arm_refused_objects: more objects refused than refusals"),
+              std::string::npos)
+        << result.err;
   }
   // Resume and the report read trial records through one reader: the same rules for both.
   nlohmann::json foreign = nlohmann::json::parse(first);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,51 @@ TEST(EpisodeTest, AnObserverSeesEveryDecisionAndStepInOrder) {
   EXPECT_EQ(run.result.planning_ms.size(), 2u);
   // The policy was told why its first removal was refused.
   EXPECT_EQ(policy.refusals_seen, (std::vector<Refusal>{Refusal::kNone, Refusal::kNotSeen}));
+}
+
+// A shelf world with an arm that cannot take some objects: refuses their removal with an arm failure, each the
+// given number of times (-1: always).
+class ClumsyArmWorld final : public World {
+ public:
+  ClumsyArmWorld(const Domain& domain, std::map<int, std::pair<Refusal, int>> refuse)
+      : shelf_(domain, ShelfWorldOptions{}), refuse_(std::move(refuse)) {}
+  void Reset(uint64_t seed) override { shelf_.Reset(seed); }
+  int num_containers() const override { return shelf_.num_containers(); }
+  const ContainerGeometry& container(int c) const override { return shelf_.container(c); }
+  StepResult Step(const Action& action) override {
+    const auto it = refuse_.find(action.object);
+    if (action.kind == Action::Kind::kRemove && it != refuse_.end() && it->second.second != 0) {
+      --it->second.second;
+      return StepResult::Refused(it->second.first, "the arm cannot");
+    }
+    return shelf_.Step(action);
+  }
+  double ActionCost(const Action& action) const override { return shelf_.ActionCost(action); }
+  std::vector<int> RemovableObjects(int c) const override { return shelf_.RemovableObjects(c); }
+  std::vector<int> ObjectsInView(int c) override { return shelf_.ObjectsInView(c); }
+
+ private:
+  ShelfWorld shelf_;
+  std::map<int, std::pair<Refusal, int>> refuse_;
+};
+
+// Refusals count attempts; arm_refused_objects counts the objects the arm refused and never took out.
+TEST(EpisodeTest, ArmRefusedObjectsCountObjectsNotAttempts) {
+  const Domain domain = CupBehindCarton();
+  // The bowl (2) always refused, the carton (0) refused once and then taken out, revealing the cup.
+  ClumsyArmWorld world(domain, {{2, {Refusal::kNoIk, -1}}, {0, {Refusal::kNoPath, 1}}});
+  ScriptedPolicy policy({Decision::Act(Action::Remove(2)), Decision::Act(Action::Remove(0)),
+                         Decision::Act(Action::Remove(2)), Decision::Act(Action::Remove(0))});
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy.posterior_options());
+  Rng rng(1);
+  const EpisodeResult result =
+      RunEpisode(world, policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{});
+  EXPECT_EQ(result.status, EpisodeStatus::kFound);
+  EXPECT_EQ(result.refusals, 3);
+  EXPECT_EQ(result.refusals_by_kind.at("no_ik"), 2);
+  EXPECT_EQ(result.refusals_by_kind.at("no_path"), 1);
+  ASSERT_EQ(result.removals.size(), 1u);
+  EXPECT_EQ(result.arm_refused_objects, 1);  // the bowl; the carton was taken out in the end
 }
 
 TEST(EpisodeTest, AGiveUpEndsTheEpisodeWithItsReason) {

@@ -47,6 +47,7 @@ struct Group {
   double arm_planning_s = 0;
   size_t removals = 0;
   std::map<std::string, int> arm_failures;
+  int arm_refused_objects = 0;
 };
 
 // The refusals that are the arm's failing to take an object out, as records spell them (RefusalName, env/world.h).
@@ -141,6 +142,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     g.motion_s.push_back(record.motion_s);
     g.arm_planning_s += record.arm_planning_s;
     g.removals += record.removals.size();
+    g.arm_refused_objects += record.arm_refused_objects;
     for (const auto& [kind, count] : record.refusals_by_kind) {
       if (ArmFailure(kind)) g.arm_failures[kind] += count;
     }
@@ -155,7 +157,8 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string motion_table =
       "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
-      "removal success | refusals by kind |\n|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+      "removal success | objects left by the arm | object success | refusals by kind |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   uint64_t bootstrap_seed = kBootstrapSeed;
   for (const Entry& target : targets) {
     for (const Entry& policy : policies) {
@@ -204,16 +207,21 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       }
       const double attempts = static_cast<double>(g.removals) + failures;
       const double success = attempts > 0 ? static_cast<double>(g.removals) / attempts : 1.0;
+      // Objects rather than attempts: a refused object is asked for again after the next removal.
+      const double objects = static_cast<double>(g.removals) + g.arm_refused_objects;
+      const double object_success = objects > 0 ? static_cast<double>(g.removals) / objects : 1.0;
       rows.back()["median_motion_s"] = SortedPercentile(g.motion_s, 50);
       rows.back()["mean_arm_planning_s"] = g.arm_planning_s / n;
       rows.back()["removals"] = g.removals;
       rows.back()["arm_refusals"] = g.arm_failures;
       rows.back()["removal_success"] = success;
-      motion_table += fmt::format("| {} ({}) | {} | {:.1f} | {:.1f}–{:.1f} | {:.2f} | {} | {} | {:.1f}% | {} |\n",
+      rows.back()["arm_refused_objects"] = g.arm_refused_objects;
+      rows.back()["object_success"] = object_success;
+      motion_table += fmt::format("| {} ({}) | {} | {:.1f} | {:.1f}–{:.1f} | {:.2f} | {} | {} | {:.1f}% | {} | {:.1f}% | {} |\n",
                                   target_name, target.label, label, SortedPercentile(g.motion_s, 50),
                                   SortedPercentile(g.motion_s, 25), SortedPercentile(g.motion_s, 75),
                                   g.arm_planning_s / n, g.removals, failures, 100.0 * success,
-                                  kinds.empty() ? "–" : kinds);
+                                  g.arm_refused_objects, 100.0 * object_success, kinds.empty() ? "–" : kinds);
     }
   }
   // Orderings: every pair of the suite's policies on the domains both ran, per target.
@@ -269,7 +277,10 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   if (moving_robot) {
     report += "\n## Robot motion\n\nSeconds the robot moved per trial (arm motions as executed, drives and the "
               "carry as charged; the world's cost), wall-clock seconds of arm planning per trial, and the removals "
-              "the arm did against those it was asked for and refused (no_ik, no_path, dropped, arm_collision).\n\n";
+              "the arm did against those it was asked for and refused (no_ik, no_path, dropped, arm_collision). A "
+              "refused removal is often asked for again after the next one, so the removal success counts attempts; "
+              "the object success counts objects: removals done against those plus the objects the arm refused and "
+              "never took out.\n\n";
     report += motion_table;
   }
   if (!comparisons.empty()) {

@@ -197,6 +197,7 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   record.decisions = static_cast<int>(episode.planning_ms.size());
   record.refusals = episode.refusals;
   record.refusals_by_kind = episode.refusals_by_kind;
+  record.arm_refused_objects = episode.arm_refused_objects;
   record.max_disturbance_m = episode.max_disturbance_m;
   record.sim_time = episode.sim_time;
   record.motion_s = episode.motion_s;

@@ -56,6 +56,7 @@ nlohmann::json TrialRecord::ToJson() const {
           {"decisions", decisions},
           {"refusals", refusals},
           {"refusals_by_kind", refusals_by_kind},
+          {"arm_refused_objects", arm_refused_objects},
           {"max_disturbance_m", Round(max_disturbance_m, 1e6)},
           {"sim_time", Round(sim_time, 1e6)},
           {"motion_s", Round(motion_s, 1e6)},
@@ -94,6 +95,7 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
   r.decisions = root["decisions"].AsNonNegativeInt32();
   r.refusals = root["refusals"].AsNonNegativeInt32();
   r.refusals_by_kind = Counts(root["refusals_by_kind"]);
+  r.arm_refused_objects = root["arm_refused_objects"].AsNonNegativeInt32();
   r.max_disturbance_m = root["max_disturbance_m"].AsFiniteDouble();
   r.sim_time = root["sim_time"].AsFiniteDouble();
   r.motion_s = root["motion_s"].AsFiniteDouble();
@@ -119,6 +121,7 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
   // Derived fields must agree with what they are derived from (a hand-edited record would mislead the report).
   if (root["found"].value() != nlohmann::json(r.found())) root["found"].Fail("disagrees with status");
   if (root["items_moved"].AsNonNegativeInt() != r.items_moved()) root["items_moved"].Fail("disagrees with removals");
+  if (r.arm_refused_objects > r.refusals) root["arm_refused_objects"].Fail("more objects refused than refusals");
   return r;
 }
 

@@ -15,7 +15,7 @@
 namespace rummage {
 
 struct TrialRecord {
-  static constexpr int kSchemaVersion = 3;  // 3: motion_s and timing.arm_planning_s
+  static constexpr int kSchemaVersion = 4;  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects
 
   size_t trial = 0;               // index in the suite's trial order
   std::string policy, policy_label;
@@ -29,6 +29,7 @@ struct TrialRecord {
   int decisions = 0;
   int refusals = 0;
   std::map<std::string, int> refusals_by_kind;
+  int arm_refused_objects = 0;  // EpisodeResult::arm_refused_objects
   double max_disturbance_m = 0.0;
   double sim_time = 0.0;
   double motion_s = 0.0;        // seconds the robot moved (worlds whose robot moves; 0 elsewhere)
