@@ -36,7 +36,7 @@ FOOTPRINT_POLICIES = ("systematic", "sim", "sim-geom")
 LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
 # The trial record this script reads (benchmark/runner/trial_record.h, docs/formats.md "Trial records") and the
 # fields it uses; a record of another schema is an error, not a guess.
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 RECORD_FIELDS = ("trial", "policy", "policy_label", "target", "domain", "found", "items_moved", "removals",
                  "calibration")
 
