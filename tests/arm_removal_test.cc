@@ -190,16 +190,21 @@ MujocoWorldOptions CounterPr2Options() {
   return options;
 }
 
-TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWithTheTool) {
-  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
-  const Domain domain = generator.Generate(0, 4, Type("cup"));
-  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
-  ArmManipulator arm(world.model(), Arm());
+// The right arm's collision checker in a generated domain's counter-height cupboards, showing the world.
+struct CounterArm {
+  Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "test").Generate(0, 4, Type("cup"));
+  MujocoWorld world{domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options()};
+  ArmManipulator arm{world.model(), Arm()};
   ArmCollisionChecker& checker = arm.checker();
   const mjModel* m = checker.model();
   mjData* d = checker.data();
-  checker.SyncScene(world.data());
   const Eigen::Vector3d origin = world.ContainerOrigin(0);
+  CounterArm() { checker.SyncScene(world.data()); }
+};
+
+TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWithTheTool) {
+  CounterArm scene;
+  auto& [domain, world, arm, checker, m, d, origin] = scene;
   const double torso = 1.0 + 0.12 - 0.79;
   // In front of cupboard 0, the tucked arm is free; the arm straight ahead at the floor board's height goes through
   // the cupboard's front.
@@ -232,14 +237,8 @@ TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWit
 // and holding an object with the base backed up, agrees with a check of the whole scene; the other cupboards'
 // objects and the side table are left out, none of cupboard 0's.
 TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
-  const Domain domain = KitchenDomainGenerator(KitchenCatalog(), KitchenDomainOptions{}, "test").Generate(0, 4, Type("cup"));
-  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), CounterPr2Options());
-  ArmManipulator arm(world.model(), Arm());
-  ArmCollisionChecker& checker = arm.checker();
-  const mjModel* m = checker.model();
-  mjData* d = checker.data();
-  checker.SyncScene(world.data());
-  const Eigen::Vector3d origin = world.ContainerOrigin(0);
+  CounterArm scene;
+  auto& [domain, world, arm, checker, m, d, origin] = scene;
   const StandPose stand{origin.x() + 0.1, origin.y() - 0.45, M_PI / 2, 1.0 + 0.12 - 0.79};
   arm.SetStand(d, stand);
   checker.Focus(0.0);

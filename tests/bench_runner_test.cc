@@ -227,17 +227,24 @@ TEST(BenchRunnerTest, ASuiteWithoutLabelsReportsAndPlots) {
   EXPECT_NE(md.find("Paper (Wong"), std::string::npos);
 }
 
+// Runs the suite into a new dir and returns the first line of its trials.jsonl ("" if the run failed).
+std::string RunAndReadFirstRecord(const std::string& suite, const std::string& dir) {
+  std::filesystem::remove_all(dir);
+  const auto run = RunRummage("bench run " + suite + " -o " + dir + " --no-progress");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  std::ifstream in(dir + "/trials.jsonl");
+  std::string first;
+  std::getline(in, first);
+  return first;
+}
+
 // The report's robot-motion table counts the arm's refusals by attempt and by object: a record whose robot moved,
 // with 3 refused attempts at 1 object never taken out, next to 2 removals, gives 2/5 and 2/3.
 TEST(BenchRunnerTest, TheRobotMotionTableCountsRefusalsByAttemptAndByObject) {
   const std::string suite = WriteTempFile("motion.json", SuiteText(1, 7, R"([{"name": "systematic"}])"));
   const std::string dir = Dir("motion");
-  std::filesystem::remove_all(dir);
-  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
-  std::ifstream in(dir + "/trials.jsonl");
-  std::string first;
-  std::getline(in, first);
-  in.close();
+  const std::string first = RunAndReadFirstRecord(suite, dir);
+  ASSERT_FALSE(first.empty());
   nlohmann::json record = nlohmann::json::parse(first);
   record["motion_s"] = 100.0;
   record["removals"] = nlohmann::json::array({{{"container", 0}, {"type", "cup"}}, {{"container", 0}, {"type", "cup"}}});
@@ -264,12 +271,8 @@ TEST(BenchRunnerTest, TheRobotMotionTableCountsRefusalsByAttemptAndByObject) {
 TEST(BenchRunnerTest, RecordsOfAnotherSchemaDuplicatesAndOrphansAreRefused) {
   const std::string suite = WriteTempFile("schema.json", SuiteText(1, 3));
   const std::string dir = Dir("schema");
-  std::filesystem::remove_all(dir);
-  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
-  std::ifstream in(dir + "/trials.jsonl");
-  std::string first;
-  std::getline(in, first);
-  in.close();
+  const std::string first = RunAndReadFirstRecord(suite, dir);
+  ASSERT_FALSE(first.empty());
   const auto rewrite = [&](const std::string& text) {
     std::ofstream out(dir + "/trials.jsonl", std::ios::trunc);
     out << text;
