@@ -65,7 +65,8 @@ void PrintRefusal(const Domain& domain, const MujocoWorld& world, int k, int c, 
   }
 }
 
-// One iteration empties every cupboard of `domains` domains (4 cupboards each) front to back with the scripted
+// One iteration empties every cupboard of `domains` domains (4 cupboards each; 4 domains in about 5 minutes, 12 for a
+// larger sample in about 16: --benchmark_filter=BM_ArmPlanRemovals/12) front to back with the scripted
 // removal, and before each scripted removal plans the arms' removal of the same object in the same scene: the
 // share planned is the share of the scripted strategy's removals that the arms can also do. Each round plans every
 // object that nothing blocks, then slides them all out (the world looks again after each, seeing what was behind).
@@ -137,7 +138,7 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
   state.counters["solve_median_ms"] = Quantile(solve_ms, 0.5);
   state.counters["simplify_median_ms"] = Quantile(simplify_ms, 0.5);
 }
-BENCHMARK(BM_ArmPlanRemovals)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_ArmPlanRemovals)->Arg(4)->Arg(12)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 struct CheckScene {
   CheckScene() : egl(EglContext::Create()) {
