@@ -232,8 +232,8 @@ TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWit
   EXPECT_EQ(checker.held(), -1);
 }
 
-// Focus leaves out only what the arm cannot touch: over random arm configurations at a stand in front of cupboard
-// 0, no arm geom (clearance included) gets farther from the shoulder than reach(), and every check, empty-handed
+// Focus leaves out only what the arm cannot touch: over random arm configurations and finger openings at a stand in
+// front of cupboard 0, no arm geom (clearance included) gets farther from the shoulder than reach(), and every check, empty-handed
 // and holding an object with the base backed up, agrees with a check of the whole scene; the other cupboards'
 // objects and the side table are left out, none of cupboard 0's.
 TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
@@ -270,6 +270,8 @@ TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
   int valid = 0;
   for (int k = 0; k < 1500; ++k) {
     const Eigen::VectorXd q = random_q();
+    // The fingers anywhere in their travel (they slide out from the gripper's middle).
+    for (const int finger : arm.arm().finger_qpos) d->qpos[finger] = rng.Uniform() * arm.arm().finger_open;
     const bool focused = checker.Valid(q);
     const Eigen::Vector3d shoulder(d->xpos + 3 * arm.arm().shoulder_bodies.front());
     for (int g = 0; g < m->ngeom; ++g) {

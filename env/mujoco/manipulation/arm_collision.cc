@@ -1,6 +1,7 @@
 #include "env/mujoco/manipulation/arm_collision.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "env/mujoco/manipulation/arm_ik.h"  // ToolPoseIn
 
@@ -17,8 +18,9 @@ ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel&
     : arm_(arm), model_(mj_copyModel(nullptr, world)), data_(mj_makeData(model_.get())) {
   mjModel* m = model_.get();
   moving_body_.assign(static_cast<size_t>(m->nbody), 0);
-  std::vector<uint8_t> robot(static_cast<size_t>(m->nbody), 0), shoulder(static_cast<size_t>(m->nbody), 0);
-  for (int b : arm_.robot_bodies) robot[static_cast<size_t>(b)] = 1;
+  robot_body_.assign(static_cast<size_t>(m->nbody), 0);
+  std::vector<uint8_t> shoulder(static_cast<size_t>(m->nbody), 0);
+  for (int b : arm_.robot_bodies) robot_body_[static_cast<size_t>(b)] = 1;
   for (int b : arm_.shoulder_bodies) moving_body_[static_cast<size_t>(b)] = shoulder[static_cast<size_t>(b)] = 1;
   for (int b : arm_.distal_bodies) moving_body_[static_cast<size_t>(b)] = 1;
   for (int g = 0; g < m->ngeom; ++g) {
@@ -31,7 +33,7 @@ ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel&
       m->geom_conaffinity[g] = 0;
     } else {
       m->geom_contype[g] = 0;
-      m->geom_conaffinity[g] = robot[b] ? kHitsRobot : kHitsWorld;
+      m->geom_conaffinity[g] = robot_body_[b] ? kHitsRobot : kHitsWorld;
     }
     if (moving_body_[b]) m->geom_margin[g] = clearance;
   }
@@ -40,12 +42,18 @@ ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel&
   all_contype_ = geom_contype_;
   all_conaffinity_ = geom_conaffinity_;
   // By the triangle inequality: each link's offsets added up along the chain from the shoulder, plus its farthest
-  // geom (bodies come parents first).
+  // geom (bodies come parents first). A joint moves its body's origin from where body_pos puts it: a slide by up to
+  // its range (the fingers), a hinge away from the origin by up to twice the pivot's distance.
   std::vector<double> along(static_cast<size_t>(m->nbody), 0.0);
   for (int b = arm_.shoulder_bodies.front() + 1; b < m->nbody; ++b) {
     if (!moving_body_[static_cast<size_t>(b)]) continue;
+    double moved = 0.0;
+    for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+      if (m->jnt_type[j] == mjJNT_SLIDE) moved += std::max(std::abs(m->jnt_range[2 * j]), std::abs(m->jnt_range[2 * j + 1]));
+      if (m->jnt_type[j] == mjJNT_HINGE) moved += 2.0 * Eigen::Map<const Eigen::Vector3d>(m->jnt_pos + 3 * j).norm();
+    }
     along[static_cast<size_t>(b)] = along[static_cast<size_t>(m->body_parentid[b])] +
-                                    Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * b).norm();
+                                    Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * b).norm() + moved;
   }
   for (int g = 0; g < m->ngeom; ++g) {
     const auto b = static_cast<size_t>(m->geom_bodyid[g]);
@@ -56,24 +64,21 @@ ArmCollisionChecker::ArmCollisionChecker(const mjModel* world, const ArmInModel&
 }
 
 void ArmCollisionChecker::Focus(double beyond) {
-  Release();
   mjModel* m = model_.get();
   mj_kinematics(m, data_.get());
   const Eigen::Vector3d shoulder(data_->xpos + 3 * arm_.shoulder_bodies.front());
-  std::vector<uint8_t> robot(static_cast<size_t>(m->nbody), 0);
-  for (int b : arm_.robot_bodies) robot[static_cast<size_t>(b)] = 1;
   geom_contype_ = all_contype_;
   geom_conaffinity_ = all_conaffinity_;
   focused_out_ = 0;
   for (int g = 0; g < m->ngeom; ++g) {
     // rbound 0: a plane (unbounded).
-    if (robot[static_cast<size_t>(m->geom_bodyid[g])] || m->geom_rbound[g] <= 0.0) continue;
+    if (robot_body_[static_cast<size_t>(m->geom_bodyid[g])] || m->geom_rbound[g] <= 0.0) continue;
     const double distance = (Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * g) - shoulder).norm();
     if (distance <= reach_ + beyond + m->geom_rbound[g]) continue;
     geom_contype_[static_cast<size_t>(g)] = geom_conaffinity_[static_cast<size_t>(g)] = 0;
     ++focused_out_;
   }
-  Release();  // the focused bits into the copy
+  Release();  // the focused bits into the copy, and any hold ended
 }
 
 void ArmCollisionChecker::SyncScene(const mjData* world) {

@@ -43,7 +43,7 @@ class ArmCollisionChecker {
   // beyond covers what else moves: the held object's size, the base backing up. Most of a check's time is
   // MuJoCo's broadphase over every body with a collidable geom, so a scene's other cupboards and the side table
   // cost every check something; left out, they cost nothing (BM_ArmCollisionCheck). Kept until the next Focus;
-  // Focus(INFINITY) checks everything again.
+  // Focus(INFINITY) checks everything again. Ends any hold.
   void Focus(double beyond);
   // A bound on how far any point of the arm's geoms (clearance included) gets from its shoulder joint.
   double reach() const { return reach_; }
@@ -65,6 +65,7 @@ class ArmCollisionChecker {
   MjModelPtr model_;
   MjDataPtr data_;
   std::vector<uint8_t> moving_body_;  // bodies the arm moves (and the held one)
+  std::vector<uint8_t> robot_body_;   // every body of the robot
   int held_body_ = -1, held_qpos_ = -1, touched_body_ = -1;
   Eigen::Vector3d held_pos_ = Eigen::Vector3d::Zero();   // in the tool frame
   Eigen::Vector4d held_quat_ = Eigen::Vector4d(1, 0, 0, 0);
