@@ -3,8 +3,10 @@
 namespace rummage {
 
 bool IsArmFailure(Refusal refusal) {
-  return refusal == Refusal::kNoIk || refusal == Refusal::kNoPath || refusal == Refusal::kDropped ||
-         refusal == Refusal::kArmCollision;
+  for (const Refusal arm : kArmFailures) {
+    if (refusal == arm) return true;
+  }
+  return false;
 }
 
 const char* RefusalName(Refusal refusal) {

@@ -69,7 +69,8 @@ enum class Refusal {
   kDropped,       // the object was not where the grasp closed on it (pushed away on the approach)
   kArmCollision,  // executing the plan, the arm or what it held ran into the cupboards or the side table
 };
-// The arm's failures: kNoIk, kNoPath, kDropped, kArmCollision (what a world without an arm never refuses).
+// The arm's failures (what a world without an arm never refuses).
+constexpr Refusal kArmFailures[] = {Refusal::kNoIk, Refusal::kNoPath, Refusal::kDropped, Refusal::kArmCollision};
 bool IsArmFailure(Refusal refusal);
 const char* RefusalName(Refusal refusal);  // "none", "no_such_container", ... (the trial record's spelling)
 

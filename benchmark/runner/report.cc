@@ -52,7 +52,7 @@ struct Group {
 
 // The refusals that are the arm's failing to take an object out, as records spell them (RefusalName, env/world.h).
 bool ArmFailure(const std::string& kind) {
-  for (const Refusal arm : {Refusal::kNoIk, Refusal::kNoPath, Refusal::kDropped, Refusal::kArmCollision}) {
+  for (const Refusal arm : kArmFailures) {
     if (kind == RefusalName(arm)) return true;
   }
   return false;
