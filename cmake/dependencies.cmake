@@ -26,10 +26,28 @@ find_package(Python3 COMPONENTS Interpreter)
 
 # MuJoCo world: MuJoCo 2.2.2 and headless OpenGL through EGL.
 find_package(mujoco 2.2 REQUIRED)
-# Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (third_party_notes/mujoco.md).
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include)
+# Debian's mujoco config names a missing /usr/include/libqhull_r/ in its include list (third_party_notes/mujoco.md),
+# which CMake refuses. Only the folders that do not exist are dropped; the package's own stay as it says.
+get_target_property(rummage_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(rummage_mujoco_existing_includes "")
+foreach(dir IN LISTS rummage_mujoco_includes)
+  if(EXISTS "${dir}")
+    list(APPEND rummage_mujoco_existing_includes "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${rummage_mujoco_existing_includes}")
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(urdfdom REQUIRED)
+# OMPL 1.5.2's package: its include folder and library are right, but OMPL_LIBRARIES also names Boost development
+# libraries that Debian does not install with it (third_party_notes/ompl.md). One imported target with what the
+# package found for OMPL itself; libompl.so names the Boost runtime libraries it needs.
+find_package(ompl 1.5 REQUIRED CONFIG)
+if(NOT TARGET ompl::ompl)
+  find_library(RUMMAGE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+  add_library(ompl::ompl SHARED IMPORTED)
+  set_target_properties(ompl::ompl PROPERTIES IMPORTED_LOCATION ${RUMMAGE_OMPL_LIBRARY}
+                                              INTERFACE_INCLUDE_DIRECTORIES ${OMPL_INCLUDE_DIR})
+endif()
 # urdfdom reports problems through console_bridge; the URDF converter captures them (third_party_notes/urdfdom.md).
 find_package(console_bridge REQUIRED)
 # FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images and MP4 videos.

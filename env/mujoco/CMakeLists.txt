@@ -1,5 +1,5 @@
 # MuJoCo scenes from domains, headless EGL rendering and perception, and the "mujoco" world kind.
-add_library(rummage_mujoco
+rummage_library(mujoco
   egl_context.cc
   egl_device.cc
   mjcf_model.cc
@@ -17,9 +17,6 @@ add_library(rummage_mujoco
   manipulation/arm_model.cc
   manipulation/arm_collision.cc
   manipulation/arm_ik.cc
-  manipulation/grasps.cc
   manipulation/arm_manipulator.cc)
-add_library(rummage::mujoco ALIAS rummage_mujoco)
-target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco rummage_motion
-  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt rummage_urdf PkgConfig::FFMPEG)
-rummage_set_warnings(rummage_mujoco)
+target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco rummage::motion
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt PkgConfig::FFMPEG)

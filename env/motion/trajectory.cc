@@ -1,4 +1,4 @@
-#include "planners/motion/trajectory.h"
+#include "env/motion/trajectory.h"
 
 #include <algorithm>
 #include <cmath>

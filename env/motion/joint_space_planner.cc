@@ -1,4 +1,4 @@
-#include "planners/motion/joint_space_planner.h"
+#include "env/motion/joint_space_planner.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>

@@ -1,10 +1,10 @@
-#include "planners/motion/arm_chain.h"
+#include "env/motion/arm_chain.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
-#include "env/urdf/urdf_model.h"
+#include "env/motion/urdf_model.h"
 
 namespace rummage {
 

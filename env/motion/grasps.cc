@@ -1,4 +1,4 @@
-#include "env/mujoco/manipulation/grasps.h"
+#include "env/motion/grasps.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

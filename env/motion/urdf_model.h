@@ -1,5 +1,5 @@
 // A robot's URDF read with urdfdom, checked so that nothing urdfdom lets through reaches its users: the MuJoCo
-// converter (env/mujoco/urdf_to_mjcf.h) and arm planning (planners/motion/arm_chain.h) read the same checked model.
+// converter (env/mujoco/urdf_to_mjcf.h) and arm planning (env/motion/arm_chain.h) read the same checked model.
 #pragma once
 
 #include <urdf_model/model.h>

@@ -1,5 +1,5 @@
 // Collision-free paths for one arm in its joint space, with OMPL (design card): the space is the box of the arm's
-// joint limits (planners/motion/arm_chain.h), validity is whatever the caller says a configuration is (the MuJoCo
+// joint limits (env/motion/arm_chain.h), validity is whatever the caller says a configuration is (the MuJoCo
 // world checks its live scene, env/mujoco/manipulation/arm_collision.h), the planner is any of OMPL's geometric
 // planners chosen by name (RRTConnect by default) with its parameters checked against what it declares, and the
 // path found is simplified by OMPL's PathSimplifier (shortcuts and vertex reduction; no B-spline smoothing).
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/motion/arm_chain.h"
+#include "env/motion/arm_chain.h"
 
 namespace rummage {
 

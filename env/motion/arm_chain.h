@@ -1,6 +1,6 @@
 // One arm of a robot as the planners see it: the movable joints on the path from a root link out to a tip link of
-// the robot's URDF (read with urdfdom, env/urdf/urdf_model.h), with their position and velocity limits. It is the
-// joint space the arm planner searches (planners/motion/joint_space_planner.h); MuJoCo never enters here.
+// the robot's URDF (read with urdfdom, env/motion/urdf_model.h), with their position and velocity limits. It is the
+// joint space the arm planner searches (env/motion/joint_space_planner.h); MuJoCo never enters here.
 #pragma once
 
 #include <Eigen/Core>

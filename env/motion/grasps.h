@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/box.h"
-#include "env/mujoco/manipulation/arm_ik.h"
+#include "env/motion/tool_pose.h"
 
 namespace rummage {
 

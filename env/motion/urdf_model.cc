@@ -1,4 +1,4 @@
-#include "env/urdf/urdf_model.h"
+#include "env/motion/urdf_model.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
