@@ -1,14 +1,15 @@
 cmake_minimum_required(VERSION 3.25)
 project(rummage VERSION 0.2.0 DESCRIPTION "Manipulation-based search for occluded objects" LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# C++20 reaches every target through its libraries' target_compile_features (cmake/library.cmake), and so reaches
+# whoever links the installed package.
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# Shared libraries: a policy plugin and the rummage program must share one copy of the registry, the policy
-# base class and the belief code. Installed binaries find them through a relative RPATH.
-set(BUILD_SHARED_LIBS ON)
+# Shared libraries by default: a policy plugin and the rummage program must share one copy of the registry, the
+# policy base class and the belief code. Installed binaries find them through a relative RPATH. A static build
+# (-DBUILD_SHARED_LIBS=OFF) builds and runs everything but plugins.
+option(BUILD_SHARED_LIBS "Build shared libraries (plugins need them)" ON)
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # The build tree has the install tree's layout (programs in bin/, libraries in lib/), so build-tree and installed
@@ -29,6 +30,7 @@ endif()
 
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
+include(cmake/library.cmake)
 
 add_subdirectory(core)
 add_subdirectory(inference)

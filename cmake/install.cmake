@@ -7,7 +7,7 @@ install(TARGETS rummage_core rummage_inference rummage_env rummage_planners
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS rummage_shelf_sim rummage_mujoco rummage_urdf rummage_motion rummage_reports rummage_bench_runner rummage_video
+install(TARGETS rummage_shelf_sim rummage_mujoco rummage_motion rummage_reports rummage_bench_runner rummage_video
         rummage_pr2_demo
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The plugin API (policy and its context, belief, world, registries, episode loop, plugin entry point) and the
@@ -19,7 +19,10 @@ set(rummage_plugin_api_headers
   inference/catalog.h inference/composition_prior.h inference/container.h inference/container_belief.h
   inference/contents_estimate.h inference/occupancy_grid.h inference/packing.h inference/posterior_mode.h
   inference/posterior_sampler.h inference/unobserved_space.h inference/limits.h
-  core/box.h core/error.h core/json_io.h core/random.h)
+  core/box.h core/enum_names.h core/error.h core/registry.h core/json_io.h core/random.h)
+# tests/plugin_abi_test.cc hashes these headers against planners/plugin_abi.txt (a comma-separated list: a ";" would
+# split the compile definition).
+string(REPLACE ";" "," RUMMAGE_PLUGIN_API_HEADERS "${rummage_plugin_api_headers}")
 foreach(header ${rummage_plugin_api_headers})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rummage/${dir})

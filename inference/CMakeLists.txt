@@ -1,4 +1,4 @@
-add_library(rummage_inference
+rummage_library(inference
   catalog.cc
   composition_prior.cc
   prior_fit.cc
@@ -11,9 +11,6 @@ add_library(rummage_inference
   reference_packer.cc
   contents_estimate.cc
   container_belief.cc)
-add_library(rummage::inference ALIAS rummage_inference)
-set_target_properties(rummage_inference PROPERTIES EXPORT_NAME inference)
 target_link_libraries(rummage_inference
   PUBLIC rummage::core Eigen3::Eigen
   PRIVATE Ceres::ceres rummage_octomap)
-rummage_set_warnings(rummage_inference)

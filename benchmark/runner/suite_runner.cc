@@ -20,9 +20,7 @@
 #include "core/error.h"
 #include "core/version.h"
 
-#ifndef RUMMAGE_GIT_REVISION
-#define RUMMAGE_GIT_REVISION "unknown"
-#endif
+#include "core/git_revision.h"  // RUMMAGE_GIT_REVISION, generated at every build (benchmark/CMakeLists.txt)
 
 namespace rummage {
 namespace {
@@ -94,6 +92,27 @@ bool RunOptions::IsValid(std::string* error) const {
   return false;
 }
 
+namespace {
+
+// Says what renders the suite's world, and refuses software rendering under --require-gpu.
+void CheckRendering(const Suite& suite, const RunOptions& options) {
+  const std::optional<RenderingInfo> r = suite.world->Rendering();
+  if (!r) {
+    if (options.require_gpu) {
+      std::cerr << fmt::format("{}: the {} world does not render; --require-gpu has nothing to check\n", suite.name,
+                               suite.world->name());
+    }
+    return;
+  }
+  std::cerr << fmt::format("{}: rendering on {} {} (EGL {}; {})\n", suite.name, r->vendor, r->renderer, r->platform,
+                           r->selection);
+  if (options.require_gpu && r->software) {
+    throw InputError("--require-gpu", "", "rendering is in software (" + r->renderer + "; " + r->selection + ")");
+  }
+}
+
+}  // namespace
+
 RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("run options", "", error);
@@ -103,18 +122,7 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   // The prior is fitted (and so validated) before the results directory is touched.
   const SuiteSetup setup(suite, registry);
   nlohmann::json context = RunContext(suite, threads);
-  if (const auto& world = context["world"]; world.contains("rendering")) {
-    const nlohmann::json& r = world["rendering"];
-    std::cerr << fmt::format("{}: rendering on {} {} (EGL {}; {})\n", suite.name, r.value("gl_vendor", "?"),
-                             r.value("gl_renderer", "?"), r.value("egl_platform", "?"), r.value("egl_selection", "?"));
-    if (options.require_gpu && r.value("software", true)) {
-      throw InputError("--require-gpu", "", "rendering is in software (" + r.value("gl_renderer", std::string("?")) +
-                                                "; " + r.value("egl_selection", std::string("?")) + ")");
-    }
-  } else if (options.require_gpu) {
-    std::cerr << fmt::format("{}: the {} world does not render; --require-gpu has nothing to check\n", suite.name,
-                             world.value("name", std::string("?")));
-  }
+  CheckRendering(suite, options);
   if (options.shard) {
     context["shard"] = {{"index", options.shard->index}, {"count", options.shard->count}};
     const int existing = ShardCount(options.output_dir);

@@ -1,5 +1,5 @@
 // Which EGL device renders, chosen from the device list and the environment. Kept apart from EGL itself so that
-// the choice can be tested on made-up device lists (tests/egl_device_test.cc).
+// the choice can be tested on made-up device lists (tests/env/mujoco/egl_device_test.cc).
 //
 // 1. RUMMAGE_EGL_DEVICE=N: device N of EGL's list, hardware or not (an index that does not exist is an error).
 // 2. Otherwise the first entry of CUDA_VISIBLE_DEVICES, else of SLURM_JOB_GPUS (what a scheduler gave the job),

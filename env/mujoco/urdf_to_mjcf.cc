@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
-#include "env/urdf/urdf_model.h"
+#include "env/motion/urdf_model.h"
 
 namespace rummage {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "env/urdf/urdf_model.h"  // kMaxUrdfLinks
+#include "env/motion/urdf_model.h"  // kMaxUrdfLinks
 
 namespace rummage {
 

@@ -3,7 +3,7 @@
 #   rummage bench run my-suite.json -o results --plugin build-plugin/librummage_example_plugin.so
 cmake_minimum_required(VERSION 3.25)
 project(rummage_example_plugin LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
+# No C++ standard set here: rummage::planners passes on the C++20 its headers need.
 find_package(rummage 0.2 REQUIRED)
 add_library(rummage_example_plugin MODULE nearest_container_policy.cc)
 target_link_libraries(rummage_example_plugin PRIVATE rummage::planners)

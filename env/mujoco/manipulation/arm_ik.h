@@ -9,14 +9,10 @@
 #include <functional>
 #include <vector>
 
+#include "env/motion/tool_pose.h"
 #include "env/mujoco/manipulation/arm_model.h"
 
 namespace rummage {
-
-struct ToolPose {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: the tool's x, y, z axes in the world
-};
 
 struct IkSettings {
   int iterations = 100;             // per seed

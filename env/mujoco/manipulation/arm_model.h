@@ -1,4 +1,4 @@
-// Where one arm's URDF chain (planners/motion/arm_chain.h) lives in a compiled MuJoCo scene: the qpos and qvel
+// Where one arm's URDF chain (env/motion/arm_chain.h) lives in a compiled MuJoCo scene: the qpos and qvel
 // addresses and position actuators of its joints, its tool body, its fingers, and its bodies split into the
 // shoulder (which sits against the torso by design) and the rest of the arm.
 #pragma once
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/motion/arm_chain.h"
+#include "env/motion/arm_chain.h"
 
 namespace rummage {
 
