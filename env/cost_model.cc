@@ -6,17 +6,8 @@ double RemovalCost(CostModel model, const Box3& box) {
   return model == CostModel::kUnit ? 1.0 : 0.5 + 50.0 * box.Volume();
 }
 
-bool ParseCostModel(const std::string& name, CostModel* model) {
-  if (name == "unit") {
-    *model = CostModel::kUnit;
-  } else if (name == "volume") {
-    *model = CostModel::kVolume;
-  } else {
-    return false;
-  }
-  return true;
-}
+bool ParseCostModel(const std::string& name, CostModel* model) { return ParseIn(kCostModelNames, name, model); }
 
-const char* CostModelName(CostModel model) { return model == CostModel::kUnit ? "unit" : "volume"; }
+const char* CostModelName(CostModel model) { return NameIn(kCostModelNames, model); }
 
 }  // namespace rummage

@@ -6,10 +6,12 @@
 #include <string>
 
 #include "core/box.h"
+#include "core/enum_names.h"
 
 namespace rummage {
 
 enum class CostModel { kUnit, kVolume };
+constexpr EnumName<CostModel> kCostModelNames[] = {{CostModel::kUnit, "unit"}, {CostModel::kVolume, "volume"}};
 
 double RemovalCost(CostModel model, const Box3& box);
 // "unit" / "volume"; false for anything else.

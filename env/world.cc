@@ -9,20 +9,6 @@ bool IsArmFailure(Refusal refusal) {
   return false;
 }
 
-const char* RefusalName(Refusal refusal) {
-  switch (refusal) {
-    case Refusal::kNone: return "none";
-    case Refusal::kNoSuchContainer: return "no_such_container";
-    case Refusal::kNoSuchObject: return "no_such_object";
-    case Refusal::kAlreadyRemoved: return "already_removed";
-    case Refusal::kNotSeen: return "not_seen";
-    case Refusal::kBlocked: return "blocked";
-    case Refusal::kNoIk: return "no_ik";
-    case Refusal::kNoPath: return "no_path";
-    case Refusal::kDropped: return "dropped";
-    case Refusal::kArmCollision: return "arm_collision";
-  }
-  return "unknown";
-}
+const char* RefusalName(Refusal refusal) { return NameIn(kRefusalNames, refusal); }
 
 }  // namespace rummage

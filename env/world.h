@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/box.h"
+#include "core/enum_names.h"
 #include "inference/container.h"
 
 namespace rummage {
@@ -72,7 +73,14 @@ enum class Refusal {
 // The arm's failures (what a world without an arm never refuses).
 constexpr Refusal kArmFailures[] = {Refusal::kNoIk, Refusal::kNoPath, Refusal::kDropped, Refusal::kArmCollision};
 bool IsArmFailure(Refusal refusal);
-const char* RefusalName(Refusal refusal);  // "none", "no_such_container", ... (the trial record's spelling)
+// The trial record's spellings.
+constexpr EnumName<Refusal> kRefusalNames[] = {
+    {Refusal::kNone, "none"},         {Refusal::kNoSuchContainer, "no_such_container"},
+    {Refusal::kNoSuchObject, "no_such_object"}, {Refusal::kAlreadyRemoved, "already_removed"},
+    {Refusal::kNotSeen, "not_seen"},  {Refusal::kBlocked, "blocked"},
+    {Refusal::kNoIk, "no_ik"},        {Refusal::kNoPath, "no_path"},
+    {Refusal::kDropped, "dropped"},   {Refusal::kArmCollision, "arm_collision"}};
+const char* RefusalName(Refusal refusal);
 
 // Everything the runner or a policy reads about a step, beyond the observation. Fields a world does not measure
 // keep their defaults.

@@ -8,16 +8,28 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/json_io.h"
+#include "core/registry.h"
 #include "env/cost_model.h"
 #include "env/domain.h"
 #include "env/world.h"
 #include "inference/catalog.h"
 
 namespace rummage {
+
+// What renders a world's views: for logs, context.json and --require-gpu (the EGL context, env/mujoco/egl_context.h).
+struct RenderingInfo {
+  std::string platform;   // "device" or "surfaceless" ("caller's context" for one this code did not make)
+  int device = -1;        // index in EGL's device list on the device platform, else -1
+  std::string selection;  // why this device (egl_device.h)
+  std::string vendor, renderer;  // GL_VENDOR, GL_RENDERER, e.g. "Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"
+  bool software = false;  // a software rasteriser renders
+  nlohmann::json ToJson() const;
+};
 
 // What a suite gives a world kind to configure itself from.
 struct WorldConfig {
@@ -43,6 +55,8 @@ class WorldFactory {
   virtual std::string DependencyText() const { return ""; }
   // For the run's context.json: the options in force, renderer, versions.
   virtual nlohmann::json Describe() const = 0;
+  // What renders this kind's worlds on the calling thread; nullopt for a world that does not render.
+  virtual std::optional<RenderingInfo> Rendering() const { return std::nullopt; }
 };
 
 struct WorldInfo {
@@ -56,13 +70,15 @@ class WorldRegistry {
  public:
   // Throws InputError(origin, name, ...) on an empty name, no configure function or a duplicate name.
   void Register(WorldInfo info, const std::string& origin = "built-in");
-  const WorldInfo* Find(const std::string& name) const;
+  const WorldInfo* Find(const std::string& name) const { return worlds_.Find(name); }
   // Throws InputError(source, field, "unknown world ... (known: ...)").
-  const WorldInfo& Require(const std::string& name, const std::string& source, const std::string& field) const;
-  const std::vector<WorldInfo>& worlds() const { return worlds_; }
+  const WorldInfo& Require(const std::string& name, const std::string& source, const std::string& field) const {
+    return worlds_.Require(name, source, field);
+  }
+  const std::vector<WorldInfo>& worlds() const { return worlds_.entries(); }
 
  private:
-  std::vector<WorldInfo> worlds_;
+  Registry<WorldInfo> worlds_{"world"};
 };
 
 }  // namespace rummage

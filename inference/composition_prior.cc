@@ -111,17 +111,4 @@ size_t CompositionPrior::IndexOf(const std::string& name, const std::string& sou
   throw InputError(source, field, "unknown object type '" + name + "' (not in the prior)");
 }
 
-void CompositionPrior::ThetaFromEta(const double* eta, int dim, double* theta) {
-  double max_eta = 0.0;  // the reference entry
-  for (int i = 0; i < dim; ++i) max_eta = std::max(max_eta, eta[i]);
-  double total = std::exp(-max_eta);
-  theta[dim] = total;
-  for (int i = 0; i < dim; ++i) {
-    theta[i] = std::exp(eta[i] - max_eta);
-    total += theta[i];
-  }
-  const double inv = 1.0 / total;
-  for (int i = 0; i <= dim; ++i) theta[i] *= inv;
-}
-
 }  // namespace rummage

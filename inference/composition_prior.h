@@ -10,6 +10,8 @@
 
 #include "inference/limits.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,8 +43,22 @@ class CompositionPrior {
   // Lower-triangular L with L L^T = Sigma.
   const Eigen::MatrixXd& sigma_cholesky() const { return sigma_cholesky_; }
 
-  // theta = softmax([eta, 0]) written into theta (size T); numerically stable for large |eta|.
-  static void ThetaFromEta(const double* eta, int dim, double* theta);
+  // theta = softmax([eta, 0]) written into theta (size T); numerically stable for large |eta|. Returns the log
+  // normaliser log(1 + sum_i exp(eta_i)), which the posterior's log density needs too. Inline: the sampler calls it
+  // at every Metropolis-Hastings step.
+  static double ThetaFromEta(const double* eta, int dim, double* theta) {
+    double max_eta = 0.0;  // the reference entry
+    for (int i = 0; i < dim; ++i) max_eta = std::max(max_eta, eta[i]);
+    double total = std::exp(-max_eta);
+    theta[dim] = total;
+    for (int i = 0; i < dim; ++i) {
+      theta[i] = std::exp(eta[i] - max_eta);
+      total += theta[i];
+    }
+    const double inv = 1.0 / total;
+    for (int i = 0; i <= dim; ++i) theta[i] *= inv;
+    return max_eta + std::log(total);
+  }
 
  private:
   std::vector<std::string> types_;

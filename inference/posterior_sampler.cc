@@ -148,20 +148,9 @@ PosteriorSamples PosteriorSampler::SampleWithProposal(const Eigen::VectorXd& cou
 
   // log target - log proposal at x, with theta(x) left in theta_out.
   auto log_weight = [&](const double* state, double delta, double* theta_out) {
-    double max_eta = 0.0;
     double linear = 0.0;
-    for (int i = 0; i < d; ++i) {
-      max_eta = std::max(max_eta, state[i]);
-      linear += n[static_cast<size_t>(i)] * state[i];
-    }
-    double sum = std::exp(-max_eta);
-    theta_out[d] = sum;
-    for (int i = 0; i < d; ++i) {
-      theta_out[i] = std::exp(state[i] - max_eta);
-      sum += theta_out[i];
-    }
-    const double inv = 1.0 / sum;
-    for (int i = 0; i <= d; ++i) theta_out[i] *= inv;
+    for (int i = 0; i < d; ++i) linear += n[static_cast<size_t>(i)] * state[i];
+    const double log_normaliser = CompositionPrior::ThetaFromEta(state, d, theta_out);
     double mahalanobis = 0.0;
     for (int i = 0; i < d; ++i) {
       const double* row = linv.data() + static_cast<size_t>(i * d);
@@ -169,7 +158,7 @@ PosteriorSamples PosteriorSampler::SampleWithProposal(const Eigen::VectorXd& cou
       for (int j = 0; j <= i; ++j) v += row[j] * (state[j] - mu[static_cast<size_t>(j)]);
       mahalanobis += v * v;
     }
-    const double log_target = linear - total * (max_eta + std::log(sum)) - 0.5 * mahalanobis;
+    const double log_target = linear - total * log_normaliser - 0.5 * mahalanobis;
     const double log_proposal = -0.5 * (nu + d) * std::log1p(delta / nu);
     return log_target - log_proposal;
   };

@@ -8,9 +8,6 @@
 namespace rummage {
 namespace {
 
-constexpr const char* kStatusNames[] = {"found",       "false_detection", "budget",         "gave_up",
-                                        "stalled",     "policy_error",    "policy_failure", "physics_unstable"};
-
 // Detaches the observer from the world however the episode ends.
 class FrameListenerGuard {
  public:
@@ -25,16 +22,10 @@ class FrameListenerGuard {
 
 }  // namespace
 
-const char* EpisodeStatusName(EpisodeStatus status) { return kStatusNames[static_cast<int>(status)]; }
+const char* EpisodeStatusName(EpisodeStatus status) { return NameIn(kEpisodeStatusNames, status); }
 
 bool ParseEpisodeStatus(const std::string& name, EpisodeStatus* status) {
-  for (int i = 0; i < static_cast<int>(std::size(kStatusNames)); ++i) {
-    if (name == kStatusNames[i]) {
-      *status = static_cast<EpisodeStatus>(i);
-      return true;
-    }
-  }
-  return false;
+  return ParseIn(kEpisodeStatusNames, name, status);
 }
 
 bool EpisodeOptions::IsValid(std::string* error) const {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/random.h"
 #include "env/search_task.h"
 #include "env/world.h"
@@ -17,6 +18,7 @@
 namespace rummage {
 
 enum class EpisodeStatus {
+  kNotRun,           // nobody ran the episode: what a result starts as, so an unfilled one never reads as found
   kFound,            // the target was reported and is real
   kFalseDetection,   // a noisy detector reported a target that is not one
   kBudget,           // max_removals reached
@@ -26,8 +28,17 @@ enum class EpisodeStatus {
   kPolicyFailure,    // the policy threw
   kPhysicsUnstable,  // the simulation diverged; the trial's numbers are void
 };
-// The trial record's spelling: "found", "false_detection", "budget", "gave_up", "stalled", "policy_error",
-// "policy_failure", "physics_unstable".
+// The trial record's spellings.
+constexpr EnumName<EpisodeStatus> kEpisodeStatusNames[] = {
+    {EpisodeStatus::kNotRun, "not_run"},
+    {EpisodeStatus::kFound, "found"},
+    {EpisodeStatus::kFalseDetection, "false_detection"},
+    {EpisodeStatus::kBudget, "budget"},
+    {EpisodeStatus::kGaveUp, "gave_up"},
+    {EpisodeStatus::kStalled, "stalled"},
+    {EpisodeStatus::kPolicyError, "policy_error"},
+    {EpisodeStatus::kPolicyFailure, "policy_failure"},
+    {EpisodeStatus::kPhysicsUnstable, "physics_unstable"}};
 const char* EpisodeStatusName(EpisodeStatus status);
 // false for an unknown name.
 bool ParseEpisodeStatus(const std::string& name, EpisodeStatus* status);
@@ -40,7 +51,7 @@ struct EpisodeOptions {
 };
 
 struct EpisodeResult {
-  EpisodeStatus status = EpisodeStatus::kFound;
+  EpisodeStatus status = EpisodeStatus::kNotRun;  // RunEpisode sets it on every way out
   std::string detail;  // why it ended, for people (the give-up reason, the refusal, the exception)
   struct Removal {
     int object = -1;

@@ -14,7 +14,12 @@
 // Bump whenever Policy, SearchContext, PolicyRegistry or anything they expose changes layout or meaning.
 // 2: Choose returns a Decision (explicit give-up, P(target in c) with it); Predictions() is gone; the World has
 //    Reset and a typed StepInfo; SearchContext has a planning budget and the refusals since the last step.
-#define RUMMAGE_PLUGIN_ABI_VERSION 2
+// 3: Observation and StepInfo gained fields and SearchBelief lost a method (after 2 without a bump); EpisodeStatus
+//    starts with kNotRun (every other value moved up one); enums' name tables (core/enum_names.h); RenderingInfo
+//    and WorldFactory::Rendering.
+// The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
+// this version with the headers' hash.
+#define RUMMAGE_PLUGIN_ABI_VERSION 3
 
 namespace rummage {
 

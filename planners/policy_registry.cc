@@ -8,34 +8,7 @@ namespace rummage {
 
 void PolicyRegistry::Register(PolicyInfo info, const std::string& origin) {
   if (info.name.empty() || !info.create) throw InputError(origin, "policy", "a policy needs a name and a factory");
-  if (Find(info.name) != nullptr) {
-    throw InputError(origin, info.name, "duplicate policy name (already registered by " + OriginOf(info.name) + ")");
-  }
-  policies_.push_back(std::move(info));
-  origins_.push_back(origin);
-}
-
-const std::string& PolicyRegistry::OriginOf(const std::string& name) const {
-  static const std::string kUnknown = "nobody";
-  for (size_t i = 0; i < policies_.size(); ++i) {
-    if (policies_[i].name == name) return origins_[i];
-  }
-  return kUnknown;
-}
-
-const PolicyInfo* PolicyRegistry::Find(const std::string& name) const {
-  for (const PolicyInfo& info : policies_) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
-}
-
-const PolicyInfo& PolicyRegistry::Require(const std::string& name, const std::string& source,
-                                          const std::string& field) const {
-  if (const PolicyInfo* info = Find(name)) return *info;
-  std::string known;
-  for (const PolicyInfo& info : policies_) known += (known.empty() ? "" : ", ") + info.name;
-  throw InputError(source, field, "unknown policy '" + name + "' (known: " + known + ")");
+  policies_.Add(std::move(info), origin);
 }
 
 PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohmann::json& params,

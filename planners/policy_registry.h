@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/registry.h"
 #include "planners/policy.h"
 
 namespace rummage {
@@ -48,10 +49,10 @@ class PolicyRegistry {
   // Throws InputError(origin, name, "duplicate policy name ...") if the name is taken, naming who took it; origin
   // names the plugin.
   void Register(PolicyInfo info, const std::string& origin = "built-in");
-  const PolicyInfo* Find(const std::string& name) const;
+  const PolicyInfo* Find(const std::string& name) const { return policies_.Find(name); }
   // "built-in" or the plugin file that registered the policy.
-  const std::string& OriginOf(const std::string& name) const;
-  const std::vector<PolicyInfo>& policies() const { return policies_; }
+  const std::string& OriginOf(const std::string& name) const { return policies_.OriginOf(name); }
+  const std::vector<PolicyInfo>& policies() const { return policies_.entries(); }
   // Checks params (a JSON object, may be null) against the policy's specs: unknown names, wrong types, out of
   // range. Throws InputError(source, field + ".<param>", ...).
   PolicyParams ValidateParams(const std::string& name, const nlohmann::json& params, const std::string& source,
@@ -59,11 +60,12 @@ class PolicyRegistry {
   // Throws InputError(origin, name, ...) if the factory throws or returns no policy.
   std::unique_ptr<Policy> Create(const std::string& name, const PolicyParams& params) const;
   // Throws InputError(source, field, "unknown policy ...") listing the known ones.
-  const PolicyInfo& Require(const std::string& name, const std::string& source, const std::string& field) const;
+  const PolicyInfo& Require(const std::string& name, const std::string& source, const std::string& field) const {
+    return policies_.Require(name, source, field);
+  }
 
  private:
-  std::vector<PolicyInfo> policies_;
-  std::vector<std::string> origins_;  // parallel to policies_
+  Registry<PolicyInfo> policies_{"policy"};
 };
 
 // Systematic, Sim, Sim+Geom, expected cost per item, information gain, oracle.

@@ -16,12 +16,14 @@ PACKAGES=(
   clang-16 libfuzzer-16-dev libclang-rt-16-dev
   # MuJoCo world, headless EGL rendering (Mesa llvmpipe on CPU-only machines), robot models, planning
   libmujoco-dev libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 liburdfdom-dev libconsole-bridge-dev libompl-dev
-  # the real single-node Slurm test of sharded suites (tests/slurm/run.sh)
+  # the real single-node Slurm test of sharded suites (tests/benchmark/slurm_cluster_test.sh)
   slurm-wlm munge
   # videos
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # plots
   python3 python3-matplotlib python3-numpy
+  # throughput tracked against baselines (scripts/bench-track.sh): Google Benchmark's compare.py and its U test
+  libbenchmark-tools python3-scipy
 )
 
 missing=()

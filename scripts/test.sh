@@ -7,6 +7,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# No #include goes up a layer (docs/architecture.md): seconds, before minutes of building.
+python3 scripts/check_layers.py
 # ccache may reuse objects compiled in another clone of the repository (paths relative to the clone).
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake --preset default

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <functional>
+#include <set>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/random.h"
 #include "env/mujoco/object_library.h"
 #include "env/world.h"
@@ -24,6 +27,26 @@ CompositionPrior RandomPrior(int types, Rng& rng);
 
 // Runs fn, expects an InputError whose message contains every fragment (e.g. the file and the field).
 void ExpectInputError(const std::function<void()>& fn, const std::vector<std::string>& fragments);
+
+// Every value from the first to `last` of an enum has its own name in `names`, and each name parses back to its
+// value (core/enum_names.h); a name not in the table is refused and leaves the value alone.
+template <typename Enum, std::size_t N>
+void ExpectNamesEveryValue(const EnumName<Enum> (&names)[N], Enum last) {
+  ASSERT_EQ(static_cast<std::size_t>(last) + 1, N) << "the table and the enum differ in length";
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < N; ++i) {
+    const Enum value = static_cast<Enum>(i);
+    const std::string name = NameIn(names, value);
+    EXPECT_NE(name, "unknown") << "value " << i << " has no name";
+    EXPECT_TRUE(seen.insert(name).second) << name << " twice";
+    Enum parsed = last;
+    ASSERT_TRUE(ParseIn(names, name, &parsed)) << name;
+    EXPECT_EQ(parsed, value) << name;
+  }
+  Enum untouched = last;
+  EXPECT_FALSE(ParseIn(names, "no-such-name", &untouched));
+  EXPECT_EQ(untouched, last);
+}
 
 // Writes text to a fresh file under the test's temporary directory and returns its path.
 std::string WriteTempFile(const std::string& name, const std::string& text);

@@ -5,6 +5,7 @@
 //    removal plan and of its OMPL motion alone;
 //  - the arm's collision check (set the arm, kinematics, mj_collision, filter), focused as planning does and of the
 //    whole scene, vs a bare mj_collision of the same scene.
+//  - one OMPL path of the arm from the tucked arm to a fixed reachable configuration (tracked: scripts/bench_track.py).
 // RUMMAGE_ARM_DEBUG=1 in the environment prints every removal that could not be planned, with the cupboard's size,
 // what is still in it and why (stderr).
 #include <benchmark/benchmark.h>
@@ -182,6 +183,43 @@ void BM_ArmCollisionCheck(benchmark::State& state) {
   state.counters["reach_m"] = arm.checker().reach();
 }
 BENCHMARK(BM_ArmCollisionCheck)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+// One OMPL path for the arm (RRTConnect, simplified) in the kitchen scene, from the tucked arm to a fixed
+// collision-free configuration that a path reaches: what every removal plans twice. Seeds 1, 2, ... in turn, so
+// every repetition plans the same paths.
+void BM_ArmPlanPath(benchmark::State& state) {
+  ArmManipulator& arm = *Scene().arm;
+  const MujocoWorld& world = *Scene().world;
+  const Eigen::Vector3d lo = world.ContainerOrigin(0);
+  const StandPose stand{lo.x() + 0.1, lo.y() - 0.45, M_PI / 2, 0.33};
+  arm.PlanPath(world.data(), stand, arm.home(), arm.home(), 0);  // the checker as PlanPath leaves it
+  const ArmChain& chain = arm.arm().chain;
+  Rng rng(3);
+  Eigen::VectorXd goal;
+  for (int tries = 0; tries < 1000 && goal.size() == 0; ++tries) {
+    Eigen::VectorXd q(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i) {
+      const ArmJoint& joint = chain.joints[static_cast<size_t>(i)];
+      q[i] = joint.lower + rng.Uniform() * (joint.upper - joint.lower);
+    }
+    if (arm.checker().Valid(q) && arm.PlanPath(world.data(), stand, arm.home(), q, 1).ok()) goal = q;
+  }
+  if (goal.size() == 0) {
+    state.SkipWithError("no reachable collision-free configuration in 1000 tries");
+    return;
+  }
+  uint64_t seed = 1;
+  int solved = 0;
+  long checks = 0;
+  for (auto _ : state) {
+    const PlanResult path = arm.PlanPath(world.data(), stand, arm.home(), goal, seed++);
+    solved += path.ok();
+    checks += path.validity_checks;
+  }
+  state.counters["solved_share"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+  state.counters["checks_per_path"] = static_cast<double>(checks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ArmPlanPath)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The baseline: mj_collision of the world's own scene as compiled (poses computed once), nothing set or filtered.
 void BM_BareMjCollision(benchmark::State& state) {

@@ -1,6 +1,9 @@
 // Posterior sampler throughput for T = 9: proposals per second and effective samples per second.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <vector>
+
 #include "benchmark/micro/kitchen_fixture.h"
 #include "inference/posterior_mode.h"
 #include "inference/posterior_sampler.h"
@@ -41,6 +44,29 @@ void BM_PosteriorChain(benchmark::State& state) {
   state.counters["acceptance"] = acceptance / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PosteriorChain)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+// The reference that tracking divides by (scripts/bench_track.py ci): scalar exp, log and multiply-adds of the
+// chain's shape (8 free log-ratios, 1000 steps), in code that is not Rummage's. The chain's time over this one's, in
+// the same run, measures Rummage's code and not how fast or how loaded the machine is.
+void BM_ReferenceScalarMath(benchmark::State& state) {
+  std::vector<double> eta(8);
+  for (size_t i = 0; i < eta.size(); ++i) eta[i] = 0.1 * static_cast<double>(i) - 0.4;
+  for (auto _ : state) {
+    double total = 0.0;
+    for (int step = 0; step < 1000; ++step) {
+      double sum = 1.0, linear = 0.0;
+      for (size_t i = 0; i < eta.size(); ++i) {
+        const double v = eta[i] + 1e-6 * step;
+        sum += std::exp(v);
+        linear += static_cast<double>(i + 1) * v;
+      }
+      total += linear - 9.0 * std::log(sum);
+    }
+    benchmark::DoNotOptimize(total);
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+BENCHMARK(BM_ReferenceScalarMath)->Unit(benchmark::kMicrosecond);
 
 // The whole posterior for new counts: Ceres mode, Hessian, 1000 kept samples after 100 burn-in, and the ESS.
 void BM_PosteriorFull(benchmark::State& state) {

@@ -89,6 +89,7 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
   r.seed = root["seed"].AsUint64();
   const std::string status = root["status"].AsString();
   if (!ParseEpisodeStatus(status, &r.status)) root["status"].Fail("unknown status '" + status + "'");
+  if (r.status == EpisodeStatus::kNotRun) root["status"].Fail("a trial record of an episode that never ran");
   r.status_detail = root["status_detail"].AsString();
   r.looks = root["looks"].AsNonNegativeInt32();
   r.cost = root["cost"].AsFiniteDouble();

@@ -22,7 +22,7 @@ struct TrialRecord {
   std::string target, target_label;
   int domain = 0;
   uint64_t seed = 0;
-  EpisodeStatus status = EpisodeStatus::kFound;
+  EpisodeStatus status = EpisodeStatus::kNotRun;  // as EpisodeResult: nothing reads as found until it was
   std::string status_detail;
   int looks = 0;
   double cost = 0.0;

@@ -10,11 +10,7 @@
 namespace rummage {
 
 bool ParseRecorderCameras(const std::string& name, RecorderCameras* cameras) {
-  if (name == "head") *cameras = RecorderCameras::kHead;
-  else if (name == "overview") *cameras = RecorderCameras::kOverview;
-  else if (name == "both") *cameras = RecorderCameras::kBoth;
-  else return false;
-  return true;
+  return ParseIn(kRecorderCameraNames, name, cameras);
 }
 
 bool RecorderOptions::IsValid(std::string* error, std::string* field) const {

@@ -16,6 +16,7 @@
 
 #include "benchmark/video/frame_canvas.h"
 #include "benchmark/video/video_scene.h"
+#include "core/enum_names.h"
 #include "env/mujoco/png_image.h"
 #include "env/mujoco/video_writer.h"
 #include "inference/catalog.h"
@@ -25,6 +26,8 @@
 namespace rummage {
 
 enum class RecorderCameras { kHead, kOverview, kBoth };
+constexpr EnumName<RecorderCameras> kRecorderCameraNames[] = {
+    {RecorderCameras::kHead, "head"}, {RecorderCameras::kOverview, "overview"}, {RecorderCameras::kBoth, "both"}};
 // "head", "overview", "both"; false for another name.
 bool ParseRecorderCameras(const std::string& name, RecorderCameras* cameras);
 

@@ -29,7 +29,7 @@
 #include "core/error.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/scene_mjcf.h"
-#include "env/urdf/urdf_model.h"
+#include "env/motion/urdf_model.h"
 
 namespace rummage {
 namespace {
@@ -68,19 +68,10 @@ const char* BodyName(const mjModel* m, int body) {
 
 }  // namespace
 
-const char* RemovalStrategyName(RemovalStrategy strategy) {
-  return strategy == RemovalStrategy::kPr2Arm ? "pr2-arm" : "scripted";
-}
+const char* RemovalStrategyName(RemovalStrategy strategy) { return NameIn(kRemovalStrategyNames, strategy); }
 
 bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy) {
-  if (name == "scripted") {
-    *strategy = RemovalStrategy::kScripted;
-  } else if (name == "pr2-arm") {
-    *strategy = RemovalStrategy::kPr2Arm;
-  } else {
-    return false;
-  }
-  return true;
+  return ParseIn(kRemovalStrategyNames, name, strategy);
 }
 
 void MujocoWorld::SetUpArm() {
@@ -153,9 +144,11 @@ double MujocoWorld::TravelSeconds(const RobotPlacement& from, const RobotPlaceme
                   std::abs(to.head_tilt - from.head_tilt) / head_tilt_speed_);
 }
 
-const RemovalPlan& MujocoWorld::PlanFor(int o) const {
+const RemovalPlan& MujocoWorld::PlanFor(int o) const { return CachedPlanFor(o).plan; }
+
+const MujocoWorld::CachedPlan& MujocoWorld::CachedPlanFor(int o) const {
   CachedPlan& cached = plans_[o];
-  if (cached.scene == removed_count_) return cached.plan;
+  if (cached.scene == removed_count_) return cached;
   const DomainObject& object = domain_.objects[static_cast<size_t>(o)];
   const int object_body = mj_name2id(model_.get(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
   // Its own seed per object and scene, so a plan does not depend on which plans were asked for before.
@@ -167,9 +160,11 @@ const RemovalPlan& MujocoWorld::PlanFor(int o) const {
   cached.plan = PlanRemovalWithFirstArm(arms, data_.get(), object_body, CurrentBox(o), container_frame(object.container),
                                         domain_.containers[static_cast<size_t>(object.container)].interior, seed, &planning);
   arm_planning_pending_ += planning;
+  cached.executed = Refusal::kNone;
+  cached.executed_why.clear();
   cached.scene = removed_count_;
   cached.object_at = Eigen::Vector3d(data_->qpos + qpos_of_object_[static_cast<size_t>(o)]);
-  return cached.plan;
+  return cached;
 }
 
 const MujocoWorld::ArmDrive& MujocoWorld::ArmFor(const RemovalPlan& plan) const {
@@ -375,7 +370,8 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
 }
 
 bool MujocoWorld::ArmRemovalStep(int o, StepResult* result) {
-  const RemovalPlan& plan = PlanFor(o);
+  const CachedPlan& cached = CachedPlanFor(o);
+  const RemovalPlan& plan = cached.plan;
   const double planning = std::exchange(arm_planning_pending_, 0.0);
   const auto refuse = [&](Refusal kind, const std::string& text) {
     *result = StepResult::Refused(kind, "remove: " + text);
@@ -383,15 +379,17 @@ bool MujocoWorld::ArmRemovalStep(int o, StepResult* result) {
     result->info.sim_time = data_->time;
     return false;
   };
-  if (!plan.ok()) return refuse(plan.failure, plan.why);
+  // The planner's failure as the world's refusal; kNotPlanned cannot reach here (a pr2-arm world has its arms).
+  if (!plan.ok()) return refuse(plan.status == RemovalPlanStatus::kNoPath ? Refusal::kNoPath : Refusal::kNoIk, plan.why);
+  if (cached.executed != Refusal::kNone) return refuse(cached.executed, cached.executed_why);
   const double estimate = ArmRemovalSeconds(o, plan), driving = ArmDrivingSeconds(o, plan);
   const double start = data_->time;
   std::string why;
   const Refusal refusal = ArmRemove(o, plan, &why, &result->info.disturbance_m);
   if (refusal != Refusal::kNone) {
     // The same scene gives the same plan and the same failure: it is kept, so asking again is refused at once.
-    plans_[o].plan.failure = refusal;
-    plans_[o].plan.why = why;
+    plans_[o].executed = refusal;
+    plans_[o].executed_why = why;
     return refuse(refusal, why);
   }
   const double dt = model_->opt.timestep;

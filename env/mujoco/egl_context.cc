@@ -164,9 +164,4 @@ RenderingInfo ThreadRenderingInfo() {
   return info;
 }
 
-nlohmann::json RenderingInfo::ToJson() const {
-  return {{"egl_platform", platform}, {"egl_device", device}, {"egl_selection", selection},
-          {"gl_vendor", vendor},      {"gl_renderer", renderer}, {"software", software}};
-}
-
 }  // namespace rummage

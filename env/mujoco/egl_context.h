@@ -10,17 +10,10 @@
 #include <memory>
 #include <string>
 
+#include "env/world_registry.h"  // RenderingInfo
+
 namespace rummage {
 
-// What renders: for logs, context.json and --require-gpu.
-struct RenderingInfo {
-  std::string platform;   // "device" or "surfaceless" ("caller's context" for one this code did not make)
-  int device = -1;        // index in EGL's device list on the device platform, else -1
-  std::string selection;  // why this device (egl_device.h)
-  std::string vendor, renderer;  // GL_VENDOR, GL_RENDERER, e.g. "Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"
-  bool software = false;  // a software rasteriser renders
-  nlohmann::json ToJson() const;
-};
 
 class EglContext {
  public:

@@ -13,8 +13,8 @@
 #include "env/mujoco/perception.h"
 #include "env/mujoco/physics_health.h"
 #include "env/mujoco/urdf_to_mjcf.h"
-#include "planners/motion/arm_chain.h"
-#include "planners/motion/joint_space_planner.h"
+#include "env/motion/arm_chain.h"
+#include "env/motion/joint_space_planner.h"
 
 namespace rummage {
 
@@ -95,7 +95,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   SceneOptions scene{options_.width, options_.height, robot, options_.Layout(), options_.max_contacts, {}};
   // Compiled with small physics memory (the compiler makes and clears an mjData of the <size> it reads); this
   // world's own mjData then gets what its physics needs. The sizes change nothing else in the model
-  // (tests/mujoco_world_test.cc).
+  // (tests/env/mujoco/mujoco_world_test.cc).
   scene.sizes = CompileSizes(domain, scene);
   model_ = LoadMjcfString(DomainToMjcf(domain, objects, scene), "domain scene");
   if (use_ == Use::kSimulate) {
@@ -178,8 +178,9 @@ double MujocoWorld::ActionCost(const Action& action) const {
   if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
   if (!arm) return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
   if (removed_[static_cast<size_t>(action.object)]) return 0.0;
-  const RemovalPlan& plan = PlanFor(action.object);
-  return plan.ok() ? ArmRemovalSeconds(action.object, plan) : std::numeric_limits<double>::infinity();
+  const CachedPlan& cached = CachedPlanFor(action.object);
+  return cached.plan.ok() && cached.executed == Refusal::kNone ? ArmRemovalSeconds(action.object, cached.plan)
+                                                               : std::numeric_limits<double>::infinity();
 }
 
 Box3 MujocoWorld::CurrentBox(int o) const {
@@ -582,6 +583,7 @@ class MujocoWorldFactory final : public WorldFactory {
     if (options_.removal == RemovalStrategy::kPr2Arm) described["arm"] = options_.arms;
     return described;
   }
+  std::optional<RenderingInfo> Rendering() const override { return ThreadRenderingInfo(); }
 
  private:
   std::string name_ = "mujoco";

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "env/domain.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mjcf_model.h"
@@ -68,6 +69,8 @@ std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, do
 // the PR2's arm takes it out (env/mujoco/arm_removal.cc): the robot's geoms collide, removals are planned with OMPL
 // and executed with the physics running, and costs are the seconds the robot moves.
 enum class RemovalStrategy { kScripted, kPr2Arm };
+constexpr EnumName<RemovalStrategy> kRemovalStrategyNames[] = {{RemovalStrategy::kScripted, "scripted"},
+                                                               {RemovalStrategy::kPr2Arm, "pr2-arm"}};
 const char* RemovalStrategyName(RemovalStrategy strategy);  // "scripted", "pr2-arm"
 bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy);
 
@@ -116,7 +119,7 @@ class MujocoWorld final : public World {
  public:
   // kViewOnly: a world that only poses the robot and renders (ObjectsInView, e.g. the suites' hidden-target check),
   // built without the physics memory (its mjData is CompileSizes'); Step throws std::logic_error. What it sees is
-  // what a kSimulate world sees (tests/mujoco_world_test.cc).
+  // what a kSimulate world sees (tests/env/mujoco/mujoco_world_test.cc).
   enum class Use { kSimulate, kViewOnly };
   // An EglContext must be current on the calling thread. Throws InputError on invalid options or MJCF. The domain
   // and the library must outlive the world.
@@ -154,7 +157,7 @@ class MujocoWorld final : public World {
   // The geoms a look into container c leaves out of its perception pass: objects put down on the side table, and
   // objects of other cupboards still inside their own cupboard (by their current pose). None of them can stand
   // between the camera and c's interior; an object pushed out of its cupboard stays in every look.
-  // tests/mujoco_world_test.cc (OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) checks that the detections and
+  // tests/env/mujoco/mujoco_world_test.cc (OnePassPerceptionSeesWhatTheTwoPassPerceptionSaw) checks that the detections and
   // the octree are unchanged.
   std::vector<uint8_t> GeomsHiddenFromLook(int c) const;
   const mjData* data() const { return data_.get(); }
@@ -268,9 +271,14 @@ class MujocoWorld final : public World {
   struct CachedPlan {
     int scene = -1;  // removed_count_ when it was made
     RemovalPlan plan;
+    // Once carrying the plan out failed: how (kDropped, kArmCollision). The same scene gives the same plan and the
+    // same failure, so asking again is refused at once.
+    Refusal executed = Refusal::kNone;
+    std::string executed_why;
     Eigen::Vector3d object_at = Eigen::Vector3d::Zero();  // where the object stood (world frame)
   };
   mutable std::map<int, CachedPlan> plans_;  // by object
+  const CachedPlan& CachedPlanFor(int o) const;  // planned for the scene as it stands, at most once per scene
   mutable double arm_planning_pending_ = 0.0;  // planning seconds not yet reported by a step
   std::vector<RobotPlacement> look_placements_;  // by container
   RobotPlacement robot_at_;                      // where the last action left the robot

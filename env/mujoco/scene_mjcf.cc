@@ -9,19 +9,10 @@
 
 namespace rummage {
 
-const char* SceneArrangementName(SceneArrangement arrangement) {
-  return arrangement == SceneArrangement::kRing ? "ring" : "row";
-}
+const char* SceneArrangementName(SceneArrangement arrangement) { return NameIn(kSceneArrangementNames, arrangement); }
 
 bool ParseSceneArrangement(const std::string& name, SceneArrangement* arrangement) {
-  if (name == "row") {
-    *arrangement = SceneArrangement::kRow;
-  } else if (name == "ring") {
-    *arrangement = SceneArrangement::kRing;
-  } else {
-    return false;
-  }
-  return true;
+  return ParseIn(kSceneArrangementNames, name, arrangement);
 }
 
 namespace {

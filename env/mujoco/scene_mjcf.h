@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "env/domain.h"
 #include "env/mujoco/container_frame.h"
 #include "env/mujoco/object_library.h"
@@ -40,6 +41,8 @@ constexpr int kTableColumns = 10, kTableRows = 6;
 constexpr double kFirstSlotX = -1.0, kFirstSlotY = -1.5;
 
 enum class SceneArrangement { kRow, kRing };
+constexpr EnumName<SceneArrangement> kSceneArrangementNames[] = {{SceneArrangement::kRow, "row"},
+                                                                 {SceneArrangement::kRing, "ring"}};
 const char* SceneArrangementName(SceneArrangement arrangement);  // "row", "ring"
 bool ParseSceneArrangement(const std::string& name, SceneArrangement* arrangement);
 constexpr int kMaxRingContainers = 4;

@@ -192,7 +192,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
   const auto start = std::chrono::steady_clock::now();
   RemovalPlan plan;
   plan.side = options_.side;
-  plan.failure = Refusal::kNoIk;
+  plan.status = RemovalPlanStatus::kNoIk;
   plan.why = "no reachable, collision-free grasp";
   const mjModel* m = checker_.model();
   mjData* d = checker_.data();
@@ -293,7 +293,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       plan.stand = stand;
       plan.grasp = g;
       if (!path.ok()) {
-        plan.failure = Refusal::kNoPath;
+        plan.status = RemovalPlanStatus::kNoPath;
         plan.why = std::string("no path from the tucked arm to the grasp (") + PlanStatusName(path.status) + ")";
         continue;
       }
@@ -305,11 +305,11 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
       const PlanResult home = planner_->Plan(out.back(), home_, seed + 1);
       if (!home.ok()) {
-        plan.failure = Refusal::kNoPath;
+        plan.status = RemovalPlanStatus::kNoPath;
         plan.why = std::string("no path from the emptied hand back to the tucked arm (") + PlanStatusName(home.status) + ")";
         continue;
       }
-      plan.failure = Refusal::kNone;
+      plan.status = RemovalPlanStatus::kPlanned;
       plan.why.clear();
       plan.to_home = home.waypoints;
       plan.to_pregrasp = path.waypoints;
@@ -320,7 +320,7 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       return plan;
     }
   }
-  if (plan.failure == Refusal::kNoIk) {
+  if (plan.status == RemovalPlanStatus::kNoIk) {
     plan.why = furthest == 0 ? std::string("the tucked arm collides at every stand")
                              : std::string("no grasp with ") + kStages[furthest] + " both reachable and collision-free";
     if (colliding + unreachable > 0) {
@@ -336,6 +336,7 @@ RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, co
                                     const Box3& box, const ContainerFrame& frame, const std::array<double, 3>& interior,
                                     uint64_t seed, double* planning_seconds) {
   RemovalPlan chosen;
+  chosen.why = "no arm to plan with";
   double seconds = 0.0;
   for (size_t a = 0; a < arms.size(); ++a) {
     RemovalPlan plan = arms[a]->PlanRemoval(world, body, box, frame, interior, seed);

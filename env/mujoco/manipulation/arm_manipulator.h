@@ -16,10 +16,10 @@
 #include "env/mujoco/container_frame.h"
 #include "env/mujoco/manipulation/arm_collision.h"
 #include "env/mujoco/manipulation/arm_ik.h"
-#include "env/mujoco/manipulation/grasps.h"
+#include "env/motion/grasps.h"
 #include "env/world.h"
-#include "planners/motion/joint_space_planner.h"
-#include "planners/motion/trajectory.h"
+#include "env/motion/joint_space_planner.h"
+#include "env/motion/trajectory.h"
 
 namespace rummage {
 
@@ -43,9 +43,17 @@ struct StandPose {
   }
 };
 
+// How planning one removal ended. The world turns a failure into its Refusal (MujocoWorld::ArmRemovalStep).
+enum class RemovalPlanStatus {
+  kNotPlanned,  // what a plan starts as, and what it stays with no arm to plan with: never reads as planned
+  kPlanned,
+  kNoIk,        // no grasp both reachable and collision-free
+  kNoPath,      // a grasp, but no OMPL path from the tucked arm to it, or from it back
+};
+
 struct RemovalPlan {
-  Refusal failure = Refusal::kNone;  // kNoIk (no grasp both reachable and collision-free) or kNoPath; kNone: planned
-  std::string why;
+  RemovalPlanStatus status = RemovalPlanStatus::kNotPlanned;
+  std::string why;  // why it failed, for people
   std::string side;  // the arm's, "r" or "l"
   StandPose stand;
   Grasp grasp;
@@ -59,7 +67,7 @@ struct RemovalPlan {
   // Once the object is put down, the arm goes from lift.back() to the tucked arm (OMPL), the base still backed up.
   std::vector<Eigen::VectorXd> to_home;
   double planning_seconds = 0.0;  // wall time, all of it (IK, checks, OMPL)
-  bool ok() const { return failure == Refusal::kNone; }
+  bool ok() const { return status == RemovalPlanStatus::kPlanned; }
   // Where the base is `distance` metres into the retreat.
   StandPose Behind(double distance) const { return stand.Moved(retreat_direction, distance); }
 };
@@ -114,7 +122,7 @@ class ArmManipulator {
 };
 
 // Plans with the first of `arms` that can (e.g. the right arm, then the left where the right has no plan). Refused
-// by all: the first arm's refusal, its text naming every arm's reason when there are several. *planning_seconds
+// by all: the first arm's refusal, its text naming every arm's reason when there are several; no arms: kNotPlanned. *planning_seconds
 // (optional) gets all the arms' planning time.
 RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, const mjData* world, int body,
                                     const Box3& box, const ContainerFrame& frame, const std::array<double, 3>& interior,

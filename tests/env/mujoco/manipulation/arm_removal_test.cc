@@ -10,7 +10,7 @@
 #include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/urdf_to_mjcf.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
@@ -335,7 +335,7 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
       const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
       const RemovalPlan plan = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), domain.containers[static_cast<size_t>(c)].interior, 5);
       if (!plan.ok()) {
-        EXPECT_TRUE(plan.failure == Refusal::kNoIk || plan.failure == Refusal::kNoPath);
+        EXPECT_TRUE(plan.status == RemovalPlanStatus::kNoIk || plan.status == RemovalPlanStatus::kNoPath);
         EXPECT_FALSE(plan.why.empty());
         continue;
       }

@@ -211,6 +211,7 @@ TEST(EpisodeTest, APolicyWhoseResetThrowsFailsItsEpisode) {
 }
 
 TEST(EpisodeTest, StatusNamesRoundTrip) {
+  testing::ExpectNamesEveryValue(kEpisodeStatusNames, EpisodeStatus::kPhysicsUnstable);
   for (int i = 0; i <= static_cast<int>(EpisodeStatus::kPhysicsUnstable); ++i) {
     EpisodeStatus parsed{};
     ASSERT_TRUE(ParseEpisodeStatus(EpisodeStatusName(static_cast<EpisodeStatus>(i)), &parsed));
@@ -218,6 +219,13 @@ TEST(EpisodeTest, StatusNamesRoundTrip) {
   }
   EpisodeStatus unused{};
   EXPECT_FALSE(ParseEpisodeStatus("victory", &unused));
+}
+
+// What nobody ran never reads as found (as Ceres' Solver::Summary starts as "Solve was not called").
+TEST(EpisodeTest, AResultNobodyFilledInIsNotRun) {
+  const EpisodeResult result;
+  EXPECT_EQ(result.status, EpisodeStatus::kNotRun);
+  EXPECT_STREQ(EpisodeStatusName(result.status), "not_run");
 }
 
 // An observer that reads everything a calibration record needs (the decision's probabilities, the belief).

@@ -7,7 +7,7 @@
 #include "env/kitchen_domains.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/scene_mjcf.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {

@@ -11,7 +11,7 @@
 #include "env/mujoco/perception.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "inference/unobserved_space.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {

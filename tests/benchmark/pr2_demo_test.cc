@@ -8,7 +8,7 @@
 
 #include "benchmark/demos/pr2_search.h"
 #include "core/json_io.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {

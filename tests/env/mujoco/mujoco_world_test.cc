@@ -25,7 +25,7 @@
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/episode.h"
 #include "planners/policy_registry.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {

@@ -13,7 +13,7 @@
 #include "env/mujoco/scene_mjcf.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/policy_registry.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
 
 namespace rummage {
@@ -144,7 +144,7 @@ TEST_F(ArmExecutionTest, EachFailureKindIsARefusalThatLeavesTheWorldAsItWas) {
     int o = -1;
     for (int c = 0; c < world.num_containers() && o < 0; ++c) {
       for (int candidate : world.RemovableObjects(c)) {
-        if (world.ArmPlan(candidate).failure == Refusal::kNoPath) {
+        if (world.ArmPlan(candidate).status == RemovalPlanStatus::kNoPath) {
           o = candidate;
           break;
         }

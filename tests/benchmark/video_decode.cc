@@ -1,4 +1,4 @@
-#include "tests/video_decode.h"
+#include "tests/benchmark/video_decode.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

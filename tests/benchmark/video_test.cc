@@ -22,9 +22,9 @@
 #include "env/mujoco/video_writer.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/episode.h"
-#include "tests/egl_fixture.h"
+#include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
-#include "tests/video_decode.h"
+#include "tests/benchmark/video_decode.h"
 
 namespace rummage {
 namespace {
@@ -344,6 +344,7 @@ TEST_F(RecorderTest, BadRecorderOptionsAreRefused) {
   options = SmallRecorder();
   options.end_hold_s = std::nan("");
   ExpectInputError([&] { EpisodeRecorder r(scene, KitchenCatalog(), options, path); }, {path, "end_hold_s"});
+  testing::ExpectNamesEveryValue(kRecorderCameraNames, RecorderCameras::kBoth);
   RecorderCameras cameras;
   EXPECT_FALSE(ParseRecorderCameras("side", &cameras));
   EXPECT_TRUE(ParseRecorderCameras("overview", &cameras));
