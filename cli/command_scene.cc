@@ -48,7 +48,7 @@ struct SceneArgs {
         ->capture_default_str();
   }
 
-  // The MuJoCo world's options these flags set, checked by the options' own IsValid (the one place their bounds
+  // The MuJoCo world's options these flags set, checked by the options' own field list (the one place their bounds
   // are written), with errors naming the flag.
   MujocoWorldOptions WorldOptions(int width = 640, int height = 480) const {
     MujocoWorldOptions options;
@@ -58,11 +58,10 @@ struct SceneArgs {
     options.robot_extras = robot_extras;
     options.shelves_per_unit = shelves_per_unit;
     if (!ParseSceneArrangement(layout, &options.layout)) throw InputError("--layout", "", "must be row or ring (not '" + layout + "')");
-    std::string error, field;
-    if (!options.IsValid(&error, &field)) {
-      std::string flag = "--" + field;
+    if (const std::optional<OptionProblem> problem = options.Problem()) {
+      std::string flag = "--" + problem->key;
       std::replace(flag.begin(), flag.end(), '_', '-');
-      throw InputError(flag, "", error);
+      throw InputError(flag, "", problem->message);
     }
     return options;
   }

@@ -50,26 +50,31 @@ constexpr double kFillResolution = 0.01;
 
 }  // namespace
 
-bool KitchenDomainOptions::IsValid(std::string* error) const {
-  if (containers < 1 || containers > 10) {
-    *error = "containers must be between 1 and 10";
-  } else if (!(resolution >= 0.005 && resolution <= 0.05)) {
-    *error = "resolution must be in [0.005, 0.05] metres";
-  } else if (!(min_fill > 0.0 && min_fill <= max_fill && max_fill <= 1.0)) {
-    *error = "fill fractions must satisfy 0 < min_fill <= max_fill <= 1";
-  } else if (!(concentration > 0.0 && std::isfinite(concentration))) {
-    *error = "concentration must be positive";
-  } else {
-    return true;
-  }
-  return false;
+const OptionList<KitchenDomainOptions>& KitchenDomainOptions::Fields() {
+  static const OptionList<KitchenDomainOptions> list =
+      OptionList<KitchenDomainOptions>()
+          .Int("containers", [](auto& o) -> auto& { return o.containers; }, Bounds::Closed(1, 10), "",
+               "how many of the 10 fixed containers each domain has")
+          .Number("resolution", [](auto& o) -> auto& { return o.resolution; }, Bounds::Closed(0.005, 0.05), "metres",
+                  "each container's map resolution (dividing every container width)")
+          .Number("min_fill", [](auto& o) -> auto& { return o.min_fill; }, Bounds::OpenClosed(0, 1), "",
+                  "the floor fraction at which filling may stop")
+          .Number("max_fill", [](auto& o) -> auto& { return o.max_fill; }, Bounds::OpenClosed(0, 1), "",
+                  "the floor fraction at which filling stops")
+          .Number("concentration", [](auto& o) -> auto& { return o.concentration; },
+                  Bounds{0, std::numeric_limits<double>::infinity(), true, false, false}, "",
+                  "Dirichlet concentration of each container's composition around its theme")
+          .Rule([](const KitchenDomainOptions& o) -> std::optional<OptionProblem> {
+            if (o.min_fill <= o.max_fill) return std::nullopt;
+            return OptionProblem{"min_fill", "min_fill must not exceed max_fill"};
+          });
+  return list;
 }
 
 KitchenDomainGenerator::KitchenDomainGenerator(const Catalog& catalog, const KitchenDomainOptions& options,
                                                const std::string& source)
     : catalog_(catalog), options_(options), source_(source) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw InputError(source, "generator", error);
+  KitchenDomainOptions::Fields().Check(options_, source, "generator.");
   for (const char* name : kKitchenTypes) {
     if (!catalog_.Find(name)) {
       throw InputError(source, "catalog", std::string("the kitchen generator needs object type '") + name + "'");

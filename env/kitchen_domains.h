@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/options.h"
 #include "core/random.h"
 #include "env/domain.h"
 #include "inference/catalog.h"
@@ -33,7 +34,9 @@ struct KitchenDomainOptions {
   double max_fill = 0.7;
   double concentration = 6.0;     // Dirichlet concentration around the theme mean, > 0
 
-  bool IsValid(std::string* error) const;
+  // A suite's "generator" block (beside its name and training_containers, which the suite reads), each key named
+  // once.
+  static const OptionList<KitchenDomainOptions>& Fields();
 };
 
 class KitchenDomainGenerator {

@@ -8,21 +8,23 @@
 
 namespace rummage {
 
-bool PriorFitOptions::IsValid(std::string* error) const {
+const OptionList<PriorFitOptions>& PriorFitOptions::Fields() {
   // Bounds far beyond any sensible value, but small enough that the fitted covariance stays representable.
-  if (!(pseudo_count > 0.0 && pseudo_count <= 100.0)) {
-    *error = "pseudo_count must be in (0, 100]";
-    return false;
-  }
-  if (!(shrinkage_strength >= 0.0 && shrinkage_strength <= 1e6)) {
-    *error = "shrinkage_strength must be in [0, 1e6]";
-    return false;
-  }
-  if (!(shrinkage_variance > 0.0 && shrinkage_variance <= 1e4)) {
-    *error = "shrinkage_variance must be in (0, 1e4]";
-    return false;
-  }
-  return true;
+  static const OptionList<PriorFitOptions> list =
+      OptionList<PriorFitOptions>()
+          .Number("pseudo_count", [](auto& o) -> auto& { return o.pseudo_count; }, Bounds::OpenClosed(0, 100), "",
+                  "added to every type's count before normalising (0.5: Jeffreys)")
+          .Number("shrinkage_strength", [](auto& o) -> auto& { return o.shrinkage_strength; },
+                  Bounds::Closed(0, 1e6), "", "covariance shrinkage in pseudo-containers (0: maximum likelihood)")
+          .Number("shrinkage_variance", [](auto& o) -> auto& { return o.shrinkage_variance; },
+                  Bounds::OpenClosed(0, 1e4), "", "the variance shrinkage pulls each log-ratio towards");
+  return list;
+}
+
+bool PriorFitOptions::IsValid(std::string* error) const {
+  const std::optional<OptionProblem> problem = Fields().Problem(*this);
+  if (problem) *error = problem->message;
+  return !problem;
 }
 
 CompositionPrior FitPrior(const std::vector<std::string>& types, const std::vector<TypeCounts>& containers,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/options.h"
 #include "inference/composition_prior.h"
 
 namespace rummage {
@@ -27,7 +28,9 @@ struct PriorFitOptions {
   // Variance (in squared log-ratio units) that shrinkage pulls each coordinate towards. Range (0, inf).
   double shrinkage_variance = 4.0;
 
-  bool IsValid(std::string* error) const;
+  // A suite's "prior_fit" block, each key named once.
+  static const OptionList<PriorFitOptions>& Fields();
+  bool IsValid(std::string* error) const;  // Fields()' first problem
 };
 
 // types: the universe in order (last = reference). Throws InputError(source, field, ...) on fewer than two

@@ -59,7 +59,7 @@ def fail(message):
 
 
 def benchmark_filter(names):
-    return "^(" + "|".join(n.replace("/", "\\/") for n in names) + ")$"
+    return "^(" + "|".join(names) + ")(/real_time)?$"  # UseRealTime() benchmarks end in /real_time
 
 
 def run_benchmarks(program, names, repetitions, min_time, interleave=True):
@@ -80,17 +80,36 @@ def run_benchmarks(program, names, repetitions, min_time, interleave=True):
         if done.returncode != 0:
             fail(f"{program} exited {done.returncode}")
         with open(path) as f:
-            return json.load(f)
+            text = f.read()
+        data = json.loads(text) if text.strip() else {}
+        if not data.get("benchmarks"):
+            fail(f"{program} ran no benchmark of {benchmark_filter(names)}")
+        return data
     finally:
         os.unlink(path)
 
 
+def with_aggregates(data):
+    """data's repetitions, plus a mean and a median of each benchmark's, as compare.py shows them (-a)."""
+    iterations = [b for b in data["benchmarks"] if b.get("run_type") == "iteration"]
+    out = {"context": data["context"], "benchmarks": list(iterations)}
+    for name in dict.fromkeys(b["name"] for b in iterations):
+        runs = [b for b in iterations if b["name"] == name]
+        for aggregate, statistic in (("mean", statistics.mean), ("median", statistics.median)):
+            entry = dict(runs[0], name=f"{name}_{aggregate}", run_name=name, run_type="aggregate",
+                         aggregate_name=aggregate, repetitions=len(runs))
+            entry["real_time"] = statistic([b["real_time"] for b in runs])
+            entry["cpu_time"] = statistic([b["cpu_time"] for b in runs])
+            out["benchmarks"].append(entry)
+    return out
+
+
 def merge(runs):
-    """One JSON of several runs of one program: the first context, every run's repetitions."""
+    """One JSON of several runs of one program: the first context, every run's repetitions, their aggregates."""
     merged = {"context": runs[0]["context"], "benchmarks": []}
     for run in runs:
         merged["benchmarks"] += [b for b in run["benchmarks"] if b.get("run_type") == "iteration"]
-    return merged
+    return with_aggregates(merged)
 
 
 def write_json(data, path):
@@ -201,10 +220,11 @@ def main():
         data = run_benchmarks(program, names, args.repetitions, args.min_time)
         with tempfile.TemporaryDirectory() as tmp:
             run_path = pathlib.Path(tmp) / "run.json"
-            write_json(data, run_path)
+            write_json(with_aggregates(data), run_path)
             base_path = pathlib.Path(tmp) / "baseline.json"
-            write_json({"context": baseline["context"],
-                        "benchmarks": [b for b in baseline["benchmarks"] if b["name"] in names]}, base_path)
+            kept = [b for b in baseline["benchmarks"] if b.get("run_type") == "iteration" and
+                    b["name"].removesuffix("/real_time") in names]
+            write_json(with_aggregates({"context": baseline["context"], "benchmarks": kept}), base_path)
             print(f"baseline: {args.baseline} (recorded on {baseline['context'].get('recorded_on', '?')}, "
                   f"{baseline['context'].get('num_cpus', '?')} CPUs); this run on {platform.node()}")
             print(compare_table(base_path, run_path))

@@ -6,19 +6,30 @@
 #        RUMMAGE_SKIP_SANITIZERS=1 bash scripts/test.sh   skips the sanitizer and fuzzing stage
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each stage's time, for keeping CI within its limit (the README's numbers come from these lines).
+stage_start=$SECONDS
+stage() { echo "test.sh: $1 took $((SECONDS - stage_start)) s" >&2; stage_start=$SECONDS; }
 bash scripts/install-deps.sh
+stage "installing"
 # No #include goes up a layer (docs/architecture.md): seconds, before minutes of building.
-python3 scripts/check_layers.py
+/usr/bin/python3 scripts/check_layers.py
 # ccache may reuse objects compiled in another clone of the repository (paths relative to the clone).
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake --preset default
 cmake --build --preset default -j "$(nproc)"
+stage "building"
 ctest --preset default -j "$(nproc)" "$@"
+stage "the tests"
+# Throughput: fails only on a 2x, significant slowdown of the posterior chain against the same run's reference
+# benchmark (scripts/bench_track.py; README, "Tracking throughput").
+/usr/bin/python3 scripts/bench_track.py ci
+stage "the throughput check"
 [ "${RUMMAGE_SKIP_SANITIZERS:-0}" = 1 ] && exit 0
 
 start=$SECONDS
 cmake --preset asan
 cmake --build --preset asan -j "$(nproc)"
+stage "building with the sanitizers"
 source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
 # plugin build, the packing brute-force property test, the real Slurm cluster, and the one-pass = two-pass and
@@ -34,5 +45,7 @@ ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection.
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --preset asan -j "$(nproc)" -R "$rendering" -E "$excluded"
+stage "the tests under the sanitizers"
 bash scripts/fuzz.sh 20 build/asan
+stage "fuzzing"
 echo "sanitizers and fuzzing: $((SECONDS - start)) s"

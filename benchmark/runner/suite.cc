@@ -18,10 +18,6 @@ uint64_t Fnv1a(const std::string& text, uint64_t hash = 1469598103934665603ULL) 
   return hash;
 }
 
-double OptionalNumber(const JsonField& parent, const char* key, double fallback) {
-  return parent.Has(key) ? parent[key].AsFiniteDouble() : fallback;
-}
-
 // A bounded integer field.
 int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
   const int64_t v = field.AsNonNegativeInt();
@@ -77,28 +73,15 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
   suite.world = world.configure(config);
 
   const JsonField generator = root["generator"];
-  generator.ExpectOnlyKeys({"name", "containers", "training_containers", "resolution", "min_fill", "max_fill",
-                             "concentration"});
   const std::string generator_name = generator["name"].AsString();
   if (generator_name != "kitchen") generator["name"].Fail("unknown domain generator '" + generator_name + "' (known: kitchen)");
-  if (generator.Has("containers")) suite.generator.containers = generator["containers"].AsNonNegativeInt32();
-  suite.generator.resolution = OptionalNumber(generator, "resolution", suite.generator.resolution);
-  suite.generator.min_fill = OptionalNumber(generator, "min_fill", suite.generator.min_fill);
-  suite.generator.max_fill = OptionalNumber(generator, "max_fill", suite.generator.max_fill);
-  suite.generator.concentration = OptionalNumber(generator, "concentration", suite.generator.concentration);
   if (generator.Has("training_containers")) {
     suite.training_containers = BoundedInt(generator["training_containers"], 2, 100000);
   }
-  std::string error;
-  if (!suite.generator.IsValid(&error)) generator.Fail(error);
+  KitchenDomainOptions::Fields().Read(generator, &suite.generator, {"name", "training_containers"});
 
   if (root.Has("prior_fit")) {
-    const JsonField fit = root["prior_fit"];
-    fit.ExpectOnlyKeys({"pseudo_count", "shrinkage_strength", "shrinkage_variance"});
-    suite.prior_fit.pseudo_count = OptionalNumber(fit, "pseudo_count", suite.prior_fit.pseudo_count);
-    suite.prior_fit.shrinkage_strength = OptionalNumber(fit, "shrinkage_strength", suite.prior_fit.shrinkage_strength);
-    suite.prior_fit.shrinkage_variance = OptionalNumber(fit, "shrinkage_variance", suite.prior_fit.shrinkage_variance);
-    if (!suite.prior_fit.IsValid(&error)) fit.Fail(error);
+    PriorFitOptions::Fields().Read(root["prior_fit"], &suite.prior_fit);
   }
   const JsonField policies = root["policies"];
   policies.ExpectArray();

@@ -18,44 +18,112 @@
 
 namespace rummage {
 
-bool MujocoWorldOptions::IsValid(std::string* error, std::string* field) const {
-  const auto fail = [&](const char* name, const char* problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
+const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
+  using O = MujocoWorldOptions;
+  // A robot file named relative to the suite file, which must exist.
+  const auto path = [](const char* key, std::string O::*member, const char* meaning) {
+    OptionList<O>::Field field;
+    field.key = key;
+    field.type = "path";
+    field.meaning = meaning;
+    field.read = [member](const JsonField& value, O& o) {
+      const std::filesystem::path dir = std::filesystem::path(value.source()).parent_path();
+      o.*member = (dir / value.AsString()).lexically_normal().string();
+      if (!std::filesystem::exists(o.*member)) value.Fail("no such file " + o.*member);
+    };
+    field.show = [](const O&) { return std::string("none"); };
+    field.outside = "no/such/robot.file";
+    return field;
   };
-  if (width < 16 || width > 1920) return fail("width", "camera width must be in [16, 1920] pixels");
-  if (height < 16 || height > 1440) return fail("height", "camera height must be in [16, 1440] pixels");
-  if (min_pixels < 1 || min_pixels > 1000000) return fail("min_pixels", "min_pixels must be in [1, 1000000]");
-  if (cloud_stride < 1 || cloud_stride > 64) return fail("cloud_stride", "cloud_stride must be in [1, 64]");
-  if (!(max_range > 0.0)) return fail("max_range", "max_range must be positive");
-  if (!(settle_seconds >= 0.0 && settle_seconds <= 10.0)) return fail("settle_seconds", "settle_seconds must be in [0, 10]");
-  if (shelves_per_unit < 1 || shelves_per_unit > 3) return fail("shelves_per_unit", "shelves_per_unit must be 1, 2 or 3");
-  if (layout == SceneArrangement::kRing && shelves_per_unit != 1) {
-    return fail("shelves_per_unit", "a ring layout has cupboards, not shelf units (shelves_per_unit 1)");
-  }
-  if (!(stand_off >= 0.5 && stand_off <= 3.0)) return fail("stand_off", "stand_off must be in [0.5, 3] metres");
-  if (!(floor_height == 0.0 || (floor_height >= 0.3 && floor_height <= 2.0))) {
-    return fail("floor_height", "floor_height must be 0 (the default) or in [0.3, 2] metres");
-  }
-  if (!(miss_rate >= 0.0 && miss_rate < 1.0)) return fail("miss_rate", "miss_rate must be in [0, 1)");
-  if (!(confusion_rate >= 0.0 && confusion_rate <= 1.0)) return fail("confusion_rate", "confusion_rate must be in [0, 1]");
-  if (max_contacts < 0 || max_contacts > 1000000) return fail("max_contacts", "max_contacts must be in [0, 1000000]");
-  if (robot_urdf.empty() != robot_extras.empty()) return fail("robot_urdf", "robot_urdf and robot_extras go together");
-  if (arms != "r" && arms != "l" && arms != "both") return fail("arm", "arm must be \"r\", \"l\" or \"both\"");
-  if (removal == RemovalStrategy::kPr2Arm) {
-    if (robot_urdf.empty()) return fail("removal", "pr2-arm removals need the robot (robot_urdf and robot_extras)");
-    std::string arm_field;
-    if (!arm.IsValid(error, &arm_field)) {
-      // ArmOptions names its planner's settings as PlannerSettings does; the suite spells them arm_<name>.
-      static const std::map<std::string, std::string> kSuiteKey = {
-          {"planner", "arm_planner"}, {"time_limit", "arm_time_limit"}, {"resolution", "arm_resolution"}};
-      const auto key = kSuiteKey.find(arm_field);
-      if (field != nullptr) *field = key != kSuiteKey.end() ? key->second : arm_field;
-      return false;
+  OptionList<O>::Field planner;
+  planner.key = "arm_planner";
+  planner.type = "string";
+  planner.bounds = "an OMPL geometric planner's name, lower case (`JointSpacePlanner::PlannerNames`)";
+  planner.meaning = "pr2-arm: the planner of every arm path";
+  planner.read = [](const JsonField& value, O& o) { o.arm.planner.planner = value.AsString(); };
+  planner.check = [](const O& o) -> std::optional<std::string> {
+    PlannerSettings settings;
+    settings.planner = o.arm.planner.planner;
+    std::string error;
+    return settings.IsValid(&error) ? std::nullopt : std::optional<std::string>(error);
+  };
+  planner.show = [](const O& o) { return "\"" + o.arm.planner.planner + "\""; };
+  planner.outside = "no-such-planner";
+  OptionList<O>::Field params;
+  params.key = "arm_planner_params";
+  params.type = "object";
+  params.bounds = "the planner's own parameters";
+  params.meaning = "pr2-arm: OMPL parameter name -> value, checked against the planner's declared parameters";
+  params.read = [](const JsonField& value, O& o) {
+    if (!value.value().is_object()) value.Fail("must be an object of OMPL parameter names and values");
+    for (const auto& [name, v] : value.value().items()) {
+      // OMPL takes every parameter as text; numbers and booleans are written as JSON spells them.
+      o.arm.planner.params[name] = v.is_string() ? v.get<std::string>() : v.dump();
     }
+  };
+  params.show = [](const O&) { return std::string("{}"); };
+  params.outside = nlohmann::json::array({1});
+  static const OptionList<O> list =
+      OptionList<O>()
+          .Int("width", [](auto& o) -> auto& { return o.width; }, Bounds::Closed(16, 1920), "pixels",
+               "camera image width (the PR2's Kinect: 640)")
+          .Int("height", [](auto& o) -> auto& { return o.height; }, Bounds::Closed(16, 1440), "pixels",
+               "camera image height (the PR2's Kinect: 480)")
+          .Int("min_pixels", [](auto& o) -> auto& { return o.min_pixels; }, Bounds::Closed(1, 1000000), "",
+               "visible pixels an object needs to be detected")
+          .Int("cloud_stride", [](auto& o) -> auto& { return o.cloud_stride; }, Bounds::Closed(1, 64), "",
+               "every n-th pixel becomes a point of the cloud that maps free space")
+          .Number("settle_seconds", [](auto& o) -> auto& { return o.settle_seconds; }, Bounds::Closed(0, 10),
+                  "seconds", "simulated after each removal")
+          .Custom(path("robot_urdf", &O::robot_urdf, "the robot whose head camera looks; none: a fixed camera per cupboard"))
+          .Custom(path("robot_extras", &O::robot_extras, "the robot's MJCF side file (rummage urdf2mjcf), with robot_urdf"))
+          .Number("miss_rate", [](auto& o) -> auto& { return o.miss_rate; }, Bounds::ClosedOpen(0, 1), "",
+                  "noisy detector: the chance that a visible object goes unreported")
+          .Number("confusion_rate", [](auto& o) -> auto& { return o.confusion_rate; }, Bounds::Closed(0, 1), "",
+                  "noisy detector: the chance that a detection reports another type")
+          .Int("shelves_per_unit", [](auto& o) -> auto& { return o.shelves_per_unit; }, Bounds::Closed(1, 3), "",
+               "1: a cupboard per container; 2-3: containers stacked into shelf units")
+          .Int("max_contacts", [](auto& o) -> auto& { return o.max_contacts; }, Bounds::Closed(0, 1000000), "",
+               "MuJoCo's contact buffer; 0: sized by the number of objects")
+          .Number("floor_height", [](auto& o) -> auto& { return o.floor_height; }, Bounds::ZeroOr(0.3, 2), "metres",
+                  "the interior floor of every cupboard (of a unit's bottom shelf); 0: 1.30 for cupboards, 0.70 for "
+                  "shelf units")
+          .Choice("layout", [](auto& o) -> auto& { return o.layout; }, kSceneArrangementNames,
+                  "row: cupboards side by side; ring: up to four around the robot (N, S, E, W)")
+          .Number("stand_off", [](auto& o) -> auto& { return o.stand_off; }, Bounds::Closed(0.5, 3), "metres",
+                  "between the robot's base centre and a cupboard's opening")
+          .Choice("removal", [](auto& o) -> auto& { return o.removal; }, kRemovalStrategyNames,
+                  "scripted: objects slide out; pr2-arm: the PR2's arm takes them out")
+          .Text("arm", [](auto& o) -> auto& { return o.arms; }, {"r", "l", "both"},
+                "pr2-arm: the arms that remove; both: the right plans first, the left where the right has no plan")
+          .Custom(std::move(planner))
+          .Custom(std::move(params))
+          .Number("arm_time_limit", [](auto& o) -> auto& { return o.arm.planner.time_limit; },
+                  Bounds::OpenClosed(0, 60), "seconds", "pr2-arm: planning time per arm path")
+          .Rule([](const O& o) -> std::optional<OptionProblem> {
+            if (o.robot_urdf.empty() == o.robot_extras.empty()) return std::nullopt;
+            return OptionProblem{"robot_urdf", "robot_urdf and robot_extras go together"};
+          })
+          .Rule([](const O& o) -> std::optional<OptionProblem> {
+            if (o.layout != SceneArrangement::kRing || o.shelves_per_unit == 1) return std::nullopt;
+            return OptionProblem{"shelves_per_unit", "a ring layout has cupboards, not shelf units (shelves_per_unit 1)"};
+          })
+          .Rule([](const O& o) -> std::optional<OptionProblem> {
+            if (o.removal != RemovalStrategy::kPr2Arm || !o.robot_urdf.empty()) return std::nullopt;
+            return OptionProblem{"removal", "pr2-arm removals need the robot (robot_urdf and robot_extras)"};
+          });
+  return list;
+}
+
+std::optional<OptionProblem> MujocoWorldOptions::Problem() const {
+  if (std::optional<OptionProblem> problem = Fields().Problem(*this)) return problem;
+  // Settings no suite sets (C++ callers only), named as the struct names them.
+  if (!(max_range > 0.0)) return OptionProblem{"max_range", "max_range must be positive"};
+  if (removal == RemovalStrategy::kPr2Arm) {
+    std::string error, field;
+    if (!arm.IsValid(&error, &field)) return OptionProblem{"arm." + field, error};
   }
-  return true;
+  return std::nullopt;
 }
 
 std::vector<std::string> MujocoWorldOptions::ArmSides() const {
@@ -80,8 +148,9 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
       layout_(LayoutScene(domain, options.Layout())),
       num_types_(static_cast<int>(catalog.size())),
       rng_(0) {
-  std::string error, field;
-  if (!options_.IsValid(&error, &field)) throw InputError("mujoco world options", field, error);
+  if (const std::optional<OptionProblem> problem = options_.Problem()) {
+    throw InputError("mujoco world options", problem->key, problem->message);
+  }
   InstallMujocoHandlers();
   const std::string robot = options_.robot_urdf.empty()    ? std::string()
                             : !options_.robot_mjcf.empty() ? options_.robot_mjcf
@@ -595,52 +664,8 @@ class MujocoWorldFactory final : public WorldFactory {
 
 MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite_path) {
   MujocoWorldOptions options;
-  block.ExpectOnlyKeys({"width", "height", "min_pixels", "cloud_stride", "settle_seconds", "robot_urdf",
-                        "robot_extras", "miss_rate", "confusion_rate", "shelves_per_unit", "max_contacts",
-                        "floor_height", "layout", "stand_off", "removal", "arm", "arm_planner", "arm_planner_params",
-                        "arm_time_limit"});
-  if (block.Has("layout") && !ParseSceneArrangement(block["layout"].AsString(), &options.layout)) {
-    block["layout"].Fail("unknown layout \"" + block["layout"].AsString() + "\" (row, ring)");
-  }
-  if (block.Has("removal") && !ParseRemovalStrategy(block["removal"].AsString(), &options.removal)) {
-    block["removal"].Fail("unknown removal \"" + block["removal"].AsString() + "\" (scripted, pr2-arm)");
-  }
   options.arm.source = suite_path;
-  if (block.Has("arm")) options.arms = block["arm"].AsString();
-  if (block.Has("arm_planner")) options.arm.planner.planner = block["arm_planner"].AsString();
-  if (block.Has("arm_time_limit")) options.arm.planner.time_limit = block["arm_time_limit"].AsFiniteDouble();
-  if (block.Has("arm_planner_params")) {
-    const JsonField params = block["arm_planner_params"];
-    if (!params.value().is_object()) params.Fail("must be an object of OMPL parameter names and values");
-    for (const auto& [name, value] : params.value().items()) {
-      // OMPL takes every parameter as text; numbers and booleans are written as JSON spells them.
-      options.arm.planner.params[name] = value.is_string() ? value.get<std::string>() : value.dump();
-    }
-  }
-  // The robot whose head camera looks (paths relative to the suite file); without one, fixed cameras.
-  const std::filesystem::path dir = std::filesystem::path(suite_path).parent_path();
-  for (const auto& [key, path] : {std::pair{"robot_urdf", &options.robot_urdf},
-                                  std::pair{"robot_extras", &options.robot_extras}}) {
-    if (!block.Has(key)) continue;
-    *path = (dir / block[key].AsString()).lexically_normal().string();
-    if (!std::filesystem::exists(*path)) block[key].Fail("no such file " + *path);
-  }
-  for (const auto& [key, value] : {std::pair{"width", &options.width}, std::pair{"height", &options.height},
-                                   std::pair{"min_pixels", &options.min_pixels},
-                                   std::pair{"cloud_stride", &options.cloud_stride},
-                                   std::pair{"shelves_per_unit", &options.shelves_per_unit},
-                                   std::pair{"max_contacts", &options.max_contacts}}) {
-    if (block.Has(key)) *value = block[key].AsNonNegativeInt32();
-  }
-  for (const auto& [key, value] : {std::pair{"settle_seconds", &options.settle_seconds},
-                                   std::pair{"miss_rate", &options.miss_rate},
-                                   std::pair{"confusion_rate", &options.confusion_rate},
-                                   std::pair{"floor_height", &options.floor_height},
-                                   std::pair{"stand_off", &options.stand_off}}) {
-    if (block.Has(key)) *value = block[key].AsFiniteDouble();
-  }
-  std::string error, field;
-  if (!options.IsValid(&error, &field)) JsonField(block.value(), block.source(), block.path() + "." + field).Fail(error);
+  MujocoWorldOptions::Fields().Read(block, &options);
   if (options.removal == RemovalStrategy::kPr2Arm) {
     // The planner's parameters checked now against what it declares, not in the first trial.
     try {

@@ -36,10 +36,12 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/options.h"
 #include "env/domain.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mjcf_model.h"
@@ -110,8 +112,10 @@ struct MujocoWorldOptions {
   // and timing settings of ArmOptions (its urdf is robot_urdf, its side each of ArmSides()).
   ArmOptions arm;
   std::vector<std::string> ArmSides() const;
-  // field (optional) gets the name of the offending option, as a suite's "mujoco" block spells it.
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  // A suite's "mujoco" block, each key named once: parsing, bounds, errors and docs/formats.md's table.
+  static const OptionList<MujocoWorldOptions>& Fields();
+  // The first bad option: by its suite key (Fields()), or for what no suite sets, by its member's name.
+  std::optional<OptionProblem> Problem() const;
   LayoutOptions Layout() const;  // the scene's arrangement, as these options say
 };
 

@@ -15,18 +15,15 @@ FrontViewGrid GridOf(const ContainerGeometry& c) {
 
 }  // namespace
 
-bool ShelfWorldOptions::IsValid(std::string* error, std::string* field) const {
-  if (!(look_cost >= 0.0 && look_cost <= 1000.0)) {
-    *error = "look_cost must be in [0, 1000]";
-    if (field != nullptr) *field = "look_cost";
-    return false;
-  }
-  return true;
+const OptionList<ShelfWorldOptions>& ShelfWorldOptions::Fields() {
+  static const OptionList<ShelfWorldOptions> list = OptionList<ShelfWorldOptions>().Number(
+      "look_cost", [](auto& o) -> auto& { return o.look_cost; }, Bounds::Closed(0, 1000), "",
+      "what one look costs, in the cost model's units (the paper's looks are free)");
+  return list;
 }
 
 ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options) : domain_(domain), options_(options) {
-  std::string error, field;
-  if (!options_.IsValid(&error, &field)) throw InputError("shelf world options", field, error);
+  ShelfWorldOptions::Fields().Check(options_, "shelf world options", "");
   Reset(0);
 }
 
@@ -173,11 +170,8 @@ void RegisterShelfWorld(WorldRegistry& registry) {
                        ShelfWorldOptions options;
                        options.cost_model = config.cost_model;
                        if (config.options != nullptr) {
-                         const JsonField block(*config.options, config.suite_path, "shelf");
-                         block.ExpectOnlyKeys({"look_cost"});
-                         if (block.Has("look_cost")) options.look_cost = block["look_cost"].AsFiniteDouble();
-                         std::string error, field;
-                         if (!options.IsValid(&error, &field)) block[field].Fail(error);
+                         ShelfWorldOptions::Fields().Read(JsonField(*config.options, config.suite_path, "shelf"),
+                                                          &options);
                        }
                        return std::make_unique<ShelfWorldFactory>(options);
                      }});

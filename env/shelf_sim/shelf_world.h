@@ -3,10 +3,12 @@
 // (no other object overlapping its x range closer to the opening) can be removed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/front_view.h"
+#include "core/options.h"
 #include "env/cost_model.h"
 #include "env/domain.h"
 #include "env/world.h"
@@ -17,8 +19,9 @@ namespace rummage {
 struct ShelfWorldOptions {
   CostModel cost_model = CostModel::kUnit;  // what a removal costs (env/cost_model.h)
   double look_cost = 0.0;  // per look, in [0, 1000]; looks are free in the paper's experiment (manipulation dominates)
-  // field (optional) gets the name of the offending option.
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  // The suite's "shelf" block, each key named once (cost_model comes from the suite's top level).
+  static const OptionList<ShelfWorldOptions>& Fields();
+  std::optional<OptionProblem> Problem() const { return Fields().Problem(*this); }
 };
 
 class ShelfWorld final : public World {

@@ -4,6 +4,7 @@ rummage_test_program(rummage_benchmark_tests
   trial_selection_test.cc
   results_store_test.cc
   suite_runner_test.cc
+  suite_options_test.cc
   bench_runner_test.cc
   bootstrap_test.cc
   paper_suite_test.cc

@@ -150,7 +150,7 @@ TEST(BenchRunnerTest, BadSuiteFilesWriteNothing) {
       {Edited("\"trials\"", "\"mujoco\": {\"width\": 64}, \"trials\""),
        "mujoco: options for world 'mujoco', but the suite's world is 'shelf', which does not honour them"},
       {Edited("\"world\": \"shelf\"", "\"world\": \"mujoco\", \"mujoco\": {\"width\": 8}"),
-       "mujoco.width: camera width must be in [16, 1920]"},
+       "mujoco.width: width must be in [16, 1920] pixels"},
       {Edited("\"world\": \"shelf\"", "\"world\": \"holodeck\""),
        "world: unknown world 'holodeck' (known: shelf, mujoco)"},
       {Edited("\"trials\"", "\"shelf\": {\"look_cost\": -1}, \"trials\""),

@@ -88,9 +88,9 @@ TEST(ContainerFrameTest, TheRingPutsFourOpeningsAroundTheMiddleFacingIt) {
   testing::ExpectInputError([&] { LayoutScene(domain, tight); }, {"stand_off", "overlap"});
   MujocoWorldOptions world_options = CounterPr2(SceneArrangement::kRing);
   world_options.shelves_per_unit = 3;
-  std::string error, field;
-  EXPECT_FALSE(world_options.IsValid(&error, &field));
-  EXPECT_EQ(field, "shelves_per_unit");
+  const std::optional<OptionProblem> problem = world_options.Problem();
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->key, "shelves_per_unit");
 }
 
 // The robot looks into each cupboard of the ring from the middle, turning only, and sees what it sees of the same
