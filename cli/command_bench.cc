@@ -23,6 +23,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/plugin.h"
 

@@ -16,7 +16,8 @@
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/mujoco_world.h"
-#include "env/mujoco/png_image.h"
+#include "env/media/png_image.h"
+#include "env/mujoco/frame_panels.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "env/mujoco/urdf_to_mjcf.h"
 

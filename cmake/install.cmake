@@ -7,7 +7,7 @@ install(TARGETS rummage_core rummage_inference rummage_env rummage_planners
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS rummage_shelf_sim rummage_mujoco rummage_motion rummage_reports rummage_bench_runner rummage_video
+install(TARGETS rummage_shelf_sim rummage_mujoco rummage_motion rummage_media rummage_reports rummage_bench_runner rummage_video
         rummage_pr2_demo
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The plugin API (policy and its context, belief, world, registries, episode loop, plugin entry point) and the

@@ -11,5 +11,6 @@ target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core PRIVAT
 
 
 add_subdirectory(motion)
+add_subdirectory(media)
 add_subdirectory(shelf_sim)
 add_subdirectory(mujoco)

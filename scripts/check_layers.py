@@ -17,7 +17,7 @@ import sys
 LAYERS = [
     ["core"],                                     # vocabulary: boxes, errors, JSON, atomic files, generators
     ["inference"],                                # the Sec. III model
-    ["env/motion"],                               # URDF, arm chain, OMPL planning, timing, grasps: no world
+    ["env/motion", "env/media"],                  # URDF, arm, OMPL, grasps; PNG and video encoding: no world
     ["env"],                                      # the World interface, domains, cost models, world registry
     ["env/shelf_sim", "env/mujoco", "planners"],  # the worlds' backends and the search policies
     ["benchmark"],                                # suites, runner, reports, videos, demos, micro-benchmarks

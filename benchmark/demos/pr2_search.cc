@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/search_task.h"
 #include "env/world_registry.h"
 #include "inference/prior_fit.h"

@@ -6,17 +6,18 @@ rummage_library(mujoco
   offscreen_renderer.cc
   perception.cc
   physics_health.cc
-  png_image.cc
+  frame_panels.cc
   mujoco_world.cc
+  mujoco_world_options.cc
+  mujoco_world_factory.cc
   arm_removal.cc
   container_frame.cc
   object_library.cc
   scene_mjcf.cc
   urdf_to_mjcf.cc
-  video_writer.cc
   manipulation/arm_model.cc
   manipulation/arm_collision.cc
   manipulation/arm_ik.cc
   manipulation/arm_manipulator.cc)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco rummage::motion
-  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt PkgConfig::FFMPEG)
+  PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt)

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "inference/prior_fit.h"
 #include "planners/policy_registry.h"

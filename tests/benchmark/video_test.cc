@@ -19,7 +19,7 @@
 #include "benchmark/video/episode_recorder.h"
 #include "benchmark/video/video_scene.h"
 #include "env/mujoco/mujoco_world.h"
-#include "env/mujoco/video_writer.h"
+#include "env/media/video_writer.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/episode.h"
 #include "tests/env/mujoco/egl_fixture.h"

@@ -4,6 +4,7 @@
 
 #include "benchmark/runner/suite.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "tests/fuzz/fuzz_input.h"
 

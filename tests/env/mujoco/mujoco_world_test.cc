@@ -16,6 +16,7 @@
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/egl_device.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/perception.h"
 #include "env/mujoco/scene_mjcf.h"

@@ -10,6 +10,7 @@
 #include "benchmark/runner/suite.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/mujoco_world_factory.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/policy_registry.h"

@@ -1,4 +1,4 @@
-#include "env/mujoco/video_writer.h"
+#include "env/media/video_writer.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

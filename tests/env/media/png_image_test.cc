@@ -1,5 +1,5 @@
 // PNG encoding round-trips through FFmpeg's own PNG decoder, pixel for pixel.
-#include "env/mujoco/png_image.h"
+#include "env/media/png_image.h"
 
 #include <gtest/gtest.h>
 
