@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "core/random.h"
@@ -187,15 +188,43 @@ PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand,
   return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
 }
 
-RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box3& box, const ContainerFrame& frame,
-                                        const std::array<double, 3>& interior, uint64_t seed) {
-  const auto start = std::chrono::steady_clock::now();
-  RemovalPlan plan;
-  plan.side = options_.side;
-  plan.status = RemovalPlanStatus::kNoIk;
-  plan.why = "no reachable, collision-free grasp";
-  const mjModel* m = checker_.model();
-  mjData* d = checker_.data();
+// How far PlanRemoval's attempts got, and why grasps failed, for the refusal's text.
+struct ArmManipulator::RemovalTally {
+  int furthest = 0;                    // the last stage any attempt reached (kStages)
+  int colliding = 0, unreachable = 0;  // grasp poses (at every stand) whose IK reached them but collided, or did not
+  std::string hit;                     // the first such collision
+
+  void Reached(int stage) { furthest = std::max(furthest, stage); }
+  std::string Why() const {
+    static const char* const kStages[] = {"the tucked arm at every stand", "an IK solution of a grasp",
+                                          "an IK solution of its pregrasp", "the straight approach",
+                                          "the lift", "a retreat out of the opening"};
+    std::string why = furthest == 0 ? std::string("the tucked arm collides at every stand")
+                                    : std::string("no grasp with ") + kStages[furthest] +
+                                          " both reachable and collision-free";
+    if (colliding + unreachable > 0) {
+      why += " (grasp poses: " + std::to_string(colliding) + " reached but colliding" +
+             (hit.empty() ? "" : ", e.g. " + hit) + "; " + std::to_string(unreachable) + " out of reach)";
+    }
+    return why;
+  }
+};
+
+// What the stages of one removal's planning share.
+struct ArmManipulator::RemovalInputs {
+  const mjData* world = nullptr;  // the scene as the world has it
+  int body = -1;                  // the object's
+  double headroom = 0.0;          // between the object's top and the board above it
+  double retreat = 0.0;           // how far the base backs up: the object's back face 3 cm out of the opening
+  double held_size = 0.0;         // how far past the finger tips the held object reaches at most: its diagonal
+  Eigen::Vector2d retreat_direction = Eigen::Vector2d(0.0, -1.0);
+  std::vector<Eigen::VectorXd> seeds;  // for the grasp's IK
+  IkSettings grasp_ik;
+  uint64_t seed = 0;
+};
+
+std::vector<Grasp> ArmManipulator::GraspsInWorld(const Box3& box, const ContainerFrame& frame,
+                                                 const std::array<double, 3>& interior) const {
   // The grasps are worked out in the cupboard's frame, then placed in the world.
   std::vector<Grasp> grasps = SideGrasps(box, Eigen::Vector3d::Zero(), Eigen::Vector3d(interior[0], interior[1], interior[2]),
                                          finger_gap_);
@@ -206,128 +235,165 @@ RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box
       pose->rotation = turn * pose->rotation;
     }
   }
+  return grasps;
+}
+
+bool ArmManipulator::StandFits(const RemovalInputs& in, const StandPose& stand) {
+  checker_.Release();
+  checker_.SyncScene(in.world);
+  SetStand(checker_.data(), stand);
+  // Out of the checks: what the arm cannot reach from here, holding the object, the base backed up.
+  checker_.Focus(in.retreat + in.held_size);
+  checker_.Touch(-1);
+  return checker_.Valid(home_);  // the tucked arm must fit where the robot stands
+}
+
+std::optional<Eigen::VectorXd> ArmManipulator::GraspIk(const RemovalInputs& in, const Grasp& g, RemovalTally* tally) {
+  // Open to straddle the object; closed to press on its face (open fingers would reach past it into its
+  // neighbours, which stand 1 mm away).
+  SetFingers(checker_.data(), g.opening);
+  // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
+  checker_.Touch(in.body);
+  const IkResult at = SolveIk(checker_.model(), checker_.data(), arm(), g.grasp, in.seeds, in.grasp_ik,
+                              [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+  if (at.ok) return at.q;
+  // Why, for the refusal's text: reached but colliding (what it hit), or out of reach.
+  if (at.refused > 0) {
+    ++tally->colliding;
+    if (tally->hit.empty()) tally->hit = checker_.last_contact();
+  } else {
+    ++tally->unreachable;
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::VectorXd> ArmManipulator::PregraspIk(const Grasp& g, const Eigen::VectorXd& at_grasp) {
+  checker_.Touch(-1);
+  const IkResult before = SolveIk(checker_.model(), checker_.data(), arm(), g.pregrasp, {at_grasp}, {},
+                                  [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+  if (!before.ok) return std::nullopt;
+  return before.q;
+}
+
+std::vector<Eigen::VectorXd> ArmManipulator::Approach(const RemovalInputs& in, const Grasp& g,
+                                                      const Eigen::VectorXd& at_pregrasp) {
+  checker_.Touch(in.body);
+  return Line(at_pregrasp, g.grasp, 8);
+}
+
+std::vector<Eigen::VectorXd> ArmManipulator::Lift(const RemovalInputs& in, const Eigen::VectorXd& at_grasp) {
+  // Holding it: up by at most 1 cm (within the headroom), then straight out of the opening.
+  const mjModel* m = checker_.model();
+  mjData* d = checker_.data();
+  arm().Set(d, at_grasp);
+  mj_kinematics(m, d);
+  checker_.Touch(-1);
+  checker_.Hold(in.body, d);
+  ToolPose lifted = ToolPoseIn(d, arm());
+  lifted.position.z() += std::clamp(in.headroom - 0.002, 0.0, 0.01);
+  std::vector<Eigen::VectorXd> out = Line(at_grasp, lifted, 2);
+  if (out.empty()) checker_.Release();
+  return out;
+}
+
+bool ArmManipulator::RetreatClear(const RemovalInputs& in, const StandPose& stand, const Eigen::VectorXd& lifted) {
+  // Out of the opening by backing the base up, the arm and the object held as they are: a retreat by the arm alone
+  // would fold it into the torso. Checked every centimetre of the way.
+  bool clear = true;
+  for (double back = 0.01; clear && back < in.retreat + 0.01; back += 0.01) {
+    SetStand(checker_.data(), stand.Moved(in.retreat_direction, std::min(back, in.retreat)));
+    clear = checker_.Valid(lifted);
+  }
+  checker_.Release();
+  return clear;
+}
+
+bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, const Grasp& g,
+                           const Eigen::VectorXd& at_pregrasp, const Eigen::VectorXd& lifted, RemovalPlan* plan) {
+  const mjModel* m = checker_.model();
+  mjData* d = checker_.data();
+  // Tucked -> pregrasp, the object an obstacle.
+  checker_.SyncScene(in.world);  // (the world's gripper: set it as this grasp has it again)
+  SetStand(d, stand);
+  SetFingers(d, g.opening);
+  const PlanResult path = planner_->Plan(home_, at_pregrasp, in.seed);
+  plan->stand = stand;
+  plan->grasp = g;
+  if (!path.ok()) {
+    plan->status = RemovalPlanStatus::kNoPath;
+    plan->why = std::string("no path from the tucked arm to the grasp (") + PlanStatusName(path.status) + ")";
+    return false;
+  }
+  // Back to the tucked arm once the object is put down: the base backed up, the object gone from the scene.
+  checker_.SyncScene(in.world);
+  SetStand(d, stand.Moved(in.retreat_direction, in.retreat));
+  SetFingers(d, g.opening);
+  const int object_qpos = m->jnt_qposadr[m->body_jntadr[in.body]];
+  d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
+  const PlanResult home = planner_->Plan(lifted, home_, in.seed + 1);
+  if (!home.ok()) {
+    plan->status = RemovalPlanStatus::kNoPath;
+    plan->why = std::string("no path from the emptied hand back to the tucked arm (") + PlanStatusName(home.status) + ")";
+    return false;
+  }
+  plan->status = RemovalPlanStatus::kPlanned;
+  plan->why.clear();
+  plan->to_home = home.waypoints;
+  plan->to_pregrasp = path.waypoints;
+  return true;
+}
+
+RemovalPlan ArmManipulator::PlanRemoval(const mjData* world, int body, const Box3& box, const ContainerFrame& frame,
+                                        const std::array<double, 3>& interior, uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  RemovalPlan plan;
+  plan.side = options_.side;
+  plan.status = RemovalPlanStatus::kNoIk;
+  plan.why = "no reachable, collision-free grasp";
+  const std::vector<Grasp> grasps = GraspsInWorld(box, frame, interior);
   const Eigen::Vector3d out_of_opening = frame.DirectionToWorld(-Eigen::Vector3d::UnitY());
   plan.retreat_direction = Eigen::Vector2d(out_of_opening.x(), out_of_opening.y());
-  const std::vector<Eigen::VectorXd> seeds = IkSeeds(seed);
-  const double headroom = interior[2] - box.max[2];
-  // Out of the opening: the object's back face 3 cm in front of it, as the scripted removal takes it.
-  const double retreat = box.max[1] + 0.03;
-  // How far past the finger tips the held object reaches at most: its diagonal.
-  const double held_size = (Eigen::Vector3d(box.max[0], box.max[1], box.max[2]) -
-                            Eigen::Vector3d(box.min[0], box.min[1], box.min[2])).norm();
-  // How far the best attempt got, for the refusal's text.
-  static const char* const kStages[] = {"the tucked arm at every stand", "an IK solution of a grasp",
-                                        "an IK solution of its pregrasp", "the straight approach",
-                                        "the lift", "a retreat out of the opening"};
-  int furthest = 0;
-  const auto reached = [&](int stage) { furthest = std::max(furthest, stage); };
+  RemovalInputs in;
+  in.world = world;
+  in.body = body;
+  in.headroom = interior[2] - box.max[2];
+  in.retreat = box.max[1] + 0.03;
+  in.held_size = (Eigen::Vector3d(box.max[0], box.max[1], box.max[2]) -
+                  Eigen::Vector3d(box.min[0], box.min[1], box.min[2])).norm();
+  in.retreat_direction = plan.retreat_direction;
+  in.seeds = IkSeeds(seed);
   // Grasps deep in a cupboard: the first solutions often rest the forearm on the floor board's edge, and raising
   // the elbow through the arm's redundancy lifts it clear.
-  IkSettings grasp_ik;
-  grasp_ik.raise_body = elbow_body_;
-  grasp_ik.slide_iterations = elbow_body_ >= 0 ? 20 : 0;
-  int colliding = 0, unreachable = 0;  // grasp poses (at every stand) whose IK reached them but collided, or did not
-  std::string hit;                     // the first such collision
+  in.grasp_ik.raise_body = elbow_body_;
+  in.grasp_ik.slide_iterations = elbow_body_ >= 0 ? 20 : 0;
+  in.seed = seed;
+  RemovalTally tally;
   for (const StandPose& stand : Stands(box, frame)) {
-    checker_.Release();
-    checker_.SyncScene(world);
-    SetStand(d, stand);
-    // Out of the checks: what the arm cannot reach from here, holding the object, the base backed up.
-    checker_.Focus(retreat + held_size);
-    checker_.Touch(-1);
-    if (!checker_.Valid(home_)) continue;  // the tucked arm must fit where the robot stands
-    reached(1);
+    if (!StandFits(in, stand)) continue;
+    tally.Reached(1);
     for (const Grasp& g : grasps) {
-      // Open to straddle the object; closed to press on its face (open fingers would reach past it into its
-      // neighbours, which stand 1 mm away).
-      SetFingers(d, g.opening);
-      // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
-      checker_.Touch(body);
-      const IkResult at = SolveIk(m, d, arm(), g.grasp, seeds, grasp_ik, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
-      if (!at.ok) {
-        // Why, for the refusal's text: reached but colliding (what it hit), or out of reach.
-        if (at.refused > 0) {
-          ++colliding;
-          if (hit.empty()) hit = checker_.last_contact();
-        } else {
-          ++unreachable;
-        }
-        continue;
-      }
-      reached(2);
-      checker_.Touch(-1);
-      const IkResult before = SolveIk(m, d, arm(), g.pregrasp, {at.q}, {}, [&](const Eigen::VectorXd& q) { return checker_.Valid(q); });
-      if (!before.ok) continue;
-      reached(3);
-      checker_.Touch(body);
-      std::vector<Eigen::VectorXd> approach = Line(before.q, g.grasp, 8);
+      const std::optional<Eigen::VectorXd> at_grasp = GraspIk(in, g, &tally);
+      if (!at_grasp) continue;
+      tally.Reached(2);
+      const std::optional<Eigen::VectorXd> at_pregrasp = PregraspIk(g, *at_grasp);
+      if (!at_pregrasp) continue;
+      tally.Reached(3);
+      std::vector<Eigen::VectorXd> approach = Approach(in, g, *at_pregrasp);
       if (approach.empty()) continue;
-      reached(4);
-      // Holding it: up by at most 1 cm (within the headroom), then straight out of the opening.
-      arm().Set(d, approach.back());
-      mj_kinematics(m, d);
-      checker_.Touch(-1);
-      checker_.Hold(body, d);
-      ToolPose lifted = ToolPoseIn(d, arm());
-      lifted.position.z() += std::clamp(headroom - 0.002, 0.0, 0.01);
-      std::vector<Eigen::VectorXd> out = Line(approach.back(), lifted, 2);
-      if (out.empty()) {
-        checker_.Release();
-        continue;
-      }
-      reached(5);
-      // Out of the opening by backing the base up, the arm and the object held as they are: a retreat by the arm
-      // alone would fold it into the torso. Checked every centimetre of the way.
-      bool clear = true;
-      for (double back = 0.01; clear && back < retreat + 0.01; back += 0.01) {
-        SetStand(d, stand.Moved(plan.retreat_direction, std::min(back, retreat)));
-        clear = checker_.Valid(out.back());
-      }
-      checker_.Release();
-      if (!clear) continue;
-      // Tucked -> pregrasp, the object an obstacle.
-      checker_.SyncScene(world);  // (the world's gripper: set it as this grasp has it again)
-      SetStand(d, stand);
-      SetFingers(d, g.opening);
-      const PlanResult path = planner_->Plan(home_, before.q, seed);
-      plan.stand = stand;
-      plan.grasp = g;
-      if (!path.ok()) {
-        plan.status = RemovalPlanStatus::kNoPath;
-        plan.why = std::string("no path from the tucked arm to the grasp (") + PlanStatusName(path.status) + ")";
-        continue;
-      }
-      // Back to the tucked arm once the object is put down: the base backed up, the object gone from the scene.
-      checker_.SyncScene(world);
-      SetStand(d, stand.Moved(plan.retreat_direction, retreat));
-      SetFingers(d, g.opening);
-      const int object_qpos = m->jnt_qposadr[m->body_jntadr[body]];
-      d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
-      const PlanResult home = planner_->Plan(out.back(), home_, seed + 1);
-      if (!home.ok()) {
-        plan.status = RemovalPlanStatus::kNoPath;
-        plan.why = std::string("no path from the emptied hand back to the tucked arm (") + PlanStatusName(home.status) + ")";
-        continue;
-      }
-      plan.status = RemovalPlanStatus::kPlanned;
-      plan.why.clear();
-      plan.to_home = home.waypoints;
-      plan.to_pregrasp = path.waypoints;
+      tally.Reached(4);
+      std::vector<Eigen::VectorXd> lift = Lift(in, approach.back());
+      if (lift.empty()) continue;
+      tally.Reached(5);
+      if (!RetreatClear(in, stand, lift.back())) continue;
+      if (!Paths(in, stand, g, *at_pregrasp, lift.back(), &plan)) continue;
       plan.approach = std::move(approach);
-      plan.lift = std::move(out);
-      plan.base_retreat = retreat;
+      plan.lift = std::move(lift);
+      plan.base_retreat = in.retreat;
       plan.planning_seconds = Seconds(start);
       return plan;
     }
   }
-  if (plan.status == RemovalPlanStatus::kNoIk) {
-    plan.why = furthest == 0 ? std::string("the tucked arm collides at every stand")
-                             : std::string("no grasp with ") + kStages[furthest] + " both reachable and collision-free";
-    if (colliding + unreachable > 0) {
-      plan.why += " (grasp poses: " + std::to_string(colliding) + " reached but colliding" +
-                  (hit.empty() ? "" : ", e.g. " + hit) + "; " + std::to_string(unreachable) + " out of reach)";
-    }
-  }
+  if (plan.status == RemovalPlanStatus::kNoIk) plan.why = tally.Why();
   plan.planning_seconds = Seconds(start);
   return plan;
 }

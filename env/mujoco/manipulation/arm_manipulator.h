@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,22 @@ class ArmManipulator {
   // Where to stand for an object whose box (the cupboard's frame) is `box`, placed in the world by `frame`.
   std::vector<StandPose> Stands(const Box3& box, const ContainerFrame& frame) const;
   std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
+
+  // PlanRemoval's stages, in order: each leaves the collision checker as the next one expects. A stage that fails
+  // moves on to the next grasp (or stand); the tally words the refusal.
+  struct RemovalTally;
+  struct RemovalInputs;
+  std::vector<Grasp> GraspsInWorld(const Box3& box, const ContainerFrame& frame,
+                                   const std::array<double, 3>& interior) const;
+  bool StandFits(const RemovalInputs& in, const StandPose& stand);  // the tucked arm fits there
+  std::optional<Eigen::VectorXd> GraspIk(const RemovalInputs& in, const Grasp& g, RemovalTally* tally);
+  std::optional<Eigen::VectorXd> PregraspIk(const Grasp& g, const Eigen::VectorXd& at_grasp);
+  std::vector<Eigen::VectorXd> Approach(const RemovalInputs& in, const Grasp& g, const Eigen::VectorXd& at_pregrasp);
+  std::vector<Eigen::VectorXd> Lift(const RemovalInputs& in, const Eigen::VectorXd& at_grasp);  // holding it
+  bool RetreatClear(const RemovalInputs& in, const StandPose& stand, const Eigen::VectorXd& lifted);
+  // The OMPL paths tucked -> pregrasp and lifted -> tucked; fills plan (planned, or kNoPath with why).
+  bool Paths(const RemovalInputs& in, const StandPose& stand, const Grasp& g, const Eigen::VectorXd& at_pregrasp,
+             const Eigen::VectorXd& lifted, RemovalPlan* plan);
 
   ArmOptions options_;
   ArmCollisionChecker checker_;
