@@ -289,8 +289,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
       world.ReleaseHeld();
     }
   } restore{*this};
-  std::vector<Eigen::Vector3d> start;
-  for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
+  const std::vector<Eigen::Vector3d> start = ObjectPositions();
   const int q = qpos_of_object_[static_cast<size_t>(o)];
   const Eigen::Vector4d quat(data_->qpos + q + 3);
   const double above_floor = data_->qpos[q + 2] - ContainerOrigin(object.container).z();
@@ -361,11 +360,7 @@ Refusal MujocoWorld::ArmRemove(int o, const RemovalPlan& plan, std::string* why,
   PutOnSideTable(o, above_floor, quat);
   if (!RunArm(arm.Timed(plan.to_home), &hit)) return fail(Refusal::kArmCollision, "tucking the arm, " + hit);
   Simulate(static_cast<int>(options_.settle_seconds / dt));
-  *disturbance = 0.0;
-  for (size_t i = 0; i < domain_.objects.size(); ++i) {
-    if (removed_[i] || static_cast<int>(i) == o) continue;
-    *disturbance = std::max(*disturbance, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
-  }
+  *disturbance = LargestDisplacement(start, o);
   return Refusal::kNone;
 }
 

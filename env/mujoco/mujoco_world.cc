@@ -20,7 +20,7 @@ namespace rummage {
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
                          const MujocoWorldOptions& options, Use use)
-    : domain_(domain),
+    : DomainWorld(domain),
       options_(options),
       use_(use),
       layout_(LayoutScene(domain, options.Layout())),
@@ -90,8 +90,7 @@ void MujocoWorld::UpdateDerived() {
 void MujocoWorld::Reset(uint64_t seed) {
   mj_resetData(model_.get(), data_.get());
   UpdateDerived();
-  seen_.assign(domain_.objects.size(), false);
-  removed_.assign(domain_.objects.size(), false);
+  ForgetSeenAndRemoved();
   reported_type_.assign(domain_.objects.size(), -1);
   removed_count_ = 0;
   rng_.Seed(seed);
@@ -141,10 +140,6 @@ Box3 MujocoWorld::CurrentBox(int o) const {
     box.max[a] += moved[a];
   }
   return box;
-}
-
-std::vector<int> MujocoWorld::RemovableObjects(int container) const {
-  return domain_.RemovableObjects(container, seen_, removed_);
 }
 
 void MujocoWorld::SetJoint(const char* name, double value) {
@@ -392,8 +387,7 @@ double MujocoWorld::CarryOut(int o) {
     ~Release() { world.ReleaseHeld(); }  // also when the physics fails mid-removal
   } release{*this};
   const int q = qpos_of_object_[static_cast<size_t>(o)], dof = dof_of_object_[static_cast<size_t>(o)];
-  std::vector<Eigen::Vector3d> start;
-  for (size_t i = 0; i < domain_.objects.size(); ++i) start.emplace_back(data_->qpos + qpos_of_object_[i]);
+  const std::vector<Eigen::Vector3d> start = ObjectPositions();
   // Waypoints of the object's centre: up by at most 1 cm (less if the top board is nearer), then straight out of
   // the opening until its back face is 3 cm in front of it. Joint velocities follow the path, so contacts see a
   // moving body; the orientation is held as it stood.
@@ -424,12 +418,22 @@ double MujocoWorld::CarryOut(int o) {
   }
   PutOnSideTable(o, p0.z() - origin.z(), quat);
   Simulate(static_cast<int>(options_.settle_seconds / dt));
-  double disturbance = 0.0;
+  return LargestDisplacement(start, o);
+}
+
+std::vector<Eigen::Vector3d> MujocoWorld::ObjectPositions() const {
+  std::vector<Eigen::Vector3d> positions;
+  for (size_t i = 0; i < domain_.objects.size(); ++i) positions.emplace_back(data_->qpos + qpos_of_object_[i]);
+  return positions;
+}
+
+double MujocoWorld::LargestDisplacement(const std::vector<Eigen::Vector3d>& start, int moved) const {
+  double largest = 0.0;
   for (size_t i = 0; i < domain_.objects.size(); ++i) {
-    if (removed_[i] || static_cast<int>(i) == o) continue;
-    disturbance = std::max(disturbance, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
+    if (removed_[i] || static_cast<int>(i) == moved) continue;
+    largest = std::max(largest, (Eigen::Vector3d(data_->qpos + qpos_of_object_[i]) - start[i]).norm());
   }
-  return disturbance;
+  return largest;
 }
 
 void MujocoWorld::PutOnSideTable(int o, double above_floor, const Eigen::Vector4d& quat) {

@@ -43,6 +43,7 @@
 #include "core/enum_names.h"
 #include "core/options.h"
 #include "env/domain.h"
+#include "env/domain_world.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
 #include "env/mujoco/mujoco_world_options.h"
 #include "env/mujoco/mjcf_model.h"
@@ -68,7 +69,7 @@ constexpr double kScriptedLiftSpeed = 0.1, kScriptedSlideSpeed = 0.5;
 std::array<Eigen::Vector3d, 3> ScriptedRemovalPath(const Eigen::Vector3d& p0, double headroom, double depth,
                                                    const ContainerFrame& frame);
 
-class MujocoWorld final : public World {
+class MujocoWorld final : public DomainWorld {
  public:
   // kViewOnly: a world that only poses the robot and renders (ObjectsInView, e.g. the suites' hidden-target check),
   // built without the physics memory (its mjData is CompileSizes'); Step throws std::logic_error. What it sees is
@@ -83,8 +84,6 @@ class MujocoWorld final : public World {
   // from the seed.
   void Reset(uint64_t seed) override;
 
-  int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
-  const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   StepResult Step(const Action& action) override;
   // kScripted: removals as the cost model says, looks free. kPr2Arm: the seconds the robot will move: for a look
   // the base's drive, the torso and the head (URDF speeds); for a removal the drive to where it stands, the planned
@@ -92,14 +91,11 @@ class MujocoWorld final : public World {
   // made here if needed and kept for Step until a removal changes the scene; an object the arm cannot take out
   // costs +infinity.
   double ActionCost(const Action& action) const override;
-  std::vector<int> RemovableObjects(int container) const override;
   // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
   // nothing but the robot's pose and the last frame.
   std::vector<int> ObjectsInView(int c) override;
   void SetFrameListener(FrameListener* listener) override { listener_ = listener; }
 
-  bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
-  bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
   // Where container c's interior frame (observations' coordinates) sits in the world, and its corner.
   const ContainerFrame& container_frame(int c) const { return layout_.frames[static_cast<size_t>(c)]; }
   const Eigen::Vector3d& ContainerOrigin(int c) const { return container_frame(c).origin; }
@@ -144,6 +140,10 @@ class MujocoWorld final : public World {
   // held objects back their state and contacts as they were.
   void HoldStillAllBut(int c, int o);
   void ReleaseHeld();
+  // Every object's centre now (world frame), and how far the farthest-moved object since `start` went, leaving
+  // out those removed and `moved` (the one being taken out): a removal's disturbance, scripted or by the arm.
+  std::vector<Eigen::Vector3d> ObjectPositions() const;
+  double LargestDisplacement(const std::vector<Eigen::Vector3d>& start, int moved) const;
   // Slides object o out of its cupboard's opening, then puts it down on the side table; returns how far any other
   // object moved meanwhile (metres).
   double CarryOut(int o);
@@ -183,7 +183,6 @@ class MujocoWorld final : public World {
   // The object moving with the tool from now on (-1: none), its contacts with the robot off.
   void Carry(int o);
 
-  const Domain& domain_;
   MujocoWorldOptions options_;
   Use use_;
   SceneLayout layout_;
@@ -195,7 +194,6 @@ class MujocoWorld final : public World {
   std::vector<int> object_of_geom_;  // geom id -> object id or -1
   std::vector<int> qpos_of_object_;  // object id -> qpos address of its free joint
   std::vector<int> dof_of_object_;   // object id -> qvel address of its free joint
-  std::vector<bool> seen_, removed_;
   std::vector<int> reported_type_;   // object id -> the type its first detection reported, -1 before that
   std::vector<int> geom_contype_, geom_conaffinity_;  // as compiled, for ReleaseHeld
   struct Held {

@@ -22,14 +22,13 @@ const OptionList<ShelfWorldOptions>& ShelfWorldOptions::Fields() {
   return list;
 }
 
-ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options) : domain_(domain), options_(options) {
+ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options) : DomainWorld(domain), options_(options) {
   ShelfWorldOptions::Fields().Check(options_, "shelf world options", "");
   Reset(0);
 }
 
 void ShelfWorld::Reset(uint64_t /*seed*/) {
-  removed_.assign(domain_.objects.size(), false);
-  seen_.assign(domain_.objects.size(), false);
+  ForgetSeenAndRemoved();
   reported_depth_.clear();
   for (const ContainerGeometry& c : domain_.containers) {
     reported_depth_.emplace_back(static_cast<size_t>(GridOf(c).nx), 0.0);
@@ -40,10 +39,6 @@ double ShelfWorld::ActionCost(const Action& action) const {
   if (action.kind == Action::Kind::kLook) return options_.look_cost;
   if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
   return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
-}
-
-std::vector<int> ShelfWorld::RemovableObjects(int container) const {
-  return domain_.RemovableObjects(container, seen_, removed_);
 }
 
 ShelfWorld::Rays ShelfWorld::CastRays(int c) const {

@@ -11,6 +11,7 @@
 #include "core/options.h"
 #include "env/cost_model.h"
 #include "env/domain.h"
+#include "env/domain_world.h"
 #include "env/world.h"
 #include "env/world_registry.h"
 
@@ -24,7 +25,7 @@ struct ShelfWorldOptions {
   std::optional<OptionProblem> Problem() const { return Fields().Problem(*this); }
 };
 
-class ShelfWorld final : public World {
+class ShelfWorld final : public DomainWorld {
  public:
   // Throws InputError on invalid options.
   ShelfWorld(const Domain& domain, const ShelfWorldOptions& options);
@@ -32,15 +33,9 @@ class ShelfWorld final : public World {
   // The shelf world has no randomness: every seed gives the domain as generated, nothing seen yet.
   void Reset(uint64_t seed) override;
 
-  int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
-  const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   StepResult Step(const Action& action) override;
   double ActionCost(const Action& action) const override;
-  std::vector<int> RemovableObjects(int container) const override;
   std::vector<int> ObjectsInView(int container) override;
-
-  bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
-  const Domain& domain() const { return domain_; }
 
  private:
   Observation View(int container);
@@ -53,9 +48,7 @@ class ShelfWorld final : public World {
   };
   Rays CastRays(int container) const;
 
-  const Domain& domain_;
   ShelfWorldOptions options_;
-  std::vector<bool> removed_, seen_;
   std::vector<std::vector<double>> reported_depth_;  // per container, per line of sight: free space reported so far
 };
 
