@@ -10,7 +10,8 @@ add_executable(rummage
   command_urdf.cc
   command_scene.cc
   command_episode.cc
-  video_args.cc)
+  video_args.cc
+  sampler_args.cc)
 target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::video rummage::media rummage::pr2_demo CLI11::CLI11 fmt::fmt)
 target_compile_features(rummage PRIVATE cxx_std_20)
 rummage_set_warnings(rummage)

@@ -48,21 +48,4 @@ void WriteOutput(const std::string& text, const std::string& path, bool json_sum
   }
 }
 
-PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin) {
-  PosteriorOptions options;
-  options.num_samples = samples;
-  options.burn_in = burn_in;
-  options.thin = thin;
-  // The bounds are PosteriorOptions::IsValid's; the flag is named from the option its message starts with.
-  std::string error;
-  if (!options.IsValid(&error)) {
-    const std::string flag = error.rfind("num_samples", 0) == 0 ? "--samples"
-                             : error.rfind("burn_in", 0) == 0   ? "--burn-in"
-                             : error.rfind("thin", 0) == 0      ? "--thin"
-                                                                : "posterior options";
-    throw InputError(flag, "", error);
-  }
-  return options;
-}
-
 }  // namespace rummage::cli

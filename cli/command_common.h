@@ -22,7 +22,4 @@ void WriteJson(const nlohmann::json& json, const std::string& path);
 // summary takes stdout instead (json_summary).
 void WriteOutput(const std::string& text, const std::string& path, bool json_summary);
 
-// Posterior options from the common flags, validated (throws InputError naming the flag).
-PosteriorOptions MakePosteriorOptions(int samples, int burn_in, int thin);
-
 }  // namespace rummage::cli

@@ -5,6 +5,7 @@
 
 #include "cli/command_common.h"
 #include "cli/commands.h"
+#include "cli/sampler_args.h"
 #include "core/random.h"
 #include "inference/composition_prior.h"
 #include "inference/posterior_sampler.h"
@@ -15,23 +16,19 @@ void RegisterPosteriorCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("posterior", "Sample the posterior composition of one container");
   struct Args {
     std::string prior, observed;
-    int samples = 1000, burn_in = 100, thin = 1;
-    uint64_t seed = 1;
+    SamplerArgs sampler;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--prior", args->prior, "Prior file (rummage prior fit)")->required();
   cmd->add_option("--observed", args->observed, "Observed objects, e.g. cup=3,can=1");
-  cmd->add_option("--samples", args->samples, "Kept posterior samples")->capture_default_str();
-  cmd->add_option("--burn-in", args->burn_in, "Discarded chain steps")->capture_default_str();
-  cmd->add_option("--thin", args->thin, "Chain steps per kept sample")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  args->sampler.AddTo(cmd, "Kept posterior samples");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] {
     const CompositionPrior prior = CompositionPrior::Load(args->prior);
     const Eigen::VectorXd counts = ParseObservedCounts(args->observed, prior);
-    const PosteriorSampler sampler(prior, MakePosteriorOptions(args->samples, args->burn_in, args->thin));
-    Rng rng(args->seed);
+    const PosteriorSampler sampler(prior, args->sampler.Options());
+    Rng rng(args->sampler.seed);
     const PosteriorSamples samples = sampler.Sample(counts, rng);
     const Eigen::VectorXd mean = samples.Mean();
     nlohmann::json theta_mean = nlohmann::json::object(), quantiles = nlohmann::json::object();
@@ -49,7 +46,7 @@ void RegisterPosteriorCommand(CLI::App& app) {
                             {"ess", samples.ess},
                             {"samples", samples.num_samples()},
                             {"exact_prior_draws", samples.exact_prior_draws},
-                            {"seed", args->seed}};
+                            {"seed", args->sampler.seed}};
       WriteJson(out, "-");
       return;
     }

@@ -5,6 +5,7 @@
 
 #include "cli/command_common.h"
 #include "cli/commands.h"
+#include "cli/sampler_args.h"
 #include "core/random.h"
 #include "inference/catalog.h"
 #include "inference/container.h"
@@ -16,8 +17,7 @@ void RegisterQueryCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("query", "P(type in the unobserved space of a container), by Algorithm 1");
   struct Args {
     std::string catalog, prior, container, observed;
-    int samples = 1000, burn_in = 100, thin = 1;
-    uint64_t seed = 1;
+    SamplerArgs sampler;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
@@ -25,24 +25,21 @@ void RegisterQueryCommand(CLI::App& app) {
   cmd->add_option("--prior", args->prior, "Prior file")->required();
   cmd->add_option("--container", args->container, "Container file (interior, optional known space)")->required();
   cmd->add_option("--observed", args->observed, "Objects already seen in the container, e.g. cup=3,can=1");
-  cmd->add_option("--samples", args->samples, "Posterior samples = packed configurations")->capture_default_str();
-  cmd->add_option("--burn-in", args->burn_in, "Discarded chain steps")->capture_default_str();
-  cmd->add_option("--thin", args->thin, "Chain steps per kept sample")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  args->sampler.AddTo(cmd, "Posterior samples = packed configurations");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] {
     const Catalog catalog = Catalog::Load(args->catalog);
     const CompositionPrior prior = CompositionPrior::Load(args->prior);
     const ContainerDescription container = ContainerDescription::Load(args->container);
     const Eigen::VectorXd counts = ParseObservedCounts(args->observed, prior);
-    const PosteriorOptions options = MakePosteriorOptions(args->samples, args->burn_in, args->thin);
+    const PosteriorOptions options = args->sampler.Options();
     ContainerBelief belief(prior, TemplateSizes(prior, catalog, args->prior), container.geometry, options);
     for (Eigen::Index t = 0; t < counts.size(); ++t) {
       if (counts[t] > 0) belief.AddObserved(static_cast<int>(t), counts[t]);
     }
     for (const Box3& box : container.known_free) belief.MarkFree(box);
     for (const Box3& box : container.known_occupied) belief.MarkOccupied(box);
-    Rng rng(args->seed);
+    Rng rng(args->sampler.seed);
     const ContentsEstimate& estimate = belief.Estimate(rng);
     const PosteriorSamples& posterior = belief.Posterior(rng);  // cached: the samples the estimate used
     nlohmann::json p_in = nlohmann::json::object(), theta_mean = nlohmann::json::object();
@@ -60,7 +57,7 @@ void RegisterQueryCommand(CLI::App& app) {
                  {"acceptance", posterior.acceptance_rate},
                  {"ess", posterior.ess},
                  {"unknown_cells", belief.space().ToGrid().CountUnknown()},
-                 {"seed", args->seed}},
+                 {"seed", args->sampler.seed}},
                 "-");
       return;
     }
