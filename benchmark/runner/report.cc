@@ -85,20 +85,34 @@ double ExpectedCalibrationError(const std::vector<double>& predicted, const std:
   return ece;
 }
 
-nlohmann::json WriteReport(const ReportOptions& options) {
-  const std::string context_path = ResultsStore::ContextPath(options.dir);
-  const std::string trials_path = ResultsStore::TrialsPath(options.dir);
-  const nlohmann::json context = ReadJsonFile(context_path);
-  const JsonField context_root(context, context_path);
+namespace {
+
+// A suite's target or policy entry, with the label the runner gave it (a label defaults to the name).
+struct Entry {
+  std::string name, label;
+};
+
+// A results directory read back: the suite's entries in its order, and the records grouped by (target, policy).
+struct LoadedResults {
+  std::string context_path, trials_path;
+  std::string suite_name, suite_hash;
+  std::vector<Entry> targets, policies;
+  std::vector<std::string> tags;
+  std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
+  size_t trials = 0;
+  bool moving_robot = false;  // a world whose robot moves (pr2-arm): the report adds its motion table
+};
+
+LoadedResults LoadResults(const std::string& dir) {
+  LoadedResults r;
+  r.context_path = ResultsStore::ContextPath(dir);
+  r.trials_path = ResultsStore::TrialsPath(dir);
+  const nlohmann::json context = ReadJsonFile(r.context_path);
+  const JsonField context_root(context, r.context_path);
   const JsonField suite = context_root["suite"];
-  const std::string suite_name = suite["name"].AsString();
-  const std::string suite_hash = context_root["suite_hash"].AsString();
+  r.suite_name = suite["name"].AsString();
+  r.suite_hash = context_root["suite_hash"].AsString();
   const size_t trials_total = static_cast<size_t>(context_root["trials_total"].AsNonNegativeInt());
-  // The suite's targets and policies in its order, with the labels the runner gave them (a label defaults to the
-  // name, as the suite parser says).
-  struct Entry {
-    std::string name, label;
-  };
   const auto entries = [](const JsonField& list, const char* name_key) {
     list.ExpectArray();
     std::vector<Entry> out;
@@ -108,28 +122,25 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     }
     return out;
   };
-  const std::vector<Entry> targets = entries(suite["targets"], "type"), policies = entries(suite["policies"], "name");
-  std::vector<std::string> tags;
+  r.targets = entries(suite["targets"], "type");
+  r.policies = entries(suite["policies"], "name");
   if (suite.Has("tags")) {
-    for (size_t i = 0; i < suite["tags"].Size(); ++i) tags.push_back(suite["tags"][i].AsString());
+    for (size_t i = 0; i < suite["tags"].Size(); ++i) r.tags.push_back(suite["tags"][i].AsString());
   }
 
   std::error_code missing;
-  if (!std::filesystem::exists(trials_path, missing)) throw InputError(trials_path, "", "cannot open trial records");
-  std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
-  size_t trials = 0;
-  bool moving_robot = false;
-  const TrialRecordsFile file = ReadTrialRecords(trials_path, trials_total);
+  if (!std::filesystem::exists(r.trials_path, missing)) throw InputError(r.trials_path, "", "cannot open trial records");
+  const TrialRecordsFile file = ReadTrialRecords(r.trials_path, trials_total);
   for (size_t i = 0; i < file.records.size(); ++i) {
     const TrialRecord& record = file.records[i];
     const std::string where = "line " + std::to_string(file.lines[i]);
     const auto known = [](const std::vector<Entry>& list, const std::string& name, const std::string& label) {
       return std::any_of(list.begin(), list.end(), [&](const Entry& e) { return e.name == name && e.label == label; });
     };
-    if (!known(targets, record.target, record.target_label) || !known(policies, record.policy, record.policy_label)) {
-      throw InputError(trials_path, where, "a record of a policy or target this suite does not have");
+    if (!known(r.targets, record.target, record.target_label) || !known(r.policies, record.policy, record.policy_label)) {
+      throw InputError(r.trials_path, where, "a record of a policy or target this suite does not have");
     }
-    Group& g = groups[{record.target, record.policy_label}];
+    Group& g = r.groups[{record.target, record.policy_label}];
     g.moved.push_back(record.found() ? record.items_moved() : kNever);
     g.moved_by_domain[record.domain] = g.moved.back();
     g.found += record.found() ? 1 : 0;
@@ -146,94 +157,97 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     for (const auto& [kind, count] : record.refusals_by_kind) {
       if (ArmFailure(kind)) g.arm_failures[kind] += count;
     }
-    moving_robot |= record.motion_s > 0.0;
-    ++trials;
+    r.moving_robot |= record.motion_s > 0.0;
+    ++r.trials;
   }
-  if (trials == 0) throw InputError(trials_path, "", "no trial records yet: run `rummage bench run` first");
+  if (r.trials == 0) throw InputError(r.trials_path, "", "no trial records yet: run `rummage bench run` first");
+  return r;
+}
 
-  nlohmann::json rows = nlohmann::json::array();
-  std::string table =
-      "| target | policy | trials | found | median | 95% CI | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::string motion_table =
-      "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
-      "removal success | objects left by the arm | object success | refusals by kind |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
-  uint64_t bootstrap_seed = kBootstrapSeed;
-  for (const Entry& target : targets) {
-    for (const Entry& policy : policies) {
-      const std::string& target_name = target.name;
-      const std::string& policy_name = policy.name;
-      const auto it = groups.find({target_name, policy.label});
-      if (it == groups.end()) continue;
+// One (target, policy) row of the report: its numbers, in summary.json's words.
+struct RowStats {
+  const Entry* target = nullptr;
+  const Entry* policy = nullptr;
+  size_t trials = 0, found = 0;
+  double median = 0, q25 = 0, q75 = 0, p90 = 0;
+  Interval median_ci;
+  double mean_containers = 0, mean_cost = 0, ms_per_decision = 0;
+  bool calibrated = false;
+  double ece = 0;
+  size_t calibration_pairs = 0;
+  // A moving robot's numbers.
+  double motion_median = 0, motion_q25 = 0, motion_q75 = 0, mean_arm_planning_s = 0;
+  size_t removals = 0;
+  int arm_failures = 0, arm_refused_objects = 0;
+  std::map<std::string, int> arm_failures_by_kind;
+  double removal_success = 1, object_success = 1;
+};
+
+// The rows in the suite's order; the medians' bootstrap seeds are drawn from *bootstrap_seed in that order.
+std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
+  std::vector<RowStats> rows;
+  for (const Entry& target : r.targets) {
+    for (const Entry& policy : r.policies) {
+      const auto it = r.groups.find({target.name, policy.label});
+      if (it == r.groups.end()) continue;
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());
+      RowStats row;
+      row.target = &target;
+      row.policy = &policy;
       const double n = static_cast<double>(g.moved.size());
-      const double median = SortedPercentile(g.moved, 50), q25 = SortedPercentile(g.moved, 25),
-                   q75 = SortedPercentile(g.moved, 75), p90 = SortedPercentile(g.moved, 90);
-      const Interval median_ci = BootstrapMedian(g.moved, kResamples, bootstrap_seed++);
-      const double ms = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
-      const bool calibrated = !g.p.empty();
-      const double ece = calibrated ? ExpectedCalibrationError(g.p, g.truth) : 0.0;
-      const std::string& label = policy.label;
-      rows.push_back({{"target", target_name},
-                      {"target_label", target.label},
-                      {"policy", policy_name},
-                      {"policy_label", label},
-                      {"trials", g.moved.size()},
-                      {"found_fraction", static_cast<double>(g.found) / n},
-                      {"median", Finite(median)},
-                      {"median_ci95", {Finite(median_ci.low), Finite(median_ci.high)}},
-                      {"q25", Finite(q25)},
-                      {"q75", Finite(q75)},
-                      {"p90", Finite(p90)},
-                      {"mean_containers_visited", g.containers / n},
-                      {"mean_cost", g.cost / n},
-                      {"ms_per_decision", ms},
-                      {"ece", calibrated ? nlohmann::json(ece) : nlohmann::json(nullptr)},
-                      {"calibration_pairs", g.p.size()}});
-      table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
-                           target_name, target.label, label, g.moved.size(),
-                           100.0 * static_cast<double>(g.found) / n, Show(median), Show(median_ci.low),
-                           Show(median_ci.high), Show(q25), Show(q75), Show(p90),
-                           g.containers / n, ms, calibrated ? fmt::format("{:.3f}", ece) : "–");
-      if (!moving_robot) continue;
-      std::sort(g.motion_s.begin(), g.motion_s.end());
-      int failures = 0;
-      std::string kinds;
-      for (const auto& [kind, count] : g.arm_failures) {
-        failures += count;
-        kinds += (kinds.empty() ? "" : ", ") + fmt::format("{} {}", kind, count);
+      row.trials = g.moved.size();
+      row.found = g.found;
+      row.median = SortedPercentile(g.moved, 50);
+      row.q25 = SortedPercentile(g.moved, 25);
+      row.q75 = SortedPercentile(g.moved, 75);
+      row.p90 = SortedPercentile(g.moved, 90);
+      row.median_ci = BootstrapMedian(g.moved, kResamples, (*bootstrap_seed)++);
+      row.ms_per_decision = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
+      row.calibrated = !g.p.empty();
+      row.ece = row.calibrated ? ExpectedCalibrationError(g.p, g.truth) : 0.0;
+      row.calibration_pairs = g.p.size();
+      row.mean_containers = g.containers / n;
+      row.mean_cost = g.cost / n;
+      if (r.moving_robot) {
+        std::sort(g.motion_s.begin(), g.motion_s.end());
+        row.motion_median = SortedPercentile(g.motion_s, 50);
+        row.motion_q25 = SortedPercentile(g.motion_s, 25);
+        row.motion_q75 = SortedPercentile(g.motion_s, 75);
+        row.mean_arm_planning_s = g.arm_planning_s / n;
+        row.removals = g.removals;
+        row.arm_failures_by_kind = g.arm_failures;
+        for (const auto& [kind, count] : g.arm_failures) row.arm_failures += count;
+        const double attempts = static_cast<double>(g.removals) + row.arm_failures;
+        row.removal_success = attempts > 0 ? static_cast<double>(g.removals) / attempts : 1.0;
+        // Objects rather than attempts: a refused object is asked for again after the next removal.
+        row.arm_refused_objects = g.arm_refused_objects;
+        const double objects = static_cast<double>(g.removals) + g.arm_refused_objects;
+        row.object_success = objects > 0 ? static_cast<double>(g.removals) / objects : 1.0;
       }
-      const double attempts = static_cast<double>(g.removals) + failures;
-      const double success = attempts > 0 ? static_cast<double>(g.removals) / attempts : 1.0;
-      // Objects rather than attempts: a refused object is asked for again after the next removal.
-      const double objects = static_cast<double>(g.removals) + g.arm_refused_objects;
-      const double object_success = objects > 0 ? static_cast<double>(g.removals) / objects : 1.0;
-      rows.back()["median_motion_s"] = SortedPercentile(g.motion_s, 50);
-      rows.back()["mean_arm_planning_s"] = g.arm_planning_s / n;
-      rows.back()["removals"] = g.removals;
-      rows.back()["arm_refusals"] = g.arm_failures;
-      rows.back()["removal_success"] = success;
-      rows.back()["arm_refused_objects"] = g.arm_refused_objects;
-      rows.back()["object_success"] = object_success;
-      motion_table += fmt::format("| {} ({}) | {} | {:.1f} | {:.1f}–{:.1f} | {:.2f} | {} | {} | {:.1f}% | {} | {:.1f}% | {} |\n",
-                                  target_name, target.label, label, SortedPercentile(g.motion_s, 50),
-                                  SortedPercentile(g.motion_s, 25), SortedPercentile(g.motion_s, 75),
-                                  g.arm_planning_s / n, g.removals, failures, 100.0 * success,
-                                  g.arm_refused_objects, 100.0 * object_success, kinds.empty() ? "–" : kinds);
+      rows.push_back(std::move(row));
     }
   }
-  // Orderings: every pair of the suite's policies on the domains both ran, per target.
-  nlohmann::json comparisons = nlohmann::json::array();
-  std::string orderings =
-      "| target | A | B | domains | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | verdict |\n"
-      "|---|---|---|---:|---:|---:|---:|---|\n";
-  for (const Entry& target : targets) {
-    for (size_t i = 0; i < policies.size(); ++i) {
-      for (size_t j = i + 1; j < policies.size(); ++j) {
-        const auto a = groups.find({target.name, policies[i].label}), b = groups.find({target.name, policies[j].label});
-        if (a == groups.end() || b == groups.end()) continue;
+  return rows;
+}
+
+// Every pair of the suite's policies on the domains both ran, per target.
+struct PairStats {
+  const Entry* target;
+  const Entry* a;
+  const Entry* b;
+  PairedComparison c;
+  std::string verdict;
+};
+
+std::vector<PairStats> Compare(const LoadedResults& r, uint64_t* bootstrap_seed) {
+  std::vector<PairStats> pairs;
+  for (const Entry& target : r.targets) {
+    for (size_t i = 0; i < r.policies.size(); ++i) {
+      for (size_t j = i + 1; j < r.policies.size(); ++j) {
+        const auto a = r.groups.find({target.name, r.policies[i].label});
+        const auto b = r.groups.find({target.name, r.policies[j].label});
+        if (a == r.groups.end() || b == r.groups.end()) continue;
         std::vector<double> moved_a, moved_b;
         for (const auto& [domain, moved] : a->second.moved_by_domain) {
           const auto other = b->second.moved_by_domain.find(domain);
@@ -242,39 +256,113 @@ nlohmann::json WriteReport(const ReportOptions& options) {
           moved_b.push_back(other->second);
         }
         if (moved_a.empty()) continue;
-        const PairedComparison c = ComparePaired(moved_a, moved_b, kResamples, bootstrap_seed++);
-        const std::string verdict = c.margin.low > 0.0  ? policies[i].label + " fewer"
-                                    : c.margin.high < 0.0 ? policies[j].label + " fewer"
-                                                          : "not separated";
-        comparisons.push_back({{"target", target.name},
-                               {"a", policies[i].label},
-                               {"b", policies[j].label},
-                               {"domains", c.domains},
-                               {"a_fewer", c.a_fewer},
-                               {"b_fewer", c.b_fewer},
-                               {"margin_ci95", {c.margin.low, c.margin.high}},
-                               {"verdict", verdict}});
-        orderings += fmt::format("| {} ({}) | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {} |\n",
-                                 target.name, target.label, policies[i].label, policies[j].label, c.domains,
-                                 100.0 * c.a_fewer, 100.0 * c.b_fewer, c.margin.low, c.margin.high, verdict);
+        PairStats pair{&target, &r.policies[i], &r.policies[j],
+                       ComparePaired(moved_a, moved_b, kResamples, (*bootstrap_seed)++), ""};
+        pair.verdict = pair.c.margin.low > 0.0    ? pair.a->label + " fewer"
+                       : pair.c.margin.high < 0.0 ? pair.b->label + " fewer"
+                                                  : "not separated";
+        pairs.push_back(std::move(pair));
       }
     }
   }
-  const nlohmann::json summary = {{"suite", suite_name}, {"suite_hash", suite_hash}, {"trials", trials},
-                                  {"rows", rows}, {"comparisons", comparisons}};
+  return pairs;
+}
+
+nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& rows,
+                           const std::vector<PairStats>& pairs) {
+  nlohmann::json rows_json = nlohmann::json::array();
+  for (const RowStats& row : rows) {
+    nlohmann::json j = {{"target", row.target->name},
+                        {"target_label", row.target->label},
+                        {"policy", row.policy->name},
+                        {"policy_label", row.policy->label},
+                        {"trials", row.trials},
+                        {"found_fraction", static_cast<double>(row.found) / static_cast<double>(row.trials)},
+                        {"median", Finite(row.median)},
+                        {"median_ci95", {Finite(row.median_ci.low), Finite(row.median_ci.high)}},
+                        {"q25", Finite(row.q25)},
+                        {"q75", Finite(row.q75)},
+                        {"p90", Finite(row.p90)},
+                        {"mean_containers_visited", row.mean_containers},
+                        {"mean_cost", row.mean_cost},
+                        {"ms_per_decision", row.ms_per_decision},
+                        {"ece", row.calibrated ? nlohmann::json(row.ece) : nlohmann::json(nullptr)},
+                        {"calibration_pairs", row.calibration_pairs}};
+    if (r.moving_robot) {
+      j["median_motion_s"] = row.motion_median;
+      j["mean_arm_planning_s"] = row.mean_arm_planning_s;
+      j["removals"] = row.removals;
+      j["arm_refusals"] = row.arm_failures_by_kind;
+      j["removal_success"] = row.removal_success;
+      j["arm_refused_objects"] = row.arm_refused_objects;
+      j["object_success"] = row.object_success;
+    }
+    rows_json.push_back(std::move(j));
+  }
+  nlohmann::json comparisons = nlohmann::json::array();
+  for (const PairStats& pair : pairs) {
+    comparisons.push_back({{"target", pair.target->name},
+                           {"a", pair.a->label},
+                           {"b", pair.b->label},
+                           {"domains", pair.c.domains},
+                           {"a_fewer", pair.c.a_fewer},
+                           {"b_fewer", pair.c.b_fewer},
+                           {"margin_ci95", {pair.c.margin.low, pair.c.margin.high}},
+                           {"verdict", pair.verdict}});
+  }
+  return {{"suite", r.suite_name}, {"suite_hash", r.suite_hash}, {"trials", r.trials},
+          {"rows", rows_json}, {"comparisons", comparisons}};
+}
+
+std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& rows,
+                           const std::vector<PairStats>& pairs) {
+  std::string table =
+      "| target | policy | trials | found | median | 95% CI | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string motion_table =
+      "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
+      "removal success | objects left by the arm | object success | refusals by kind |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const RowStats& row : rows) {
+    table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
+                         row.target->name, row.target->label, row.policy->label, row.trials,
+                         100.0 * static_cast<double>(row.found) / static_cast<double>(row.trials), Show(row.median),
+                         Show(row.median_ci.low), Show(row.median_ci.high), Show(row.q25), Show(row.q75),
+                         Show(row.p90), row.mean_containers, row.ms_per_decision,
+                         row.calibrated ? fmt::format("{:.3f}", row.ece) : "–");
+    if (!r.moving_robot) continue;
+    std::string kinds;
+    for (const auto& [kind, count] : row.arm_failures_by_kind) {
+      kinds += (kinds.empty() ? "" : ", ") + fmt::format("{} {}", kind, count);
+    }
+    motion_table += fmt::format("| {} ({}) | {} | {:.1f} | {:.1f}–{:.1f} | {:.2f} | {} | {} | {:.1f}% | {} | {:.1f}% | {} |\n",
+                                row.target->name, row.target->label, row.policy->label, row.motion_median,
+                                row.motion_q25, row.motion_q75, row.mean_arm_planning_s, row.removals,
+                                row.arm_failures, 100.0 * row.removal_success, row.arm_refused_objects,
+                                100.0 * row.object_success, kinds.empty() ? "–" : kinds);
+  }
+  std::string orderings =
+      "| target | A | B | domains | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | verdict |\n"
+      "|---|---|---|---:|---:|---:|---:|---|\n";
+  for (const PairStats& pair : pairs) {
+    orderings += fmt::format("| {} ({}) | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {} |\n",
+                             pair.target->name, pair.target->label, pair.a->label, pair.b->label, pair.c.domains,
+                             100.0 * pair.c.a_fewer, 100.0 * pair.c.b_fewer, pair.c.margin.low, pair.c.margin.high,
+                             pair.verdict);
+  }
   std::string report = fmt::format("# {} — {} trials\n\nItems moved until the target was seen (lower is better). "
                                    "Trials that never found it count as never (a percentile they reach reads "
                                    "\"never\").\n\n",
-                                   suite_name, trials);
+                                   r.suite_name, r.trials);
   report += table;
-  if (std::find(tags.begin(), tags.end(), "paper-fig4") != tags.end()) {
+  if (std::find(r.tags.begin(), r.tags.end(), "paper-fig4") != r.tags.end()) {
     report += "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n";
   }
   report += fmt::format("\n95% CI: percentile bootstrap of the median over the policy's trials ({} resamples).\n",
                         kResamples);
   report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
             "containers (10 bins); see reliability.png.\n";
-  if (moving_robot) {
+  if (r.moving_robot) {
     report += "\n## Robot motion\n\nSeconds the robot moved per trial (arm motions as executed, drives and the "
               "carry as charged; the world's cost), wall-clock seconds of arm planning per trial, and the removals "
               "the arm did against those it was asked for and refused (no_ik, no_path, dropped, arm_collision). A "
@@ -283,7 +371,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
               "never took out.\n\n";
     report += motion_table;
   }
-  if (!comparisons.empty()) {
+  if (!pairs.empty()) {
     report += fmt::format("\n## Orderings\n\nEach pair of policies on the domains both ran: the share of domains "
                           "where each moved fewer items (never found counts as more than any number; ties are "
                           "neither), and a bootstrap interval over domains ({} resamples) of the difference. The "
@@ -291,14 +379,27 @@ nlohmann::json WriteReport(const ReportOptions& options) {
                           kResamples);
     report += orderings;
   }
+  return report;
+}
+
+}  // namespace
+
+// Load, aggregate, compare, render.
+nlohmann::json WriteReport(const ReportOptions& options) {
+  LoadedResults results = LoadResults(options.dir);
+  uint64_t bootstrap_seed = kBootstrapSeed;
+  const std::vector<RowStats> rows = Aggregate(results, &bootstrap_seed);
+  const std::vector<PairStats> pairs = Compare(results, &bootstrap_seed);
+  const nlohmann::json summary = SummaryJson(results, rows, pairs);
+  std::string report = ReportMarkdown(results, rows, pairs);
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
   if (options.plots) {
     report += "\n";
-    for (const Entry& target : targets) {
+    for (const Entry& target : results.targets) {
       report += fmt::format("![{0}](fig4_{0}.png) ", FileLabel(target.label));
     }
     report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png)\n";
-    RunPythonScript("bench_report.py", kBenchReportPlotScript, {trials_path, context_path, options.dir});
+    RunPythonScript("bench_report.py", kBenchReportPlotScript, {results.trials_path, results.context_path, options.dir});
   }
   WriteFileAtomically(options.dir + "/report.md", report);
   return summary;
