@@ -4,10 +4,11 @@
 // so a key cannot be spelt one way in the parser and another in an error.
 //
 //   const OptionList<ShelfWorldOptions>& ShelfWorldOptions::Fields() {
-//     static const auto* list = &(new OptionList<ShelfWorldOptions>)->Number(
+//     static const OptionList<ShelfWorldOptions> list = OptionList<ShelfWorldOptions>().Number(
 //         "look_cost", [](auto& o) -> auto& { return o.look_cost; }, Bounds::Closed(0, 1000), "", "what a look costs");
-//     return *list;
+//     return list;
 //   }
+//   ShelfWorldOptions::Fields().Read(JsonField(block, "suite.json", "shelf"), &options);  // "shelf.look_cost: ..."
 #pragma once
 
 #include <cmath>
@@ -74,7 +75,7 @@ class OptionList {
  public:
   struct Field {
     std::string key;      // as a file spells it
-    std::string type;     // for the docs: "integer", "number", "boolean", "string", "path", ...
+    std::string type;     // for the docs: "integer", "number", "string", "path", "object"
     std::string bounds;   // for the docs and errors: "[16, 1920]", "r, l or both", "" for none
     std::string meaning;  // one line, units included
     std::function<void(const JsonField&, Options&)> read;             // throws InputError naming the field

@@ -162,13 +162,14 @@ def chain_ratio_check(data, baseline, factor):
 def build_commit(commit, where):
     """A worktree of `commit` at `where` with its benchmark program built (ccache shares objects across them)."""
     if not (where / ".git").exists():
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-f", str(where), commit], check=True)
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-f", str(where), commit], check=True,
+                       stdout=sys.stderr)
     else:
-        subprocess.run(["git", "-C", str(where), "checkout", "--detach", commit], check=True)
+        subprocess.run(["git", "-C", str(where), "checkout", "--detach", commit], check=True, stdout=sys.stderr)
     env = dict(os.environ, CCACHE_BASEDIR=str(where), CCACHE_NOHASHDIR="true")
     subprocess.run(["cmake", "--preset", "default"], cwd=where, check=True, env=env, stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "--build", "--preset", "default", "--target", "rummage_micro_benchmarks"], cwd=where,
-                   check=True, env=env)
+                   check=True, env=env, stdout=sys.stderr)  # stdout is the comparison's alone
     return where / "build" / "default" / PROGRAM
 
 
