@@ -7,8 +7,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Shared libraries by default: a policy plugin and the rummage program must share one copy of the registry, the
-# policy base class and the belief code. Installed binaries find them through a relative RPATH. A static build
-# (-DBUILD_SHARED_LIBS=OFF) builds and runs everything but plugins.
+# policy base class and the belief code. Installed binaries find them through a relative RPATH. The choice is the
+# user's (-DBUILD_SHARED_LIBS=OFF), but only the shared build is built and tested here, and plugins need it.
 option(BUILD_SHARED_LIBS "Build shared libraries (plugins need them)" ON)
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
