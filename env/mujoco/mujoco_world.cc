@@ -2,19 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <tuple>
 
 #include "core/error.h"
-#include "core/json_io.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/manipulation/arm_model.h"
 #include "env/mujoco/perception.h"
 #include "env/mujoco/physics_health.h"
 #include "env/mujoco/urdf_to_mjcf.h"
-#include "env/motion/arm_chain.h"
-#include "env/motion/joint_space_planner.h"
 
 namespace rummage {
 

@@ -40,8 +40,6 @@
 #include <string>
 #include <vector>
 
-#include "core/enum_names.h"
-#include "core/options.h"
 #include "env/domain.h"
 #include "env/domain_world.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
@@ -52,7 +50,6 @@
 #include "env/world.h"
 #include "core/random.h"
 #include "env/cost_model.h"
-#include "env/world_registry.h"
 #include "inference/catalog.h"
 
 namespace rummage {
