@@ -111,6 +111,72 @@ void CheckRendering(const Suite& suite, const RunOptions& options) {
   }
 }
 
+// The trials this run (or shard) holds and those of them still to run, as whole (domain, target) groups: a
+// thread takes a group, so its policies run one after another on one thread and share its world
+// (TrialWorldCache). At most options.stop_after trials are planned.
+struct PendingWork {
+  size_t total = 0, already_done = 0;
+  std::vector<size_t> trials;                     // pending trial indices, ascending
+  std::vector<std::pair<size_t, size_t>> groups;  // [first, last) ranges of `trials`
+};
+
+PendingWork PlanPending(const Suite& suite, const RunOptions& options, const ResultsStore& store) {
+  PendingWork work;
+  for (size_t i = 0; i < suite.num_trials(); ++i) {
+    if (options.shard && !options.shard->Holds(i, suite.policies.size())) continue;
+    ++work.total;
+    if (!store.completed().count(i)) work.trials.push_back(i);
+  }
+  work.already_done = work.total - work.trials.size();
+  const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, work.trials.size()) : work.trials.size();
+  work.trials.resize(limit);
+  const size_t per_group = suite.policies.size();
+  for (size_t i = 0; i < limit; ++i) {
+    if (work.groups.empty() || work.trials[work.groups.back().first] / per_group != work.trials[i] / per_group) {
+      work.groups.push_back({i, i});
+    }
+    work.groups.back().second = i + 1;
+  }
+  return work;
+}
+
+// Runs the planned groups on `threads` threads, appending each record as it is made, until done or a stop is
+// requested (a signal, or the first trial that throws: its exception is rethrown once every thread has stopped).
+// Returns how many trials ran.
+size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const RunOptions& options, int threads,
+                     ResultsStore& store, ProgressBar* bar) {
+  std::atomic<size_t> next{0}, ran{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    TrialWorldCache cache;
+    while (!g_stop_requested.load()) {
+      const size_t group = next.fetch_add(1);
+      if (group >= work.groups.size()) return;
+      for (size_t slot = work.groups[group].first; slot < work.groups[group].second && !g_stop_requested.load(); ++slot) {
+        try {
+          const TrialKey key = TrialKey::FromIndex(setup.suite, work.trials[slot]);
+          store.Append(RunTrial(setup, key, options.observe, &cache).ToJson());
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          g_stop_requested.store(true);
+          return;
+        }
+        ran.fetch_add(1);
+        if (bar != nullptr) bar->Advance();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  store.Sync();
+  if (bar != nullptr) bar->Finish();
+  if (failure) std::rethrow_exception(failure);
+  return ran.load();
+}
+
 }  // namespace
 
 RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options) {
@@ -132,56 +198,14 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
     }
   }
   ResultsStore store(options.shard ? options.shard->Dir(options.output_dir) : options.output_dir, context, suite.Hash());
-  std::vector<size_t> pending;
+  const PendingWork work = PlanPending(suite, options, store);
   RunSummary summary;
-  for (size_t i = 0; i < suite.num_trials(); ++i) {
-    if (options.shard && !options.shard->Holds(i, suite.policies.size())) continue;
-    ++summary.total;
-    if (!store.completed().count(i)) pending.push_back(i);
-  }
-  summary.already_done = summary.total - pending.size();
-  const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, pending.size()) : pending.size();
-
+  summary.total = work.total;
+  summary.already_done = work.already_done;
   StopSignals signals;
   std::unique_ptr<ProgressBar> bar;
   if (options.progress) bar = std::make_unique<ProgressBar>(suite.name, summary.total, summary.already_done);
-  // Threads take whole (domain, target) groups, so a group's policies run one after another on one thread and
-  // share its world (TrialWorldCache).
-  std::vector<std::pair<size_t, size_t>> groups;  // [first, last) ranges of pending
-  for (size_t i = 0; i < limit; ++i) {
-    const size_t group = pending[i] / suite.policies.size();
-    if (groups.empty() || pending[groups.back().first] / suite.policies.size() != group) groups.push_back({i, i});
-    groups.back().second = i + 1;
-  }
-  std::atomic<size_t> next{0}, ran{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    TrialWorldCache cache;
-    while (!g_stop_requested.load()) {
-      const size_t group = next.fetch_add(1);
-      if (group >= groups.size()) return;
-      for (size_t slot = groups[group].first; slot < groups[group].second && !g_stop_requested.load(); ++slot) {
-        try {
-          store.Append(RunTrial(setup, TrialKey::FromIndex(suite, pending[slot]), options.observe, &cache).ToJson());
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          g_stop_requested.store(true);
-          return;
-        }
-        ran.fetch_add(1);
-        if (bar) bar->Advance();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  store.Sync();
-  if (bar) bar->Finish();
-  if (failure) std::rethrow_exception(failure);
-  summary.ran = ran.load();
+  summary.ran = RunWorkerPool(setup, work, options, threads, store, bar.get());
   summary.interrupted = g_stop_requested.load() && summary.already_done + summary.ran < summary.total;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
