@@ -3,6 +3,7 @@
 // shelf world and the MuJoCo world derive from it; they differ in how they see and how they remove.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "env/domain.h"
@@ -21,6 +22,8 @@ class DomainWorld : public World {
   const Domain& domain() const { return domain_; }
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
+  // How many objects are out: which side-table slot the next one takes, and which scene a plan was made for.
+  int NumRemoved() const { return static_cast<int>(std::count(removed_.begin(), removed_.end(), true)); }
 
  protected:
   explicit DomainWorld(const Domain& domain) : domain_(domain) {}

@@ -122,22 +122,53 @@ ob::SpaceInformationPtr MakeSpace(const ArmChain& chain) {
   return std::make_shared<ob::SpaceInformation>(space);
 }
 
+// Sets settings.params on the planner; the first unknown name or refused value, keyed by the parameter's name.
+std::optional<OptionProblem> ApplyParams(ob::Planner& planner, const PlannerSettings& settings) {
+  for (const auto& [name, value] : settings.params) {
+    if (!planner.params().hasParam(name)) {
+      std::string known;
+      for (const auto& [n, unused] : planner.params().getParams()) known += (known.empty() ? "" : ", ") + n;
+      return OptionProblem{name, "planner " + settings.planner + " has no parameter '" + name + "' (it has: " + known + ")"};
+    }
+    bool set = false;
+    try {
+      set = planner.params().setParam(name, value);
+    } catch (const std::exception&) {  // OMPL throws when the text is no number
+    }
+    if (!set) return OptionProblem{name, "planner " + settings.planner + " refuses the value '" + value + "'"};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-bool PlannerSettings::IsValid(std::string* error, std::string* field) const {
-  const auto fail = [&](const char* name, const char* problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
-  };
-  if (!Planners().count(planner)) {
-    *error = UnknownPlanner(planner);
-    if (field != nullptr) *field = "planner";
-    return false;
+std::optional<std::string> UnknownPlannerProblem(const std::string& planner) {
+  if (Planners().count(planner)) return std::nullopt;
+  return UnknownPlanner(planner);
+}
+
+std::optional<OptionProblem> PlannerSettings::Problem() const {
+  if (std::optional<std::string> unknown = UnknownPlannerProblem(planner)) return OptionProblem{"planner", *unknown};
+  if (!(time_limit > 0.0 && time_limit <= 60.0)) return OptionProblem{"time_limit", "time_limit must be in (0, 60] seconds"};
+  if (!(resolution > 0.0 && resolution <= 0.1)) return OptionProblem{"resolution", "resolution must be in (0, 0.1]"};
+  if (std::optional<OptionProblem> param = PlannerParamsProblem(*this)) {
+    return OptionProblem{"params." + param->key, param->message};
   }
-  if (!(time_limit > 0.0 && time_limit <= 60.0)) return fail("time_limit", "time_limit must be in (0, 60] seconds");
-  if (!(resolution > 0.0 && resolution <= 0.1)) return fail("resolution", "resolution must be in (0, 0.1]");
-  return true;
+  return std::nullopt;
+}
+
+std::optional<OptionProblem> PlannerParamsProblem(const PlannerSettings& settings) {
+  if (settings.params.empty() || UnknownPlannerProblem(settings.planner)) return std::nullopt;
+  QuietOmpl();
+  // A one-joint space: the planner's parameter set is all that is asked of it.
+  ArmChain joint;
+  joint.joints.resize(1);
+  joint.joints[0].lower = 0.0;
+  joint.joints[0].upper = 1.0;
+  const ob::SpaceInformationPtr si = MakeSpace(joint);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  return ApplyParams(*MakePlanner(settings.planner, si, "planner settings"), settings);
 }
 
 const char* PlanStatusName(PlanStatus status) {
@@ -176,33 +207,13 @@ struct JointSpacePlanner::Impl {
     for (int i = 0; i < chain.dof(); ++i) q[i] = s->values[i];
     return q;
   }
-  // Sets the planner's parameters, refusing unknown names and values the planner rejects.
-  void Configure(ob::Planner& planner) const {
-    for (const auto& [name, value] : settings.params) {
-      if (!planner.params().hasParam(name)) {
-        std::string known;
-        for (const auto& [n, unused] : planner.params().getParams()) known += (known.empty() ? "" : ", ") + n;
-        throw InputError(source, "params." + name,
-                         "planner " + settings.planner + " has no parameter '" + name + "' (it has: " + known + ")");
-      }
-      bool set = false;
-      try {
-        set = planner.params().setParam(name, value);
-      } catch (const std::exception&) {  // OMPL throws when the text is no number
-      }
-      if (!set) {
-        throw InputError(source, "params." + name, "planner " + settings.planner + " refuses the value '" + value + "'");
-      }
-    }
-  }
 };
 
 JointSpacePlanner::JointSpacePlanner(ArmChain chain, StateValidity valid, PlannerSettings settings,
                                      const std::string& source)
     : impl_(std::make_unique<Impl>()) {
   QuietOmpl();
-  std::string error, field;
-  if (!settings.IsValid(&error, &field)) throw InputError(source, field, error);
+  if (std::optional<OptionProblem> problem = settings.Problem()) throw InputError(source, problem->key, problem->message);
   if (chain.dof() == 0) throw InputError(source, "arm", "the arm has no joints");
   impl_->chain = std::move(chain);
   impl_->valid = std::move(valid);
@@ -217,8 +228,6 @@ JointSpacePlanner::JointSpacePlanner(ArmChain chain, StateValidity valid, Planne
   impl_->si->setStateValidityChecker([impl](const ob::State* state) { return impl->Valid(state); });
   impl_->si->setStateValidityCheckingResolution(impl_->settings.resolution);
   impl_->si->setup();
-  // Refuse bad parameters now, not at the first removal.
-  impl_->Configure(*MakePlanner(impl_->settings.planner, impl_->si, source));
 }
 
 JointSpacePlanner::~JointSpacePlanner() = default;
@@ -258,7 +267,9 @@ PlanResult JointSpacePlanner::Plan(const Eigen::VectorXd& start, const Eigen::Ve
     auto problem = std::make_shared<ob::ProblemDefinition>(m.si);
     problem->setStartAndGoalStates(s, g);
     const ob::PlannerPtr planner = MakePlanner(m.settings.planner, m.si, m.source);
-    m.Configure(*planner);
+    if (const std::optional<OptionProblem> refused = ApplyParams(*planner, m.settings)) {  // checked when built
+      throw std::logic_error("planner parameter " + refused->key + ": " + refused->message);
+    }
     planner->setProblemDefinition(problem);
     planner->setup();
     const auto t0 = std::chrono::steady_clock::now();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/options.h"
 #include "env/motion/arm_chain.h"
 
 namespace rummage {
@@ -31,9 +32,17 @@ struct PlannerSettings {
   // resolution. 0.005 of the PR2 arm's box is about 0.04 rad.
   double resolution = 0.005;
   bool simplify = true;
-  // field (optional) gets the name of the offending setting.
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  // The first bad setting, keyed as this struct names it: "planner", "time_limit", "resolution", or
+  // "params.<name>" (PlannerParamsProblem). None: a JointSpacePlanner takes these settings.
+  std::optional<OptionProblem> Problem() const;
 };
+
+// Why `planner` names no planner (listing the known ones); none when it names one.
+std::optional<std::string> UnknownPlannerProblem(const std::string& planner);
+// The first of settings.params that the planner (a known one) does not declare, or whose value it refuses, keyed by
+// the parameter's name. OMPL's own parameter declarations decide, asked of the planner type alone: a planner
+// declares its parameters whatever it plans in, so no arm, URDF or validity check is needed.
+std::optional<OptionProblem> PlannerParamsProblem(const PlannerSettings& settings);
 
 // How a plan ended (OMPL's PlannerStatus, reduced to what a caller acts on).
 enum class PlanStatus { kSolved, kInvalidStart, kInvalidGoal, kTimeout };

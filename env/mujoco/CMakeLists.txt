@@ -10,7 +10,10 @@ rummage_library(mujoco
   mujoco_world.cc
   mujoco_world_options.cc
   mujoco_world_factory.cc
-  arm_removal.cc
+  scene_physics.cc
+  robot_rig.cc
+  scene_perception.cc
+  scripted_remover.cc
   container_frame.cc
   object_library.cc
   scene_mjcf.cc
@@ -18,6 +21,7 @@ rummage_library(mujoco
   manipulation/arm_model.cc
   manipulation/arm_collision.cc
   manipulation/arm_ik.cc
-  manipulation/arm_manipulator.cc)
+  manipulation/arm_manipulator.cc
+  manipulation/arm_remover.cc)
 target_link_libraries(rummage_mujoco PUBLIC rummage::env mujoco::mujoco rummage::motion
   PRIVATE OpenGL::EGL OpenGL::OpenGL fmt::fmt)

@@ -8,7 +8,6 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "env/motion/arm_chain.h"
-#include "env/motion/joint_space_planner.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/object_library.h"
@@ -63,18 +62,10 @@ MujocoWorldOptions ParseOptions(const JsonField& block, const std::string& suite
   options.arm.source = suite_path;
   MujocoWorldOptions::Fields().Read(block, &options);
   if (options.removal == RemovalStrategy::kPr2Arm) {
-    // The planner's parameters checked now against what it declares, not in the first trial.
-    try {
-      for (const std::string& side : options.ArmSides()) {
-        const ArmChain chain = ReadArmChain(options.robot_urdf, "torso_lift_link", side + "_gripper_tool_frame");
-        JointSpacePlanner(chain, [](const Eigen::VectorXd&) { return true; }, options.arm.planner, suite_path);
-      }
-    } catch (const InputError& e) {
-      if (e.source() != suite_path) throw;  // the URDF's own error names the URDF
-      const std::string prefix = suite_path + ": " + e.field() + ": ";
-      const std::string problem = std::string(e.what()).substr(std::min(prefix.size(), std::string(e.what()).size()));
-      const std::string key = e.field().rfind("params.", 0) == 0 ? "arm_planner_" + e.field() : "arm_" + e.field();
-      throw InputError(suite_path, block.path() + "." + key, problem);
+    // The robot has the arms, checked now rather than in the first trial (the URDF's errors name the URDF); the
+    // planner's settings were checked with the block's other keys.
+    for (const std::string& side : options.ArmSides()) {
+      ReadArmChain(options.robot_urdf, "torso_lift_link", side + "_gripper_tool_frame");
     }
   }
   return options;

@@ -6,6 +6,12 @@
 
 namespace rummage {
 
+const char* RemovalStrategyName(RemovalStrategy strategy) { return NameIn(kRemovalStrategyNames, strategy); }
+
+bool ParseRemovalStrategy(const std::string& name, RemovalStrategy* strategy) {
+  return ParseIn(kRemovalStrategyNames, name, strategy);
+}
+
 const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
   using O = MujocoWorldOptions;
   // A robot file named relative to the suite file, which must exist.
@@ -29,16 +35,12 @@ const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
   planner.bounds = "an OMPL geometric planner's name, lower case (`JointSpacePlanner::PlannerNames`)";
   planner.meaning = "pr2-arm: the planner of every arm path";
   planner.read = [](const JsonField& value, O& o) { o.arm.planner.planner = value.AsString(); };
-  planner.check = [](const O& o) -> std::optional<std::string> {
-    PlannerSettings settings;
-    settings.planner = o.arm.planner.planner;
-    std::string error;
-    return settings.IsValid(&error) ? std::nullopt : std::optional<std::string>(error);
-  };
+  planner.check = [](const O& o) { return UnknownPlannerProblem(o.arm.planner.planner); };
   planner.show = [](const O& o) { return "\"" + o.arm.planner.planner + "\""; };
   planner.outside = "no-such-planner";
+  static const std::string kParamsKey = "arm_planner_params";
   OptionList<O>::Field params;
-  params.key = "arm_planner_params";
+  params.key = kParamsKey;
   params.type = "object";
   params.bounds = "the planner's own parameters";
   params.meaning = "pr2-arm: OMPL parameter name -> value, checked against the planner's declared parameters";
@@ -97,6 +99,12 @@ const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
             return OptionProblem{"shelves_per_unit", "a ring layout has cupboards, not shelf units (shelves_per_unit 1)"};
           })
           .Rule([](const O& o) -> std::optional<OptionProblem> {
+            // Each parameter by its own key, checked against what OMPL's planner declares.
+            const std::optional<OptionProblem> param = PlannerParamsProblem(o.arm.planner);
+            if (!param) return std::nullopt;
+            return OptionProblem{kParamsKey + "." + param->key, param->message};
+          })
+          .Rule([](const O& o) -> std::optional<OptionProblem> {
             if (o.removal != RemovalStrategy::kPr2Arm || !o.robot_urdf.empty()) return std::nullopt;
             return OptionProblem{"removal", "pr2-arm removals need the robot (robot_urdf and robot_extras)"};
           });
@@ -108,8 +116,7 @@ std::optional<OptionProblem> MujocoWorldOptions::Problem() const {
   // Settings no suite sets (C++ callers only), named as the struct names them.
   if (!(max_range > 0.0)) return OptionProblem{"max_range", "max_range must be positive"};
   if (removal == RemovalStrategy::kPr2Arm) {
-    std::string error, field;
-    if (!arm.IsValid(&error, &field)) return OptionProblem{"arm." + field, error};
+    if (std::optional<OptionProblem> problem = arm.Problem()) return OptionProblem{"arm." + problem->key, problem->message};
   }
   return std::nullopt;
 }

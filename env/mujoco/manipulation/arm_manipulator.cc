@@ -34,28 +34,22 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-bool ArmOptions::IsValid(std::string* error, std::string* field) const {
-  const auto fail = [&](const char* name, const char* problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
-  };
-  if (side != "r" && side != "l") return fail("arm", "arm must be \"r\" or \"l\"");
-  if (!(max_acceleration > 0.0 && max_acceleration <= 100.0)) return fail("arm_acceleration", "arm_acceleration must be in (0, 100]");
-  if (!(clearance >= 0.0 && clearance <= 0.05)) return fail("clearance", "clearance must be in [0, 0.05] metres");
-  std::string planner_field;
-  if (!planner.IsValid(error, &planner_field)) {
-    if (field != nullptr) *field = planner_field;
-    return false;
+std::optional<OptionProblem> ArmOptions::Problem() const {
+  if (side != "r" && side != "l") return OptionProblem{"side", "side must be \"r\" or \"l\""};
+  if (!(max_acceleration > 0.0 && max_acceleration <= 100.0)) {
+    return OptionProblem{"max_acceleration", "max_acceleration must be in (0, 100]"};
   }
-  return true;
+  if (!(clearance >= 0.0 && clearance <= 0.05)) return OptionProblem{"clearance", "clearance must be in [0, 0.05] metres"};
+  if (std::optional<OptionProblem> problem = planner.Problem()) return OptionProblem{"planner." + problem->key, problem->message};
+  return std::nullopt;
 }
 
 namespace {
 
 const ArmOptions& Checked(const ArmOptions& options) {
-  std::string error, field;
-  if (!options.IsValid(&error, &field)) throw InputError(options.source, field, error);
+  if (std::optional<OptionProblem> problem = options.Problem()) {
+    throw InputError(options.source, problem->key, problem->message);
+  }
   return options;
 }
 

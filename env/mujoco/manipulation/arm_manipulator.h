@@ -32,7 +32,8 @@ struct ArmOptions {
   double max_acceleration = 2.0;
   double clearance = 0.005;     // metres kept between the moving arm (and what it holds) and everything else
   std::string source = "arm";   // where the options came from, for errors
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  // The first bad option, keyed as this struct names it ("side", "max_acceleration", "clearance", "planner.<key>").
+  std::optional<OptionProblem> Problem() const;
 };
 
 // Where the robot stands for a removal: base position and heading, torso height.

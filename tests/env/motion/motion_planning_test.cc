@@ -154,6 +154,33 @@ TEST(JointSpacePlannerTest, UnknownPlannersParametersAndValuesAreRefusedByName) 
   testing::ExpectInputError([] { JointSpacePlanner::PlannerParams("nope"); }, {"unknown planner 'nope'"});
 }
 
+TEST(JointSpacePlannerTest, SettingsAreCheckedWithoutAnArmAsThePlannerWouldCheckThem) {
+  // Every offered planner: the parameters it declares are taken, a name it does not declare is refused by that name.
+  for (const std::string& name : JointSpacePlanner::PlannerNames()) {
+    PlannerSettings s;
+    s.planner = name;
+    EXPECT_FALSE(s.Problem()) << name;
+    s.params = {{"no_such_parameter", "1"}};
+    const std::optional<OptionProblem> unknown = PlannerParamsProblem(s);
+    ASSERT_TRUE(unknown) << name;
+    EXPECT_EQ(unknown->key, "no_such_parameter");
+    ASSERT_TRUE(s.Problem());
+    EXPECT_EQ(s.Problem()->key, "params.no_such_parameter");
+  }
+  PlannerSettings s;
+  s.params = {{"range", "fast"}};
+  ASSERT_TRUE(PlannerParamsProblem(s));
+  EXPECT_NE(PlannerParamsProblem(s)->message.find("refuses the value 'fast'"), std::string::npos);
+  s.params = {{"range", "0.3"}};
+  EXPECT_FALSE(s.Problem());
+  s.planner = "nope";
+  EXPECT_FALSE(PlannerParamsProblem(s));  // an unknown planner is the planner's problem, named first
+  ASSERT_TRUE(s.Problem());
+  EXPECT_EQ(s.Problem()->key, "planner");
+  EXPECT_TRUE(UnknownPlannerProblem("nope"));
+  EXPECT_FALSE(UnknownPlannerProblem("rrtconnect"));
+}
+
 TEST(TrajectoryTest, RandomPathsStayWithinTheLimitsAndPassEveryWaypointAtRest) {
   Rng rng(5);
   for (int trial = 0; trial < 50; ++trial) {

@@ -387,13 +387,20 @@ TEST_F(ArmRemovalTest, BadArmOptionsAreRefusedByName) {
   ArmOptions options = Arm();
   options.source = "suite.json";
   options.side = "middle";
-  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "arm"});
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "side"});
   options.side = "r";
   options.planner.planner = "nope";
-  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "planner", "unknown planner 'nope'"});
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "planner.planner", "unknown planner 'nope'"});
   options.planner.planner = "rrtconnect";
+  options.planner.params = {{"nope", "1"}};
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); },
+                            {"suite.json", "planner.params.nope", "has no parameter 'nope'"});
+  options.planner.params = {{"range", "fast"}};
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); },
+                            {"suite.json", "planner.params.range", "refuses the value 'fast'"});
+  options.planner.params.clear();
   options.max_acceleration = -1;
-  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "arm_acceleration"});
+  testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "max_acceleration"});
   // A scene without the robot has no arm to bind.
   MujocoWorld bare(domain, KitchenCatalog(), KitchenObjects(), MujocoWorldOptions{});
   testing::ExpectInputError([&] { ArmManipulator(bare.model(), Arm()); }, {"link base_footprint", "not in the scene"});

@@ -1,0 +1,51 @@
+// The robot as the MuJoCo world poses it between removals: driving its base in front of a cupboard, tucking the
+// arms, raising the torso, and turning the head so that its camera looks into the cupboard (a Gauss-Newton solve of
+// pan and tilt), and what moving between such placements takes. Without a robot (no robot_urdf) each cupboard's
+// fixed camera looks and nothing moves.
+#pragma once
+
+#include <vector>
+
+#include "env/mujoco/mujoco_world_options.h"
+#include "env/mujoco/scene_physics.h"
+
+namespace rummage {
+
+// Where the robot's base, torso and head stand: the durations of its moves are worked out from these.
+struct RobotPlacement {
+  double x = 0.0, y = 0.0, yaw = 0.0, torso = 0.0, head_pan = 0.0, head_tilt = 0.0;
+};
+
+class RobotRig {
+ public:
+  // Throws InputError naming options.robot_extras when the robot has no camera options.robot_camera. Leaves the
+  // robot posed for the last container: the world resets the state after building its parts.
+  RobotRig(ScenePhysics& physics, const MujocoWorldOptions& options);
+
+  bool has_robot() const { return camera_ >= 0; }
+  // The camera that shows container c: the robot's head camera, or the fixed camera of c without a robot.
+  int ViewCamera(int c) const { return camera_ >= 0 ? camera_ : c; }
+  // The camera of the last pose (PoseToLookAt), where a picture is taken from; container 0's before any.
+  int PictureCamera() const { return last_camera_ >= 0 ? last_camera_ : ViewCamera(0); }
+
+  // Base in front of c's opening facing it (farther back for a shelf below the camera, so the board above does not
+  // hide its floor), arms tucked, torso raised to a high shelf's centre, head solved so the camera's optical axis
+  // meets c's interior centre. The pose depends on c alone. Returns the camera to render.
+  int PoseToLookAt(int c);
+
+  RobotPlacement PlacementNow() const;  // as the physics state has the robot
+  const RobotPlacement& LookPlacement(int c) const { return look_placements_[static_cast<size_t>(c)]; }
+  // Driving the base (kBaseSpeed, turning the short way at kBaseTurnSpeed), the torso, and the head (pan and tilt
+  // together) at the URDF's velocity limits, one after the other.
+  double TravelSeconds(const RobotPlacement& from, const RobotPlacement& to) const;
+
+ private:
+  ScenePhysics& physics_;
+  double stand_off_;
+  int camera_ = -1;       // the head camera, -1 without a robot
+  int last_camera_ = -1;  // of the last PoseToLookAt
+  double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;  // the URDF's velocity limits
+  std::vector<RobotPlacement> look_placements_;  // by container; empty without a robot
+};
+
+}  // namespace rummage
