@@ -75,8 +75,9 @@ void RegisterBenchCommand(CLI::App& app) {
     const PolicyRegistry registry = MakeRegistry(run_args->plugins);
     const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
     run_args->options.progress = !run_args->no_progress;
-    std::string error;
-    if (!run_args->options.IsValid(&error)) throw InputError("--threads", "", error);
+    if (const std::optional<OptionProblem> problem = run_args->options.Problem()) {
+      throw InputError(problem->key == "threads" ? "--threads" : "--output", "", problem->message);
+    }
     if (!run_args->shard.empty()) run_args->options.shard = ShardSpec::Parse(run_args->shard, "--shard");
     if (video->count() > 0) {  // given, even empty: an empty list is refused, not ignored
       run_args->options.observe =
@@ -141,8 +142,9 @@ void RegisterBenchCommand(CLI::App& app) {
     SlurmArgs& a = *slurm_args;
     const PolicyRegistry registry = MakeRegistry(a.options.plugins);
     LoadSuite(a.suite, registry, MakeWorldRegistry());  // a bad suite fails here, not on every node
-    std::string error, field;
-    if (!a.options.IsValid(&error, &field)) throw InputError("--" + field, "", error);
+    if (const std::optional<OptionProblem> problem = a.options.Problem()) {
+      throw InputError("--" + problem->key, "", problem->message);
+    }
     const auto absolute = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); };
     const std::string dir = absolute(a.dir), suite = absolute(a.suite);
     if (dir.find_first_of(" \t\n%'\"") != std::string::npos) {

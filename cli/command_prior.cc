@@ -1,4 +1,5 @@
 // rummage prior fit --catalog C --training T.json -o prior.json
+#include <algorithm>
 #include <iostream>
 
 #include "cli/command_common.h"
@@ -32,9 +33,11 @@ void RegisterPriorCommand(CLI::App& app) {
       ->capture_default_str();
   fit->add_flag("--json", args->json, "Print a JSON summary on stdout");
   fit->callback([args] {
-    std::string error;
-    if (!args->options.IsValid(&error)) {
-      throw InputError("--pseudo-count/--shrinkage-strength/--shrinkage-variance", "", error);
+    if (const std::optional<OptionProblem> problem = args->options.Problem()) {
+      // The flags are the suite keys with dashes (pseudo_count: --pseudo-count).
+      std::string flag = problem->key;
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      throw InputError("--" + flag, "", problem->message);
     }
     const Catalog catalog = Catalog::Load(args->catalog);
     if (catalog.size() < 2) throw InputError(args->catalog, "types", "a prior needs at least 2 object types");

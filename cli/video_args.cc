@@ -27,11 +27,11 @@ RecorderOptions VideoArgs::Options() const {
   if (!ParseRecorderCameras(cameras, &out.cameras)) {
     throw InputError("--video-camera", "", "must be head, overview or both (not '" + cameras + "')");
   }
-  std::string error, field;
-  if (!out.IsValid(&error, &field)) {
-    std::string flag = field == "look_hold_s" ? "look-hold" : field;
+  if (const std::optional<OptionProblem> problem = out.Problem()) {
+    // The flag is --video- and the field's name, as the flags above are named (look_hold_s: --video-look-hold).
+    std::string flag = problem->key == "look_hold_s" ? "look-hold" : problem->key;
     std::replace(flag.begin(), flag.end(), '_', '-');
-    throw InputError("--video-" + flag, "", error);
+    throw InputError("--video-" + flag, "", problem->message);
   }
   return out;
 }

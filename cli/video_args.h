@@ -1,4 +1,4 @@
-// The video flags `bench run --video` and `episode` share, checked by RecorderOptions::IsValid (the one place their
+// The video flags `bench run --video` and `episode` share, checked by RecorderOptions::Problem (the one place their
 // bounds are written), with errors naming the flag.
 #pragma once
 

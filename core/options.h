@@ -33,6 +33,13 @@ struct OptionProblem {
   std::string message;
 };
 
+// What every options struct's Problem() becomes where it is known where the options came from:
+// InputError(source, prefix + key, message), or nothing when there is no problem.
+inline void ThrowIfProblem(const std::optional<OptionProblem>& problem, const std::string& source,
+                           const std::string& prefix = "") {
+  if (problem) throw InputError(source, prefix + problem->key, problem->message);
+}
+
 // Where a number may lie: inclusive ends unless open; allow_zero admits 0 as well (a "0 = the default" value).
 struct Bounds {
   double min = -std::numeric_limits<double>::infinity();
@@ -189,9 +196,7 @@ class OptionList {
   // Throws InputError(source, prefix + key, message) naming the key of the first problem. prefix: the block's path
   // in its file with a trailing dot ("mujoco."), or "".
   void Check(const Options& options, const std::string& source, const std::string& prefix) const {
-    if (std::optional<OptionProblem> problem = Problem(options)) {
-      throw InputError(source, prefix + problem->key, problem->message);
-    }
+    ThrowIfProblem(Problem(options), source, prefix);
   }
 
   // Reads the keys block has into *options (a key neither in the list nor in `also` is refused by name), then

@@ -21,16 +21,9 @@ const OptionList<PriorFitOptions>& PriorFitOptions::Fields() {
   return list;
 }
 
-bool PriorFitOptions::IsValid(std::string* error) const {
-  const std::optional<OptionProblem> problem = Fields().Problem(*this);
-  if (problem) *error = problem->message;
-  return !problem;
-}
-
 CompositionPrior FitPrior(const std::vector<std::string>& types, const std::vector<TypeCounts>& containers,
                           const PriorFitOptions& options, const std::string& source) {
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError(source, "options", error);
+  ThrowIfProblem(options.Problem(), source, "options.");
   if (types.size() < 2) throw InputError(source, "types", "expected at least 2 object types");
   if (containers.size() < 2) {
     throw InputError(source, "", "expected at least 2 training containers, got " + std::to_string(containers.size()));

@@ -30,7 +30,7 @@ struct PriorFitOptions {
 
   // A suite's "prior_fit" block, each key named once.
   static const OptionList<PriorFitOptions>& Fields();
-  bool IsValid(std::string* error) const;  // Fields()' first problem
+  std::optional<OptionProblem> Problem() const { return Fields().Problem(*this); }
 };
 
 // types: the universe in order (last = reference). Throws InputError(source, field, ...) on fewer than two

@@ -32,23 +32,20 @@ std::string ArraySpec(const std::vector<int>& shards) {
 
 }  // namespace
 
-bool SlurmOptions::IsValid(std::string* error, std::string* field) const {
-  const auto fail = [&](const char* name, const std::string& problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
-  };
+std::optional<OptionProblem> SlurmOptions::Problem() const {
   if (shards < 1 || shards > ShardSpec::kMaxShards) {
-    return fail("shards", "shards must be in [1, " + std::to_string(ShardSpec::kMaxShards) + "]");
+    return OptionProblem{"shards", "shards must be in [1, " + std::to_string(ShardSpec::kMaxShards) + "]"};
   }
-  if (cpus_per_task < 1 || cpus_per_task > 256) return fail("cpus-per-task", "cpus per task must be in [1, 256]");
-  if (gpus_per_task < 0 || gpus_per_task > 16) return fail("gpus-per-task", "gpus per task must be in [0, 16]");
-  if (max_running < 0) return fail("max-running", "max running must be 0 (no limit) or more");
+  if (cpus_per_task < 1 || cpus_per_task > 256) return OptionProblem{"cpus-per-task", "cpus per task must be in [1, 256]"};
+  if (gpus_per_task < 0 || gpus_per_task > 16) return OptionProblem{"gpus-per-task", "gpus per task must be in [0, 16]"};
+  if (max_running < 0) return OptionProblem{"max-running", "max running must be 0 (no limit) or more"};
   // Written into #SBATCH lines: no spaces, quotes or newlines.
   static const std::regex kWord(R"([A-Za-z0-9_.,:+-]*)");
-  if (!std::regex_match(partition, kWord)) return fail("partition", "partition names letters, digits and _.,:+- only");
-  if (!std::regex_match(time, kWord)) return fail("time", "time is Slurm's format, e.g. 02:00:00 or 1-00:00:00");
-  return true;
+  if (!std::regex_match(partition, kWord)) {
+    return OptionProblem{"partition", "partition names letters, digits and _.,:+- only"};
+  }
+  if (!std::regex_match(time, kWord)) return OptionProblem{"time", "time is Slurm's format, e.g. 02:00:00 or 1-00:00:00"};
+  return std::nullopt;
 }
 
 std::vector<int> IncompleteShards(const std::string& dir, int shards) {

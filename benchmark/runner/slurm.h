@@ -3,8 +3,11 @@
 // the submission again submits only what is left, and those shards resume.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/options.h"
 
 namespace rummage {
 
@@ -17,7 +20,7 @@ struct SlurmOptions {
   int max_running = 0;        // the array's %K throttle; 0 = no limit
   std::vector<std::string> plugins;
   bool require_gpu = false;   // each shard's bench run --require-gpu
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  std::optional<OptionProblem> Problem() const;  // the first bad field, by its flag's name ("cpus-per-task")
 };
 
 // The shards of DIR that are not complete (every shard when DIR has none yet). Throws InputError if DIR holds the

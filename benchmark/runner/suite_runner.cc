@@ -81,15 +81,12 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
             {"compiler", __VERSION__}}}};
 }
 
-bool RunOptions::IsValid(std::string* error) const {
-  if (output_dir.empty()) {
-    *error = "an output directory is required";
-  } else if (threads < 0 || threads > kMaxThreads) {
-    *error = "threads must be in [0, " + std::to_string(kMaxThreads) + "] (0 = all cores)";
-  } else {
-    return true;
+std::optional<OptionProblem> RunOptions::Problem() const {
+  if (output_dir.empty()) return OptionProblem{"output_dir", "an output directory is required"};
+  if (threads < 0 || threads > kMaxThreads) {
+    return OptionProblem{"threads", "threads must be in [0, " + std::to_string(kMaxThreads) + "] (0 = all cores)"};
   }
-  return false;
+  return std::nullopt;
 }
 
 namespace {
@@ -180,8 +177,7 @@ size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const Run
 }  // namespace
 
 RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const RunOptions& options) {
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("run options", "", error);
+  ThrowIfProblem(options.Problem(), "run options");
   const auto start = std::chrono::steady_clock::now();
   const int threads = options.threads > 0 ? options.threads
                                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

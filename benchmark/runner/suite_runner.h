@@ -20,7 +20,7 @@ struct RunOptions {
   TrialObserverFactory observe;  // watches the trials it chooses (videos); empty = none
   std::optional<ShardSpec> shard;  // run only this shard, into output_dir/shard-K-of-N (benchmark/runner/shards.h)
   bool require_gpu = false;   // a rendered world rendering in software is an error (before anything is written)
-  bool IsValid(std::string* error) const;
+  std::optional<OptionProblem> Problem() const;  // keyed "output_dir" or "threads"
 };
 
 struct RunSummary {

@@ -13,19 +13,14 @@ bool ParseRecorderCameras(const std::string& name, RecorderCameras* cameras) {
   return ParseIn(kRecorderCameraNames, name, cameras);
 }
 
-bool RecorderOptions::IsValid(std::string* error, std::string* field) const {
-  if (!video.IsValid(error, field)) return false;
-  const auto fail = [&](const char* name, const char* problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
-  };
+std::optional<OptionProblem> RecorderOptions::Problem() const {
+  if (std::optional<OptionProblem> problem = video.Problem()) return problem;
   // Room for the camera views above the belief panel and its labels.
-  if (video.width < 64) return fail("width", "video frames must be at least 64 pixels wide");
-  if (video.height < 96) return fail("height", "video frames must be at least 96 pixels high");
-  if (!(look_hold_s >= 0.0 && look_hold_s <= 10.0)) return fail("look_hold_s", "look hold must be in [0, 10] s");
-  if (!(end_hold_s >= 0.0 && end_hold_s <= 10.0)) return fail("end_hold_s", "end hold must be in [0, 10] s");
-  return true;
+  if (video.width < 64) return OptionProblem{"width", "video frames must be at least 64 pixels wide"};
+  if (video.height < 96) return OptionProblem{"height", "video frames must be at least 96 pixels high"};
+  if (!(look_hold_s >= 0.0 && look_hold_s <= 10.0)) return OptionProblem{"look_hold_s", "look hold must be in [0, 10] s"};
+  if (!(end_hold_s >= 0.0 && end_hold_s <= 10.0)) return OptionProblem{"end_hold_s", "end hold must be in [0, 10] s"};
+  return std::nullopt;
 }
 
 namespace {
@@ -76,8 +71,7 @@ struct EpisodeRecorder::ContainerView {
 EpisodeRecorder::EpisodeRecorder(VideoScene& scene, const Catalog& catalog, const RecorderOptions& options,
                                  const std::string& path, std::function<std::string(const EpisodeResult&)> final_name)
     : scene_(scene), catalog_(catalog), options_(options), final_name_(std::move(final_name)) {
-  std::string error, field;
-  if (!options_.IsValid(&error, &field)) throw InputError(path, field, error);
+  ThrowIfProblem(options_.Problem(), path);
   canvas_ = std::make_unique<FrameCanvas>(scene.model(), options_.video.width, options_.video.height);
   writer_ = std::make_unique<VideoWriter>(path, options_.video);
 }

@@ -37,7 +37,7 @@ struct RecorderOptions {
   double look_hold_s = 0.5;  // how long each look is shown, in [0, 10]
   double end_hold_s = 1.0;   // how long the end is shown, in [0, 10]
   bool keep_strip = false;   // keep a half-size frame per step for Strip() (memory grows with the episode)
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  std::optional<OptionProblem> Problem() const;  // the first bad field, by its name here (video's by theirs)
 };
 
 // Where the frame's parts are (pixels, origin bottom left, as OpenGL draws).

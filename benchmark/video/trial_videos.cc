@@ -24,8 +24,7 @@ std::shared_ptr<const ObjectLibrary> ReplayObjects(const Suite& suite) {
 
 TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
                                      const RecorderOptions& options, const std::string& dir) {
-  std::string error, field;
-  if (!options.IsValid(&error, &field)) throw InputError("video options", field, error);
+  ThrowIfProblem(options.Problem(), "video options");
   const std::string folder = (std::filesystem::path(dir) / "videos").string();
   const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);  // shared by the trials' threads
   return [&suite, selection, options, folder, objects](const TrialKey& key, World& world,

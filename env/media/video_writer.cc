@@ -37,21 +37,20 @@ bool IsPreset(const std::string& p) {
 
 }  // namespace
 
-bool VideoOptions::IsValid(std::string* error, std::string* field) const {
-  const auto fail = [&](const char* name, const std::string& problem) {
-    *error = problem;
-    if (field != nullptr) *field = name;
-    return false;
-  };
-  if (width < 16 || width > 3840 || width % 2 != 0) return fail("width", "video width must be even, in [16, 3840]");
-  if (height < 16 || height > 2160 || height % 2 != 0) return fail("height", "video height must be even, in [16, 2160]");
-  if (fps < 1 || fps > 240) return fail("fps", "video frame rate must be in [1, 240] frames per second");
-  if (crf < 0 || crf > 51) return fail("crf", "video quality (crf) must be in [0, 51]");
-  if (codec != "auto" && codec != "h264" && codec != "mpeg4") {
-    return fail("codec", "video codec must be auto, h264 or mpeg4 (not '" + codec + "')");
+std::optional<OptionProblem> VideoOptions::Problem() const {
+  if (width < 16 || width > 3840 || width % 2 != 0) return OptionProblem{"width", "video width must be even, in [16, 3840]"};
+  if (height < 16 || height > 2160 || height % 2 != 0) {
+    return OptionProblem{"height", "video height must be even, in [16, 2160]"};
   }
-  if (!IsPreset(preset)) return fail("preset", "video preset must be one of ultrafast ... veryslow (not '" + preset + "')");
-  return true;
+  if (fps < 1 || fps > 240) return OptionProblem{"fps", "video frame rate must be in [1, 240] frames per second"};
+  if (crf < 0 || crf > 51) return OptionProblem{"crf", "video quality (crf) must be in [0, 51]"};
+  if (codec != "auto" && codec != "h264" && codec != "mpeg4") {
+    return OptionProblem{"codec", "video codec must be auto, h264 or mpeg4 (not '" + codec + "')"};
+  }
+  if (!IsPreset(preset)) {
+    return OptionProblem{"preset", "video preset must be one of ultrafast ... veryslow (not '" + preset + "')"};
+  }
+  return std::nullopt;
 }
 
 std::string PartialVideoPath(const std::string& path) {
@@ -80,8 +79,7 @@ struct VideoWriter::Ffmpeg {
 
 VideoWriter::VideoWriter(std::string path, const VideoOptions& options)
     : path_(std::move(path)), temporary_(PartialVideoPath(path_)), options_(options), ff_(std::make_unique<Ffmpeg>()) {
-  std::string error, field;
-  if (!options_.IsValid(&error, &field)) throw InputError(path_, field, error);
+  ThrowIfProblem(options_.Problem(), path_);
   // libx264 reports its settings and statistics on stderr at FFmpeg's default level, and FFmpeg its own lines
   // before ours: errors are ours to report, from the return codes (once per process, as the level is global).
   static std::once_flag quiet;

@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "core/options.h"
+
 namespace rummage {
 
 struct VideoOptions {
@@ -19,7 +21,7 @@ struct VideoOptions {
   std::string codec = "auto";
   std::string preset = "veryfast";  // libx264's speed/size trade-off (ultrafast ... veryslow)
   // field (optional) gets the offending option's name.
-  bool IsValid(std::string* error, std::string* field = nullptr) const;
+  std::optional<OptionProblem> Problem() const;  // the first bad field, by its name here
 };
 
 class VideoWriter {
