@@ -83,7 +83,7 @@ void RunSuiteTrial(const EpisodeArgs& args, const RecorderOptions& options) {
     return std::unique_ptr<EpisodeObserver>(new ObserverList({recorder.get()}));
   };
   const TrialRecord record = RunTrial(setup, TrialKey::FromIndex(suite, static_cast<size_t>(args.trial)), observe);
-  Report(args, *recorder, EpisodeStatusName(record.status), static_cast<int>(record.removals.size()));
+  Report(args, *recorder, EpisodeStatusName(record.episode.status), record.items_moved());
 }
 
 // A domain file searched by a named policy with its defaults, in the shelf world or the MuJoCo world.

@@ -145,19 +145,19 @@ LoadedResults LoadResults(const std::string& dir) {
     g.moved_by_domain[record.domain] = g.moved.back();
     g.found += record.found() ? 1 : 0;
     g.containers += record.containers_visited();
-    g.cost += record.cost;
-    g.decisions += static_cast<size_t>(record.decisions);
+    g.cost += record.episode.cost;
+    g.decisions += static_cast<size_t>(record.decisions());
     g.planning_ms += record.planning_ms_total();
     g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
     g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
-    g.motion_s.push_back(record.motion_s);
-    g.arm_planning_s += record.arm_planning_s;
-    g.removals += record.removals.size();
-    g.arm_refused_objects += record.arm_refused_objects;
-    for (const auto& [kind, count] : record.refusals_by_kind) {
+    g.motion_s.push_back(record.episode.motion_s);
+    g.arm_planning_s += record.episode.arm_planning_s;
+    g.removals += record.episode.removals.size();
+    g.arm_refused_objects += record.episode.arm_refused_objects;
+    for (const auto& [kind, count] : record.episode.refusals_by_kind) {
       if (ArmFailure(kind)) g.arm_failures[kind] += count;
     }
-    r.moving_robot |= record.motion_s > 0.0;
+    r.moving_robot |= record.episode.motion_s > 0.0;
     ++r.trials;
   }
   if (r.trials == 0) throw InputError(r.trials_path, "", "no trial records yet: run `rummage bench run` first");

@@ -187,28 +187,13 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   CalibrationRecorder calibration(domain, target.type, record);
   const std::unique_ptr<EpisodeObserver> watcher = observe ? observe(key, *trial_world.world, domain) : nullptr;
   ObserverList observers({&calibration, watcher.get()});
-  const EpisodeResult episode =
+  record.episode =
       RunEpisode(*trial_world.world, *policy, belief, SearchTask(target.type, &domain), rng, options, &observers);
-
-  record.status = episode.status;
-  record.status_detail = episode.detail;
-  record.looks = episode.looks;
-  record.cost = episode.cost;
-  record.decisions = static_cast<int>(episode.planning_ms.size());
-  record.refusals = episode.refusals;
-  record.refusals_by_kind = episode.refusals_by_kind;
-  record.arm_refused_objects = episode.arm_refused_objects;
-  record.max_disturbance_m = episode.max_disturbance_m;
-  record.sim_time = episode.sim_time;
-  record.motion_s = episode.motion_s;
-  record.arm_planning_s = episode.arm_planning_s;
-  record.physics_warnings = episode.physics_warnings;
   record.domain_redraws = trial_world.redraws;
-  for (const EpisodeResult::Removal& r : episode.removals) {
+  for (const EpisodeResult::Removal& r : record.episode.removals) {
     const DomainObject& o = domain.objects[static_cast<size_t>(r.object)];
-    record.removals.push_back({o.container, suite.catalog.type(static_cast<size_t>(o.type)).name});
+    record.removed_types.push_back(suite.catalog.type(static_cast<size_t>(o.type)).name);
   }
-  record.planning_ms = episode.planning_ms;
   return record;
 }
 

@@ -1,6 +1,7 @@
 #include "benchmark/runner/trial_record.h"
 
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "core/error.h"
@@ -18,54 +19,170 @@ std::map<std::string, int> Counts(const JsonField& field) {
   return counts;
 }
 
+// One key of the record: its place in the JSON (a dotted key lives in a nested object: "timing.planning_ms"), how
+// it is written, and how it is read into the record. A derived key (found, items_moved, ...) is written from what
+// it derives from; reading it checks that it agrees, once every stored key has been read (a written-only key has no
+// read, and may be missing).
+struct Field {
+  std::string key;
+  std::function<nlohmann::json(const TrialRecord&)> write;
+  std::function<void(const JsonField&, TrialRecord&)> read;
+  bool derived = false;
+};
+
+// Accessors are generic lambdas returning a reference (as OptionList's): [](auto& r) -> auto& { return r.seed; }.
+template <typename Get>
+Field Text(const char* key, Get get) {
+  return {key, [get](const TrialRecord& r) { return nlohmann::json(get(r)); },
+          [get](const JsonField& v, TrialRecord& r) { get(r) = v.AsString(); }};
+}
+template <typename Get>
+Field Count(const char* key, Get get) {
+  return {key, [get](const TrialRecord& r) { return nlohmann::json(get(r)); },
+          [get](const JsonField& v, TrialRecord& r) { get(r) = v.AsNonNegativeInt32(); }};
+}
+// Written to `scale` (1e6: a micrometre, a microsecond), so records compare equal across machines' last digits.
+template <typename Get>
+Field Real(const char* key, Get get, double scale) {
+  return {key, [get, scale](const TrialRecord& r) { return nlohmann::json(Round(get(r), scale)); },
+          [get](const JsonField& v, TrialRecord& r) { get(r) = v.AsFiniteDouble(); }};
+}
+template <typename Get>
+Field CountsByName(const char* key, Get get) {
+  return {key, [get](const TrialRecord& r) { return nlohmann::json(get(r)); },
+          [get](const JsonField& v, TrialRecord& r) { get(r) = Counts(v); }};
+}
+template <typename Value>
+Field Derived(const char* key, Value value, const char* disagrees) {
+  return {key, [value](const TrialRecord& r) { return nlohmann::json(value(r)); },
+          [value, disagrees](const JsonField& v, TrialRecord& r) {
+            if (v.value() != nlohmann::json(value(r))) v.Fail(std::string("disagrees with ") + disagrees);
+          },
+          true};
+}
+
+template <typename Value>
+Field WrittenOnly(const char* key, Value value) {
+  return {key, [value](const TrialRecord& r) { return nlohmann::json(value(r)); }, {}, true};
+}
+
+// Every key of a record, in the order a record is checked (the first bad one is reported).
+const std::vector<Field>& Fields() {
+  static const std::vector<Field> kFields = [] {
+    std::vector<Field> f;
+    f.push_back({"schema_version", [](const TrialRecord&) { return nlohmann::json(TrialRecord::kSchemaVersion); },
+                 [](const JsonField&, TrialRecord&) {}});  // checked before anything else (FromJson)
+    f.push_back({"trial", [](const TrialRecord& r) { return nlohmann::json(r.trial); },
+                 [](const JsonField& v, TrialRecord& r) { r.trial = static_cast<size_t>(v.AsNonNegativeInt()); }});
+    f.push_back(Text("policy", [](auto& r) -> auto& { return r.policy; }));
+    f.push_back(Text("policy_label", [](auto& r) -> auto& { return r.policy_label; }));
+    f.push_back(Text("target", [](auto& r) -> auto& { return r.target; }));
+    f.push_back(Text("target_label", [](auto& r) -> auto& { return r.target_label; }));
+    f.push_back(Count("domain", [](auto& r) -> auto& { return r.domain; }));
+    f.push_back({"seed", [](const TrialRecord& r) { return nlohmann::json(r.seed); },
+                 [](const JsonField& v, TrialRecord& r) { r.seed = v.AsUint64(); }});
+    f.push_back({"status", [](const TrialRecord& r) { return nlohmann::json(EpisodeStatusName(r.episode.status)); },
+                 [](const JsonField& v, TrialRecord& r) {
+                   const std::string status = v.AsString();
+                   if (!ParseEpisodeStatus(status, &r.episode.status)) v.Fail("unknown status '" + status + "'");
+                   if (r.episode.status == EpisodeStatus::kNotRun) v.Fail("a trial record of an episode that never ran");
+                 }});
+    f.push_back(Text("status_detail", [](auto& r) -> auto& { return r.episode.detail; }));
+    f.push_back(Count("looks", [](auto& r) -> auto& { return r.episode.looks; }));
+    f.push_back(Real("cost", [](auto& r) -> auto& { return r.episode.cost; }, 1e6));
+    f.push_back(Count("refusals", [](auto& r) -> auto& { return r.episode.refusals; }));
+    f.push_back(CountsByName("refusals_by_kind", [](auto& r) -> auto& { return r.episode.refusals_by_kind; }));
+    f.push_back(Count("arm_refused_objects", [](auto& r) -> auto& { return r.episode.arm_refused_objects; }));
+    f.push_back(Real("max_disturbance_m", [](auto& r) -> auto& { return r.episode.max_disturbance_m; }, 1e6));
+    f.push_back(Real("sim_time", [](auto& r) -> auto& { return r.episode.sim_time; }, 1e6));
+    f.push_back(Real("motion_s", [](auto& r) -> auto& { return r.episode.motion_s; }, 1e6));
+    f.push_back(Real("timing.arm_planning_s", [](auto& r) -> auto& { return r.episode.arm_planning_s; }, 1e6));
+    f.push_back(CountsByName("physics_warnings", [](auto& r) -> auto& { return r.episode.physics_warnings; }));
+    f.push_back({"domain_redraws", [](const TrialRecord& r) { return nlohmann::json(r.domain_redraws); },
+                 [](const JsonField& v, TrialRecord& r) { r.domain_redraws = static_cast<uint64_t>(v.AsNonNegativeInt()); }});
+    f.push_back({"removals",
+                 [](const TrialRecord& r) {
+                   nlohmann::json removals = nlohmann::json::array();
+                   for (size_t i = 0; i < r.episode.removals.size(); ++i) {
+                     removals.push_back({{"container", r.episode.removals[i].container},
+                                         {"type", i < r.removed_types.size() ? r.removed_types[i] : ""}});
+                   }
+                   return removals;
+                 },
+                 [](const JsonField& v, TrialRecord& r) {
+                   v.ExpectArray();
+                   for (size_t i = 0; i < v.Size(); ++i) {
+                     r.episode.removals.push_back({-1, v[i]["container"].AsNonNegativeInt32()});
+                     r.removed_types.push_back(v[i]["type"].AsString());
+                   }
+                 }});
+    f.push_back({"calibration.p",
+                 [](const TrialRecord& r) {
+                   std::vector<double> p;
+                   for (double v : r.calibration_p) p.push_back(Round(v, 1e4));
+                   return nlohmann::json(p);
+                 },
+                 [](const JsonField& v, TrialRecord& r) { r.calibration_p = v.AsFiniteDoubles(0); }});
+    f.push_back({"calibration.in", [](const TrialRecord& r) { return nlohmann::json(r.calibration_in); },
+                 [](const JsonField& v, TrialRecord& r) {
+                   v.ExpectArray();
+                   for (size_t i = 0; i < v.Size(); ++i) {
+                     const int64_t y = v[i].AsNonNegativeInt();
+                     if (y > 1) v[i].Fail("expected 0 or 1");
+                     r.calibration_in.push_back(static_cast<int>(y));
+                   }
+                 }});
+    f.push_back({"timing.planning_ms",
+                 [](const TrialRecord& r) {
+                   std::vector<double> ms;
+                   for (double v : r.episode.planning_ms) ms.push_back(Round(v, 1e3));
+                   return nlohmann::json(ms);
+                 },
+                 [](const JsonField& v, TrialRecord& r) { r.episode.planning_ms = v.AsFiniteDoubles(0); }});
+    // Derived keys must agree with what they are derived from (a hand-edited record would mislead the report).
+    f.push_back(Derived("found", [](const TrialRecord& r) { return r.found(); }, "status"));
+    f.push_back(Derived("items_moved", [](const TrialRecord& r) { return r.items_moved(); }, "removals"));
+    f.push_back(Derived("decisions", [](const TrialRecord& r) { return r.decisions(); }, "timing.planning_ms"));
+    // For people and scripts only, not read back (the record recomputes them). The total is of the unrounded times,
+    // so it could not be checked against the rounded ones written beside it.
+    f.push_back(WrittenOnly("containers_visited", [](const TrialRecord& r) { return r.containers_visited(); }));
+    f.push_back(WrittenOnly("timing.planning_ms_total", [](const TrialRecord& r) { return Round(r.planning_ms_total(), 1e3); }));
+    return f;
+  }();
+  return kFields;
+}
+
+// The parts of a dotted key: "timing.planning_ms" -> {"timing", "planning_ms"}.
+std::pair<std::string, std::string> Split(const std::string& key) {
+  const size_t dot = key.find('.');
+  return dot == std::string::npos ? std::pair{key, std::string()} : std::pair{key.substr(0, dot), key.substr(dot + 1)};
+}
+
 }  // namespace
 
 int TrialRecord::containers_visited() const {
   std::set<int> visited;
-  for (const Removal& r : removals) visited.insert(r.container);
+  for (const EpisodeResult::Removal& r : episode.removals) visited.insert(r.container);
   return static_cast<int>(visited.size());
 }
 
 double TrialRecord::planning_ms_total() const {
   double total = 0.0;
-  for (double ms : planning_ms) total += ms;
+  for (double ms : episode.planning_ms) total += ms;
   return total;
 }
 
 nlohmann::json TrialRecord::ToJson() const {
-  nlohmann::json removals_json = nlohmann::json::array();
-  for (const Removal& r : removals) removals_json.push_back({{"container", r.container}, {"type", r.type}});
-  std::vector<double> p, ms;
-  for (double v : calibration_p) p.push_back(Round(v, 1e4));
-  for (double v : planning_ms) ms.push_back(Round(v, 1e3));
-  return {{"schema_version", kSchemaVersion},
-          {"trial", trial},
-          {"policy", policy},
-          {"policy_label", policy_label},
-          {"target", target},
-          {"target_label", target_label},
-          {"domain", domain},
-          {"seed", seed},
-          {"found", found()},
-          {"status", EpisodeStatusName(status)},
-          {"status_detail", status_detail},
-          {"items_moved", items_moved()},
-          {"containers_visited", containers_visited()},
-          {"looks", looks},
-          {"cost", Round(cost, 1e6)},
-          {"decisions", decisions},
-          {"refusals", refusals},
-          {"refusals_by_kind", refusals_by_kind},
-          {"arm_refused_objects", arm_refused_objects},
-          {"max_disturbance_m", Round(max_disturbance_m, 1e6)},
-          {"sim_time", Round(sim_time, 1e6)},
-          {"motion_s", Round(motion_s, 1e6)},
-          {"physics_warnings", physics_warnings},
-          {"domain_redraws", domain_redraws},
-          {"removals", removals_json},
-          {"calibration", {{"p", p}, {"in", calibration_in}}},
-          {"timing", {{"planning_ms", ms}, {"planning_ms_total", Round(planning_ms_total(), 1e3)},
-                      {"arm_planning_s", Round(arm_planning_s, 1e6)}}}};
+  nlohmann::json json = nlohmann::json::object();
+  for (const Field& field : Fields()) {
+    const auto [outer, inner] = Split(field.key);
+    if (inner.empty()) {
+      json[outer] = field.write(*this);
+    } else {
+      json[outer][inner] = field.write(*this);
+    }
+  }
+  return json;
 }
 
 TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string& source, const std::string& field) {
@@ -80,49 +197,20 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
                                 std::to_string(kSchemaVersion));
   }
   TrialRecord r;
-  r.trial = static_cast<size_t>(root["trial"].AsNonNegativeInt());
-  r.policy = root["policy"].AsString();
-  r.policy_label = root["policy_label"].AsString();
-  r.target = root["target"].AsString();
-  r.target_label = root["target_label"].AsString();
-  r.domain = root["domain"].AsNonNegativeInt32();
-  r.seed = root["seed"].AsUint64();
-  const std::string status = root["status"].AsString();
-  if (!ParseEpisodeStatus(status, &r.status)) root["status"].Fail("unknown status '" + status + "'");
-  if (r.status == EpisodeStatus::kNotRun) root["status"].Fail("a trial record of an episode that never ran");
-  r.status_detail = root["status_detail"].AsString();
-  r.looks = root["looks"].AsNonNegativeInt32();
-  r.cost = root["cost"].AsFiniteDouble();
-  r.decisions = root["decisions"].AsNonNegativeInt32();
-  r.refusals = root["refusals"].AsNonNegativeInt32();
-  r.refusals_by_kind = Counts(root["refusals_by_kind"]);
-  r.arm_refused_objects = root["arm_refused_objects"].AsNonNegativeInt32();
-  r.max_disturbance_m = root["max_disturbance_m"].AsFiniteDouble();
-  r.sim_time = root["sim_time"].AsFiniteDouble();
-  r.motion_s = root["motion_s"].AsFiniteDouble();
-  r.arm_planning_s = root["timing"]["arm_planning_s"].AsFiniteDouble();
-  r.physics_warnings = Counts(root["physics_warnings"]);
-  r.domain_redraws = static_cast<uint64_t>(root["domain_redraws"].AsNonNegativeInt());
-  const JsonField removals = root["removals"];
-  removals.ExpectArray();
-  for (size_t i = 0; i < removals.Size(); ++i) {
-    r.removals.push_back({removals[i]["container"].AsNonNegativeInt32(), removals[i]["type"].AsString()});
+  const auto at = [&](const std::string& key) {
+    const auto [outer, inner] = Split(key);
+    return inner.empty() ? root[outer] : root[outer][inner];
+  };
+  for (const Field& f : Fields()) {
+    if (!f.derived) f.read(at(f.key), r);
   }
-  const JsonField calibration = root["calibration"];
-  const JsonField p = calibration["p"], in = calibration["in"];
-  r.calibration_p = p.AsFiniteDoubles(0);
-  in.ExpectArray();
-  for (size_t i = 0; i < in.Size(); ++i) {
-    const int64_t y = in[i].AsNonNegativeInt();
-    if (y > 1) in[i].Fail("expected 0 or 1");
-    r.calibration_in.push_back(static_cast<int>(y));
+  if (r.calibration_p.size() != r.calibration_in.size()) root["calibration"].Fail("p and in differ in length");
+  for (const Field& f : Fields()) {
+    if (f.derived && f.read) f.read(at(f.key), r);
   }
-  if (r.calibration_p.size() != r.calibration_in.size()) calibration.Fail("p and in differ in length");
-  r.planning_ms = root["timing"]["planning_ms"].AsFiniteDoubles(0);
-  // Derived fields must agree with what they are derived from (a hand-edited record would mislead the report).
-  if (root["found"].value() != nlohmann::json(r.found())) root["found"].Fail("disagrees with status");
-  if (root["items_moved"].AsNonNegativeInt() != r.items_moved()) root["items_moved"].Fail("disagrees with removals");
-  if (r.arm_refused_objects > r.refusals) root["arm_refused_objects"].Fail("more objects refused than refusals");
+  if (r.episode.arm_refused_objects > r.episode.refusals) {
+    root["arm_refused_objects"].Fail("more objects refused than refusals");
+  }
   return r;
 }
 

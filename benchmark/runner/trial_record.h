@@ -22,35 +22,22 @@ struct TrialRecord {
   std::string target, target_label;
   int domain = 0;
   uint64_t seed = 0;
-  EpisodeStatus status = EpisodeStatus::kNotRun;  // as EpisodeResult: nothing reads as found until it was
-  std::string status_detail;
-  int looks = 0;
-  double cost = 0.0;
-  int decisions = 0;
-  int refusals = 0;
-  std::map<std::string, int> refusals_by_kind;
-  int arm_refused_objects = 0;  // EpisodeResult::arm_refused_objects
-  double max_disturbance_m = 0.0;
-  double sim_time = 0.0;
-  double motion_s = 0.0;        // seconds the robot moved (worlds whose robot moves; 0 elsewhere)
-  double arm_planning_s = 0.0;  // wall-clock seconds of arm motion planning (timing)
-  std::map<std::string, int> physics_warnings;
+  // The episode's result as RunEpisode returned it: it starts as not_run, so nothing reads as found until it ran.
+  // Read back from a file, its removals have no object ids (a record names each removal's container and type).
+  EpisodeResult episode;
+  std::vector<std::string> removed_types;  // by removal (episode.removals' order): the object's true type
   uint64_t domain_redraws = 0;  // generated domains passed over because a target was in view at the start
-  struct Removal {
-    int container = -1;
-    std::string type;  // the object's true type
-  };
-  std::vector<Removal> removals;
   // At every decision, per container: the policy's P(target in c) and whether a target really was hidden there.
   std::vector<double> calibration_p;
   std::vector<int> calibration_in;
-  std::vector<double> planning_ms;  // per decision (timing)
 
-  bool found() const { return status == EpisodeStatus::kFound; }
-  int items_moved() const { return static_cast<int>(removals.size()); }
+  bool found() const { return episode.status == EpisodeStatus::kFound; }
+  int items_moved() const { return static_cast<int>(episode.removals.size()); }
+  int decisions() const { return static_cast<int>(episode.planning_ms.size()); }
   int containers_visited() const;
   double planning_ms_total() const;
 
+  // Written and read from one list of the record's keys (trial_record.cc), so a field is named once.
   nlohmann::json ToJson() const;
   // Throws InputError(source, field + ".<name>", ...) on a missing or mistyped field or another schema version.
   static TrialRecord FromJson(const nlohmann::json& json, const std::string& source, const std::string& field);

@@ -30,7 +30,7 @@ nlohmann::json Record(size_t trial) {
   record.trial = trial;
   record.policy = "systematic";
   record.target = "cup";
-  record.status = EpisodeStatus::kGaveUp;
+  record.episode.status = EpisodeStatus::kGaveUp;
   return record.ToJson();
 }
 
