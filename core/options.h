@@ -89,6 +89,7 @@ class OptionList {
     std::function<std::optional<std::string>(const Options&)> check;  // what is wrong, if anything
     std::function<std::string(const Options&)> show;                  // the value as the docs show a default
     nlohmann::json outside;  // for tests: a value this field refuses, when read or when checked
+    bool required = false;   // a block without it is refused (its default is never used)
   };
 
   // An int in bounds; unit (may be empty) words the error, e.g. "pixels".
@@ -169,6 +170,12 @@ class OptionList {
     return *this;
   }
 
+  // The field added last must be given (e.g. a suite's trials and seed).
+  OptionList& Required() {
+    fields_.back().required = true;
+    return *this;
+  }
+
   // A rule across fields (e.g. "robot_urdf and robot_extras go together"), checked after every field's own.
   OptionList& Rule(std::function<std::optional<OptionProblem>(const Options&)> rule) {
     rules_.push_back(std::move(rule));
@@ -206,7 +213,7 @@ class OptionList {
     keys.insert(keys.end(), also.begin(), also.end());
     block.ExpectOnlyKeys(keys);
     for (const Field& f : fields_) {
-      if (block.Has(f.key)) f.read(block[f.key], *options);
+      if (f.required || block.Has(f.key)) f.read(block[f.key], *options);  // a missing required key: "missing field"
     }
     Check(*options, block.source(), block.path().empty() ? "" : block.path() + ".");
   }
@@ -216,7 +223,8 @@ class OptionList {
     const Options defaults{};
     std::string table = "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
     for (const Field& f : fields_) {
-      table += "| `" + f.key + "` | " + f.type + " | " + (f.show ? "`" + f.show(defaults) + "`" : "") + " | " +
+      const std::string shown = f.required ? "required" : f.show ? "`" + f.show(defaults) + "`" : "";
+      table += "| `" + f.key + "` | " + f.type + " | " + shown + " | " +
                f.bounds + " | " + f.meaning + " |\n";
     }
     return table;

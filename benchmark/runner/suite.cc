@@ -18,14 +18,39 @@ uint64_t Fnv1a(const std::string& text, uint64_t hash = 1469598103934665603ULL) 
   return hash;
 }
 
-// A bounded integer field.
-int BoundedInt(const JsonField& field, int64_t lo, int64_t hi) {
-  const int64_t v = field.AsNonNegativeInt();
-  if (v < lo || v > hi) field.Fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(v);
+}  // namespace
+
+const OptionList<Suite>& Suite::TopLevelFields() {
+  OptionList<Suite>::Field seed;
+  seed.key = "seed";
+  seed.type = "integer";
+  seed.bounds = "[0, 2^64 - 1]";
+  seed.meaning = "the suite's seed: every domain, trial and world stream is drawn from it";
+  seed.read = [](const JsonField& value, Suite& s) { s.seed = value.AsUint64(); };
+  seed.show = [](const Suite& s) { return std::to_string(s.seed); };
+  seed.outside = -1;
+  static const OptionList<Suite> list =
+      OptionList<Suite>()
+          .Int("trials", [](auto& s) -> auto& { return s.trials; }, Bounds::Closed(1, 10000000), "",
+               "domains per target; every policy runs on the same domains")
+          .Required()
+          .Custom(std::move(seed))
+          .Required()
+          .Int("max_removals", [](auto& s) -> auto& { return s.max_removals; }, Bounds::Closed(1, 1000000), "",
+               "a trial that has not found the target after this many removals ends with status `budget`")
+          .Number("planning_budget_s", [](auto& s) -> auto& { return s.planning_budget_s; },
+                  Bounds::OpenClosed(0, std::numeric_limits<double>::infinity()), "seconds",
+                  "wall-clock seconds a decision should take at most (`inf`: unlimited), handed to policies as "
+                  "`SearchContext::planning_budget_s`; the runner measures, it does not interrupt");
+  return list;
 }
 
-}  // namespace
+const OptionList<Suite>& Suite::GeneratorFields() {
+  static const OptionList<Suite> list = OptionList<Suite>().Int(
+      "training_containers", [](auto& s) -> auto& { return s.training_containers; }, Bounds::Closed(2, 100000), "",
+      "example containers generated from the same model, to which the prior is fitted once per suite");
+  return list;
+}
 
 std::string Suite::Hash() const {
   return fmt::format("{:016x}", Fnv1a(world->DependencyText(), Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
@@ -37,11 +62,13 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
   suite.path = path;
   suite.json = ReadJsonFile(path);
   const JsonField root(suite.json, path);
-  std::vector<std::string> known = {"name",     "version", "description", "tags",   "world",
-                                    "catalog",  "generator", "prior_fit", "cost_model", "policies",
-                                    "targets",  "trials",  "seed",        "max_removals", "planning_budget_s"};
+  // The keys read here; the suite's numbers come from TopLevelFields (read last, their keys known from the start).
+  std::vector<std::string> known = {"name",      "version",    "description", "tags",    "world",  "catalog",
+                                    "generator", "prior_fit",  "cost_model",  "policies", "targets"};
   for (const WorldInfo& info : worlds.worlds()) known.push_back(info.name);  // each world's own options block
-  root.ExpectOnlyKeys(known);
+  std::vector<std::string> all = known;
+  for (const std::string& key : Suite::TopLevelFields().Keys()) all.push_back(key);
+  root.ExpectOnlyKeys(all);
   suite.name = root["name"].AsString();
   if (root.Has("tags")) {
     const JsonField tags = root["tags"];
@@ -75,10 +102,12 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
   const JsonField generator = root["generator"];
   const std::string generator_name = generator["name"].AsString();
   if (generator_name != "kitchen") generator["name"].Fail("unknown domain generator '" + generator_name + "' (known: kitchen)");
-  if (generator.Has("training_containers")) {
-    suite.training_containers = BoundedInt(generator["training_containers"], 2, 100000);
-  }
-  KitchenDomainOptions::Fields().Read(generator, &suite.generator, {"name", "training_containers"});
+  // Two lists share the block: the generator's own keys and the suite's training_containers.
+  std::vector<std::string> suite_keys = Suite::GeneratorFields().Keys(), generator_keys = KitchenDomainOptions::Fields().Keys();
+  suite_keys.push_back("name");
+  generator_keys.push_back("name");
+  KitchenDomainOptions::Fields().Read(generator, &suite.generator, suite_keys);
+  Suite::GeneratorFields().Read(generator, &suite, generator_keys);
 
   if (root.Has("prior_fit")) {
     PriorFitOptions::Fields().Read(root["prior_fit"], &suite.prior_fit);
@@ -122,10 +151,7 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
     }
     suite.targets.push_back(target);
   }
-  suite.trials = BoundedInt(root["trials"], 1, 10000000);
-  suite.seed = root["seed"].AsUint64();
-  if (root.Has("max_removals")) suite.max_removals = BoundedInt(root["max_removals"], 1, 1000000);
-  if (root.Has("planning_budget_s")) suite.planning_budget_s = root["planning_budget_s"].AsPositiveDouble();
+  Suite::TopLevelFields().Read(root, &suite, known);
   // A target that fits in no container can never be found: refuse the suite now, not in trial 1.
   const KitchenDomainGenerator check(suite.catalog, suite.generator, path);
   for (size_t i = 0; i < suite.targets.size(); ++i) {

@@ -48,6 +48,11 @@ struct Suite {
   int max_removals = 200;
   double planning_budget_s = std::numeric_limits<double>::infinity();
 
+  // The suite's own numbers, each named once: the top level's (trials, seed, max_removals, planning_budget_s) and
+  // the generator block's training_containers (beside KitchenDomainOptions' keys).
+  static const OptionList<Suite>& TopLevelFields();
+  static const OptionList<Suite>& GeneratorFields();
+
   // Identifies what the results depend on: the suite text, the catalog contents and the world's further files
   // (object assets, robot) (FNV-1a, hex).
   std::string Hash() const;

@@ -66,6 +66,20 @@ TEST(SuiteOptionsTest, EveryFieldOutOfBoundsIsRefusedByItsSuiteKey) {
   ExpectEveryFieldRefusedByItsKey(MujocoWorldOptions::Fields(), "mujoco", "mujoco");
   ExpectEveryFieldRefusedByItsKey(KitchenDomainOptions::Fields(), "shelf", "generator");
   ExpectEveryFieldRefusedByItsKey(PriorFitOptions::Fields(), "shelf", "prior_fit");
+  ExpectEveryFieldRefusedByItsKey(Suite::GeneratorFields(), "shelf", "generator");
+}
+
+TEST(SuiteOptionsTest, EveryTopLevelNumberOutOfBoundsOrMissingIsRefusedByItsKey) {
+  for (const auto& field : Suite::TopLevelFields().fields()) {
+    nlohmann::json suite = SuiteWith("shelf", "generator", nlohmann::json::object());
+    suite[field.key] = field.outside;
+    EXPECT_NE(LoadError(suite).find("options_suite.json: " + field.key + ": "), std::string::npos)
+        << field.key << " = " << field.outside.dump() << " gave: " << LoadError(suite);
+    suite.erase(field.key);
+    const std::string missing = LoadError(suite);
+    EXPECT_EQ(missing.find("options_suite.json: " + field.key + ": missing field") != std::string::npos, field.required)
+        << field.key << " left out gave: " << missing;
+  }
 }
 
 TEST(SuiteOptionsTest, RulesAcrossFieldsNameTheirKey) {
@@ -100,6 +114,8 @@ TEST(SuiteOptionsTest, TheFormatsDocumentShowsEachListsOwnTable) {
   expect_table("mujoco", MujocoWorldOptions::Fields().MarkdownTable());
   expect_table("generator", KitchenDomainOptions::Fields().MarkdownTable());
   expect_table("prior_fit", PriorFitOptions::Fields().MarkdownTable());
+  expect_table("suite", Suite::TopLevelFields().MarkdownTable());
+  expect_table("suite generator", Suite::GeneratorFields().MarkdownTable());
 }
 
 }  // namespace
