@@ -18,14 +18,13 @@ PosteriorOptions SamplerArgs::Options() const {
   options.num_samples = samples;
   options.burn_in = burn_in;
   options.thin = thin;
-  // The flag is named from the option its message starts with.
-  std::string error;
-  if (!options.IsValid(&error)) {
-    const std::string flag = error.rfind("num_samples", 0) == 0 ? "--samples"
-                             : error.rfind("burn_in", 0) == 0   ? "--burn-in"
-                             : error.rfind("thin", 0) == 0      ? "--thin"
-                                                                : "posterior options";
-    throw InputError(flag, "", error);
+  if (const std::optional<OptionProblem> problem = options.Problem()) {
+    // The flags that set these fields; the proposal's are not flags.
+    const std::string flag = problem->key == "num_samples" ? "--samples"
+                             : problem->key == "burn_in"   ? "--burn-in"
+                             : problem->key == "thin"      ? "--thin"
+                                                           : "posterior options";
+    throw InputError(flag, "", problem->message);
   }
   return options;
 }

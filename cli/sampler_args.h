@@ -1,5 +1,5 @@
 // The sampler flags `posterior` and `query` share (--samples, --burn-in, --thin, --seed), checked by
-// PosteriorOptions::IsValid (the one place their bounds are written), with errors naming the flag.
+// PosteriorOptions::Problem (the one place their bounds are written), with errors naming the flag.
 #pragma once
 
 #include <CLI/CLI.hpp>

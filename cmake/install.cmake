@@ -19,7 +19,7 @@ set(rummage_plugin_api_headers
   inference/catalog.h inference/composition_prior.h inference/container.h inference/container_belief.h
   inference/contents_estimate.h inference/occupancy_grid.h inference/packing.h inference/posterior_mode.h
   inference/posterior_sampler.h inference/unobserved_space.h inference/limits.h
-  core/box.h core/enum_names.h core/error.h core/registry.h core/json_io.h core/random.h)
+  core/box.h core/enum_names.h core/error.h core/option_problem.h core/registry.h core/json_io.h core/random.h)
 # tests/plugin_abi_test.cc hashes these headers against planners/plugin_abi.txt (a comma-separated list: a ";" would
 # split the compile definition).
 string(REPLACE ";" "," RUMMAGE_PLUGIN_API_HEADERS "${rummage_plugin_api_headers}")

@@ -48,7 +48,7 @@ class JsonField {
   double AsFiniteDouble() const;
   double AsPositiveDouble() const;
   int64_t AsNonNegativeInt() const;
-  int AsNonNegativeInt32() const;  // a non-negative integer that fits in an int (bounds: the options' IsValid)
+  int AsNonNegativeInt32() const;  // a non-negative integer that fits in an int (bounds: the options' Problem())
   uint64_t AsUint64() const;  // any non-negative integer up to 2^64 - 1 (seeds)
   std::vector<double> AsFiniteDoubles(size_t expected_size) const;  // expected_size 0 = any size
 

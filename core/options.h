@@ -23,22 +23,10 @@
 
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "core/option_problem.h"
 #include "core/json_io.h"
 
 namespace rummage {
-
-// A bad value: the key as a file spells it, and what is wrong with it.
-struct OptionProblem {
-  std::string key;
-  std::string message;
-};
-
-// What every options struct's Problem() becomes where it is known where the options came from:
-// InputError(source, prefix + key, message), or nothing when there is no problem.
-inline void ThrowIfProblem(const std::optional<OptionProblem>& problem, const std::string& source,
-                           const std::string& prefix = "") {
-  if (problem) throw InputError(source, prefix + problem->key, problem->message);
-}
 
 // Where a number may lie: inclusive ends unless open; allow_zero admits 0 as well (a "0 = the default" value).
 struct Bounds {

@@ -8,43 +8,37 @@
 namespace rummage {
 namespace {
 
-constexpr int kMaxCellsPerAxis = 1 << 30;  // far beyond IsValid's limits, far below INT_MAX
+constexpr int kMaxCellsPerAxis = 1 << 30;  // far beyond Problem()'s limits, far below INT_MAX
 
 }  // namespace
 
 std::array<int, 3> ContainerGeometry::Cells() const {
   std::array<int, 3> cells{};
   for (int k = 0; k < 3; ++k) {
-    // Saturated: a size of 1e54 metres would overflow an int (undefined), and IsValid refuses it as too many cells.
+    // Saturated: a size of 1e54 metres would overflow an int (undefined), and Problem() refuses it as too many cells.
     const double n = std::floor(interior[k] / resolution + 1e-6);
     cells[k] = !(n >= 0.0) ? 0 : n >= kMaxCellsPerAxis ? kMaxCellsPerAxis : static_cast<int>(n);
   }
   return cells;
 }
 
-bool ContainerGeometry::IsValid(std::string* error) const {
+std::optional<OptionProblem> ContainerGeometry::Problem() const {
   for (int k = 0; k < 3; ++k) {
     if (!(interior[k] > 0.0) || !std::isfinite(interior[k])) {
-      *error = "interior sizes must be positive finite numbers of metres";
-      return false;
+      return OptionProblem{"interior", "interior sizes must be positive finite numbers of metres"};
     }
   }
   if (!(resolution >= 0.001 && resolution <= 0.5)) {
-    *error = "resolution must be in [0.001, 0.5] metres";
-    return false;
+    return OptionProblem{"resolution", "resolution must be in [0.001, 0.5] metres"};
   }
   const std::array<int, 3> cells = Cells();
   for (int k = 0; k < 3; ++k) {
-    if (cells[k] < 1) {
-      *error = "interior is smaller than one cell of the resolution";
-      return false;
-    }
+    if (cells[k] < 1) return OptionProblem{"interior", "interior is smaller than one cell of the resolution"};
   }
   if (cells[0] > 512 || cells[1] > 1024 || cells[2] > 1024) {
-    *error = "too many cells (at most 512 across, 1024 deep and 1024 high): use a coarser resolution";
-    return false;
+    return OptionProblem{"interior", "too many cells (at most 512 across, 1024 deep and 1024 high): use a coarser resolution"};
   }
-  return true;
+  return std::nullopt;
 }
 
 namespace {
@@ -79,8 +73,7 @@ ContainerDescription ContainerDescription::FromJson(const JsonField& root) {
       resolution.Fail("expected a resolution in [0.001, 0.5] metres");
     }
   }
-  std::string error;
-  if (!description.geometry.IsValid(&error)) interior.Fail(error);
+  if (const std::optional<OptionProblem> problem = description.geometry.Problem()) interior.Fail(problem->message);
   for (const char* key : {"known_free", "known_occupied"}) {
     if (!root.Has(key)) continue;
     const JsonField list = root[key];

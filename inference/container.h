@@ -1,14 +1,15 @@
 // A container's interior as the inference core sees it: a box with a front opening, discretised into cells.
 #pragma once
 
-#include "core/json_io.h"
-
 #include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/box.h"
+#include "core/json_io.h"
+#include "core/option_problem.h"
 
 namespace rummage {
 
@@ -22,7 +23,8 @@ struct ContainerGeometry {
   // Cells per axis: floor(interior / resolution), so partial cells at the far walls are never used.
   std::array<int, 3> Cells() const;
   Box3 InteriorBox() const { return Box3{{0.0, 0.0, 0.0}, interior}; }
-  bool IsValid(std::string* error) const;
+  // The first bad field ("interior" or "resolution"); none when a map of this container can be made.
+  std::optional<OptionProblem> Problem() const;
 };
 
 // A container description with optional known space, as read from a container file (docs/formats.md).

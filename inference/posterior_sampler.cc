@@ -10,21 +10,17 @@
 
 namespace rummage {
 
-bool PosteriorOptions::IsValid(std::string* error) const {
-  if (num_samples < 1) {
-    *error = "num_samples must be at least 1";
-  } else if (burn_in < 0) {
-    *error = "burn_in must be non-negative";
-  } else if (thin < 1) {
-    *error = "thin must be at least 1";
-  } else if (proposal_dof < 2 || proposal_dof > 64 || proposal_dof % 2 != 0) {
-    *error = "proposal_dof must be an even integer in [2, 64]";
-  } else if (!(proposal_scale > 0.0 && proposal_scale <= 100.0)) {
-    *error = "proposal_scale must be in (0, 100]";
-  } else {
-    return true;
+std::optional<OptionProblem> PosteriorOptions::Problem() const {
+  if (num_samples < 1) return OptionProblem{"num_samples", "num_samples must be at least 1"};
+  if (burn_in < 0) return OptionProblem{"burn_in", "burn_in must be non-negative"};
+  if (thin < 1) return OptionProblem{"thin", "thin must be at least 1"};
+  if (proposal_dof < 2 || proposal_dof > 64 || proposal_dof % 2 != 0) {
+    return OptionProblem{"proposal_dof", "proposal_dof must be an even integer in [2, 64]"};
   }
-  return false;
+  if (!(proposal_scale > 0.0 && proposal_scale <= 100.0)) {
+    return OptionProblem{"proposal_scale", "proposal_scale must be in (0, 100]"};
+  }
+  return std::nullopt;
 }
 
 Eigen::VectorXd PosteriorSamples::Mean() const {
@@ -48,8 +44,7 @@ double PosteriorSamples::Quantile(int type, double p) const {
 
 PosteriorSampler::PosteriorSampler(const CompositionPrior& prior, const PosteriorOptions& options)
     : prior_(prior), options_(options) {
-  std::string error;
-  if (!options_.IsValid(&error)) throw InputError("options", "posterior", error);
+  ThrowIfProblem(options_.Problem(), "posterior options");
   const int d = prior_.dim();
   prior_cholesky_inverse_ = prior_.sigma_cholesky().triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));
 }

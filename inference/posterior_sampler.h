@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_problem.h"
 #include "core/random.h"
 #include "inference/composition_prior.h"
 #include "inference/posterior_mode.h"
@@ -26,7 +27,8 @@ struct PosteriorOptions {
   // Compute the effective sample size of the kept samples (O(samples x lags) work; search loops can skip it).
   bool compute_ess = true;
 
-  bool IsValid(std::string* error) const;
+  // The first bad field, by its name here ("num_samples", "burn_in", "thin", "proposal_dof", "proposal_scale").
+  std::optional<OptionProblem> Problem() const;
 };
 
 // Kept posterior samples of theta plus chain diagnostics.

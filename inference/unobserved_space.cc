@@ -10,8 +10,9 @@
 namespace rummage {
 
 UnobservedSpace::UnobservedSpace(const ContainerGeometry& geometry) : geometry_(geometry) {
-  std::string error;
-  if (!geometry_.IsValid(&error)) throw InputError(geometry_.name, "interior", error);
+  if (const std::optional<OptionProblem> problem = geometry_.Problem()) {
+    throw InputError(geometry_.name, "interior", problem->message);  // the geometry as a whole: sizes and resolution
+  }
   cells_ = geometry_.Cells();
   tree_ = std::make_unique<octomap::OcTree>(geometry_.resolution);
 }

@@ -28,19 +28,15 @@ bool ParseEpisodeStatus(const std::string& name, EpisodeStatus* status) {
   return ParseIn(kEpisodeStatusNames, name, status);
 }
 
-bool EpisodeOptions::IsValid(std::string* error) const {
-  if (max_removals < 1) {
-    *error = "max_removals must be at least 1";
-  } else if (!(planning_budget_s > 0.0)) {
-    *error = "planning_budget_s must be positive";
-  } else {
-    return true;
-  }
-  return false;
+std::optional<OptionProblem> EpisodeOptions::Problem() const {
+  if (max_removals < 1) return OptionProblem{"max_removals", "max_removals must be at least 1"};
+  if (!(planning_budget_s > 0.0)) return OptionProblem{"planning_budget_s", "planning_budget_s must be positive"};
+  return std::nullopt;
 }
 
 EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, const SearchTask& task, Rng& rng,
                          const EpisodeOptions& options, EpisodeObserver* observer) {
+  ThrowIfProblem(options.Problem(), "episode options");
   EpisodeObserver silent;
   EpisodeObserver& watch = observer != nullptr ? *observer : silent;
   const FrameListenerGuard frames(world, &watch);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/enum_names.h"
+#include "core/option_problem.h"
 #include "core/random.h"
 #include "env/search_task.h"
 #include "env/world.h"
@@ -47,7 +48,7 @@ struct EpisodeOptions {
   int max_removals = 200;  // >= 1
   double planning_budget_s = std::numeric_limits<double>::infinity();  // per decision, > 0; see SearchContext
   const Domain* ground_truth = nullptr;  // handed to policies that need_ground_truth(), never to others
-  bool IsValid(std::string* error) const;
+  std::optional<OptionProblem> Problem() const;  // the first bad field ("max_removals", "planning_budget_s")
 };
 
 struct EpisodeResult {
@@ -78,7 +79,8 @@ struct EpisodeResult {
 constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
 
 // The world must be freshly Reset and the belief new. observer may be nullptr. A policy that throws ends its episode
-// as kPolicyFailure; only what the world throws leaves RunEpisode.
+// as kPolicyFailure; only bad options (InputError naming "episode options" and the field) and what the world throws
+// leave RunEpisode.
 EpisodeResult RunEpisode(World& world, Policy& policy, SearchBelief& belief, const SearchTask& task, Rng& rng,
                          const EpisodeOptions& options, EpisodeObserver* observer = nullptr);
 

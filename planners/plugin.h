@@ -17,9 +17,11 @@
 // 3: Observation and StepInfo gained fields and SearchBelief lost a method (after 2 without a bump); EpisodeStatus
 //    starts with kNotRun (every other value moved up one); enums' name tables (core/enum_names.h); RenderingInfo
 //    and WorldFactory::Rendering.
+// 4: the options structs plugins see (PosteriorOptions, ContainerGeometry, EpisodeOptions) report Problem() as an
+//    OptionProblem (core/option_problem.h) instead of IsValid(std::string*).
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
-#define RUMMAGE_PLUGIN_ABI_VERSION 3
+#define RUMMAGE_PLUGIN_ABI_VERSION 4
 
 namespace rummage {
 

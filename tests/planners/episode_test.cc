@@ -169,6 +169,17 @@ TEST(EpisodeTest, TheBudgetStopsAnEpisode) {
   EXPECT_EQ(run.result.removals.size(), 1u);
 }
 
+TEST(EpisodeTest, BadOptionsAreRefusedByTheirFieldBeforeAnythingHappens) {
+  ScriptedPolicy policy({});
+  testing::ExpectInputError([&] { RunScripted(policy, CupBehindCarton(), 0); },
+                            {"episode options", "max_removals", "at least 1"});
+  EpisodeOptions options;
+  options.planning_budget_s = 0.0;
+  ASSERT_TRUE(options.Problem());
+  EXPECT_EQ(options.Problem()->key, "planning_budget_s");
+  EXPECT_FALSE(EpisodeOptions{}.Problem());
+}
+
 TEST(EpisodeTest, RefusalsInARowEndTheEpisodeAsAPolicyError) {
   ScriptedPolicy policy(std::vector<Decision>(kMaxRefusals + 5, Decision::Act(Action::Remove(99))));
   const Outcome run = RunScripted(policy, CupBehindCarton());
