@@ -1,7 +1,6 @@
-// Records an episode as an MP4 video (an EpisodeObserver): camera views of the scene above a belief panel drawn as
-// in the paper's Fig. 6, one column per container with a bar of the policy's P(target in c) (the chosen container
-// highlighted) and a top view of the belief (unobserved space grey, observed-free space light, detected objects as
-// their footprints in their catalog colours), and text saying what the robot does.
+// Records an episode as an MP4 video (an EpisodeObserver): camera views of the scene above the belief panel
+// (belief_panel.h), and text saying what the robot does. Its parts: the panel, the clock that says which frames are
+// due (frame_clock.h), and the strip of kept frames (strip_builder.h).
 //
 // Time: a frame every 1/fps of episode time. Physics frames advance it by the simulated time they cover, so a
 // removal's motion is visible; a kinematic replay advances it while it animates a removal; a look takes no
@@ -14,9 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "benchmark/video/belief_panel.h"
 #include "benchmark/video/frame_canvas.h"
+#include "benchmark/video/frame_clock.h"
+#include "benchmark/video/strip_builder.h"
 #include "benchmark/video/video_scene.h"
-#include "core/enum_names.h"
 #include "env/media/png_image.h"
 #include "env/media/video_writer.h"
 #include "inference/catalog.h"
@@ -24,12 +25,6 @@
 #include "planners/episode_observer.h"
 
 namespace rummage {
-
-enum class RecorderCameras { kHead, kOverview, kBoth };
-constexpr EnumName<RecorderCameras> kRecorderCameraNames[] = {
-    {RecorderCameras::kHead, "head"}, {RecorderCameras::kOverview, "overview"}, {RecorderCameras::kBoth, "both"}};
-// "head", "overview", "both"; false for another name.
-bool ParseRecorderCameras(const std::string& name, RecorderCameras* cameras);
 
 struct RecorderOptions {
   VideoOptions video;  // the whole frame's size, frame rate and quality
@@ -39,24 +34,6 @@ struct RecorderOptions {
   bool keep_strip = false;   // keep a half-size frame per step for Strip() (memory grows with the episode)
   std::optional<OptionProblem> Problem() const;  // the first bad field, by its name here (video's by theirs)
 };
-
-// Where the frame's parts are (pixels, origin bottom left, as OpenGL draws).
-struct RecorderLayout {
-  std::vector<mjrRect> views;   // one or two camera views, left to right
-  mjrRect panel{};              // the belief panel under the views
-  std::vector<mjrRect> bars;    // container c's bar slot: P = 1 fills it, from its bottom
-  std::vector<mjrRect> maps;    // container c's top view (x across, depth upwards, the opening at the bottom)
-  std::vector<mjrRect> columns; // container c's column (the highlight frames it)
-  std::vector<mjrRect> labels;  // where container c's P is written, under its bar and map
-  // text_height: the labels' font height in pixels (FrameCanvas::text_height()); each column keeps room for one.
-  static RecorderLayout Make(int width, int height, RecorderCameras cameras,
-                             const std::vector<ContainerGeometry>& containers, int text_height);
-};
-
-// The panel's colours.
-constexpr Rgb kBarColour{0.25f, 0.60f, 1.00f}, kChosenBarColour{1.00f, 0.60f, 0.10f};
-constexpr Rgb kPanelColour{0.10f, 0.10f, 0.12f}, kBarSlotColour{0.22f, 0.22f, 0.25f};
-constexpr Rgb kUnobservedColour{0.45f, 0.45f, 0.45f}, kObservedFreeColour{0.88f, 0.88f, 0.85f};
 
 class EpisodeRecorder final : public EpisodeObserver {
  public:
@@ -91,33 +68,28 @@ class EpisodeRecorder final : public EpisodeObserver {
   size_t kept_frames() const { return strip_.size(); }
 
  private:
-  struct ContainerView;  // a container's top view and its P, as last drawn
   void Advance(double seconds);
   void EmitDue();
   void Render();
-  void KeepForStrip();  // a half-size copy of the last rendered frame
-  void DrawPanel();
-  void UpdateMap(SearchBelief& belief, int c);
-  std::string ContainerName(int c) const;
+  void KeepForStrip();  // a half-size copy of the frame as the episode stands now
 
   std::unique_ptr<VideoScene> owned_scene_;
   VideoScene& scene_;
-  const Catalog& catalog_;
   RecorderOptions options_;
   std::function<std::string(const EpisodeResult&)> final_name_;
   std::unique_ptr<FrameCanvas> canvas_;
   std::unique_ptr<VideoWriter> writer_;
   std::function<void(const std::vector<uint8_t>&)> frame_hook_;
   RecorderLayout layout_;
+  BeliefPanel panel_;
+  FrameClock clock_;
+  StripBuilder strip_;
+  const Catalog& catalog_;
   mjvCamera overview_{};
-  std::vector<ContainerView> containers_;
-  std::vector<ContainerGeometry> geometry_;
   SearchBelief* belief_ = nullptr;  // the episode's, from its start to its end
-  double clock_ = 0.0, last_sim_time_ = 0.0;
   bool dirty_ = true, started_ = false;
-  int looks_ = 0, moved_ = 0, chosen_ = -1, view_container_ = 0;
+  int looks_ = 0, moved_ = 0, view_container_ = 0;
   std::string action_text_, end_text_;
-  std::vector<RgbImage> strip_;
 };
 
 }  // namespace rummage

@@ -10,6 +10,7 @@ rummage_test_program(rummage_benchmark_tests
   paper_suite_test.cc
   cups_cans_demo_test.cc
   pr2_demo_test.cc
+  video_parts_test.cc
   video_decode.cc
   video_test.cc)
 target_link_libraries(rummage_benchmark_tests PRIVATE rummage::bench_runner rummage::reports rummage::video
