@@ -78,40 +78,47 @@ void ArmCollisionChecker::Focus(double beyond) {
     geom_contype_[static_cast<size_t>(g)] = geom_conaffinity_[static_cast<size_t>(g)] = 0;
     ++focused_out_;
   }
-  Release();  // the focused bits into the copy, and any hold ended
+  ApplyBits();
 }
 
 void ArmCollisionChecker::SyncScene(const mjData* world) {
   std::copy(world->qpos, world->qpos + model_->nq, data_->qpos);
-  if (held_body_ >= 0) PlaceHeld();
+  if (contacts_.held >= 0) PlaceHeld();
 }
 
-void ArmCollisionChecker::Hold(int body, const mjData* world) {
-  Release();
+void ArmCollisionChecker::Expect(const CheckContacts& contacts) {
+  if (contacts_.held >= 0) moving_body_[static_cast<size_t>(contacts_.held)] = 0;
+  contacts_ = contacts;
+  held_qpos_ = -1;
   mjModel* m = model_.get();
-  const int joint = m->body_jntadr[body];
-  if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE) return;  // only free bodies can be carried
-  held_body_ = body;
-  held_qpos_ = m->jnt_qposadr[joint];
-  // Its pose in the tool's frame, as it stands in the world now.
-  const ToolPose tool = ToolPoseIn(world, arm_);
-  held_pos_ = tool.rotation.transpose() * (Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * body) - tool.position);
-  double inverse[4];
-  mju_negQuat(inverse, world->xquat + 4 * arm_.tool_body);
-  mju_mulQuat(held_quat_.data(), inverse, world->xquat + 4 * body);
+  const int joint = contacts_.held >= 0 ? m->body_jntadr[contacts_.held] : -1;
+  if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE) {
+    contacts_.held = -1;  // only free bodies can be carried
+  } else {
+    held_qpos_ = m->jnt_qposadr[joint];
+    // Its pose in the tool's frame, as both stand in the scratch data now.
+    mj_kinematics(m, data_.get());
+    const ToolPose tool = ToolPoseIn(data_.get(), arm_);
+    const int body = contacts_.held;
+    held_pos_ = tool.rotation.transpose() * (Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * body) - tool.position);
+    double inverse[4];
+    mju_negQuat(inverse, data_->xquat + 4 * arm_.tool_body);
+    mju_mulQuat(held_quat_.data(), inverse, data_->xquat + 4 * body);
+    moving_body_[static_cast<size_t>(body)] = 1;
+  }
+  ApplyBits();
+}
+
+void ArmCollisionChecker::ApplyBits() {
+  std::copy(geom_contype_.begin(), geom_contype_.end(), model_->geom_contype);
+  std::copy(geom_conaffinity_.begin(), geom_conaffinity_.end(), model_->geom_conaffinity);
+  if (contacts_.held < 0) return;
+  mjModel* m = model_.get();
   for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] != body) continue;
+    if (m->geom_bodyid[g] != contacts_.held) continue;
     m->geom_contype[g] = kHitsWorld | kHitsRobot;
     m->geom_conaffinity[g] = 0;
   }
-  moving_body_[static_cast<size_t>(body)] = 1;
-}
-
-void ArmCollisionChecker::Release() {
-  if (held_body_ >= 0) moving_body_[static_cast<size_t>(held_body_)] = 0;
-  held_body_ = held_qpos_ = -1;
-  std::copy(geom_contype_.begin(), geom_contype_.end(), model_->geom_contype);
-  std::copy(geom_conaffinity_.begin(), geom_conaffinity_.end(), model_->geom_conaffinity);
 }
 
 void ArmCollisionChecker::PlaceHeld() {
@@ -124,17 +131,17 @@ void ArmCollisionChecker::PlaceHeld() {
 bool ArmCollisionChecker::Valid(const Eigen::VectorXd& q) {
   ++checks_;
   arm_.Set(data_.get(), q);
-  if (held_body_ >= 0) PlaceHeld();
+  if (contacts_.held >= 0) PlaceHeld();
   mj_kinematics(model_.get(), data_.get());
   mj_collision(model_.get(), data_.get());
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     const int b1 = model_->geom_bodyid[c.geom1], b2 = model_->geom_bodyid[c.geom2];
-    if ((b1 == touched_body_ || b2 == touched_body_) && c.dist > -kTouchPenetration) continue;
+    if ((b1 == contacts_.touched || b2 == contacts_.touched) && c.dist > -kTouchPenetration) continue;
     if (!moving_body_[static_cast<size_t>(b1)] && !moving_body_[static_cast<size_t>(b2)]) continue;
     // The held object starts where it rested, on the floor board and touching its neighbours: only a real
     // penetration of it counts.
-    if ((b1 == held_body_ || b2 == held_body_) && c.dist > -kHeldPenetration) continue;
+    if ((b1 == contacts_.held || b2 == contacts_.held) && c.dist > -kHeldPenetration) continue;
     // Each side by its geom's name where it has one (cupboard_0_top), else by its body's.
     const auto name = [&](int geom, int body) {
       const char* g = mj_id2name(model_.get(), mjOBJ_GEOM, geom);

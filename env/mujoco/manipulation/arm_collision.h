@@ -22,28 +22,35 @@ namespace rummage {
 
 constexpr double kTouchPenetration = 0.005;  // metres
 
+// What the checks count as collisions besides the arm's own contacts, as one value (ArmCollisionChecker::Expect).
+struct CheckContacts {
+  // The body the gripper is about to touch: contacts with it count only when the arm would sink more than
+  // kTouchPenetration into it. A face grasp's finger tips press 3 mm into the front face; fingers that would cut
+  // through the object's sides (a straddle too tight for it) still collide.
+  int touched = -1;
+  // The body the arm holds (a grasped object): it moves with the tool as it stands relative to the tool in the
+  // scratch data when Expect is called, collides with everything (the robot's other links included), and its
+  // contacts with the arm are not collisions.
+  int held = -1;
+};
+
 class ArmCollisionChecker {
  public:
   ArmCollisionChecker(const mjModel* world, const ArmInModel& arm, double clearance = 0.005);
 
-  // Copies every pose of the world (qpos) into the scratch data.
+  // Copies every pose of the world (qpos) into the scratch data (a held body then placed by the tool again).
   void SyncScene(const mjData* world);
-  // From now on the body moves with the tool as it stands relative to it in `world` (a grasped object), and
-  // contacts between it and the arm are not collisions. Release() ends that.
-  void Hold(int body, const mjData* world);
-  void Release();
-  int held() const { return held_body_; }
-  // The body the gripper is about to touch (-1: none): contacts with it count only when the arm would sink more
-  // than kTouchPenetration into it. A face grasp's finger tips press 3 mm into the front face; fingers that would
-  // cut through the object's sides (a straddle too tight for it) still collide.
-  void Touch(int body) { touched_body_ = body; }
+  // What the following checks count, replacing whatever was set before (CheckContacts{}: the arm alone). A held
+  // body that is not free (it cannot be carried) is not held.
+  void Expect(const CheckContacts& contacts);
+  const CheckContacts& contacts() const { return contacts_; }
 
   // Leaves out of the checks what the arm cannot reach from where the robot now stands in the scratch data: scene
   // geoms (not the robot's, not planes) whose bounding sphere is farther than reach() + beyond from the shoulder.
   // beyond covers what else moves: the held object's size, the base backing up. Most of a check's time is
   // MuJoCo's broadphase over every body with a collidable geom, so a scene's other cupboards and the side table
   // cost every check something; left out, they cost nothing (BM_ArmCollisionCheck). Kept until the next Focus;
-  // Focus(INFINITY) checks everything again. Ends any hold.
+  // Focus(INFINITY) checks everything again. The contacts Expect set stay as they are.
   void Focus(double beyond);
   // A bound on how far any point of the arm's geoms (clearance included) gets from its shoulder joint.
   double reach() const { return reach_; }
@@ -60,13 +67,15 @@ class ArmCollisionChecker {
 
  private:
   void PlaceHeld();
+  void ApplyBits();  // the focused collision bits into the copy, and the held body's on top
 
   ArmInModel arm_;
   MjModelPtr model_;
   MjDataPtr data_;
   std::vector<uint8_t> moving_body_;  // bodies the arm moves (and the held one)
   std::vector<uint8_t> robot_body_;   // every body of the robot
-  int held_body_ = -1, held_qpos_ = -1, touched_body_ = -1;
+  CheckContacts contacts_;
+  int held_qpos_ = -1;
   Eigen::Vector3d held_pos_ = Eigen::Vector3d::Zero();   // in the tool frame
   Eigen::Vector4d held_quat_ = Eigen::Vector4d(1, 0, 0, 0);
   std::vector<int> geom_contype_, geom_conaffinity_;     // of the copy, with nothing held, focused

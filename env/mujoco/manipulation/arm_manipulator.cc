@@ -174,8 +174,7 @@ std::vector<Eigen::VectorXd> ArmManipulator::Line(const Eigen::VectorXd& q, cons
 
 PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
                                     const Eigen::VectorXd& to, uint64_t seed) {
-  checker_.Release();
-  checker_.Touch(-1);
+  checker_.Expect({});
   checker_.SyncScene(world);
   SetStand(checker_.data(), stand);
   checker_.Focus(0.0);
@@ -233,12 +232,11 @@ std::vector<Grasp> ArmManipulator::GraspsInWorld(const Box3& box, const Containe
 }
 
 bool ArmManipulator::StandFits(const RemovalInputs& in, const StandPose& stand) {
-  checker_.Release();
+  checker_.Expect({});
   checker_.SyncScene(in.world);
   SetStand(checker_.data(), stand);
   // Out of the checks: what the arm cannot reach from here, holding the object, the base backed up.
   checker_.Focus(in.retreat + in.held_size);
-  checker_.Touch(-1);
   return checker_.Valid(home_);  // the tucked arm must fit where the robot stands
 }
 
@@ -247,7 +245,7 @@ std::optional<Eigen::VectorXd> ArmManipulator::GraspIk(const RemovalInputs& in, 
   // neighbours, which stand 1 mm away).
   SetFingers(checker_.data(), g.opening);
   // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
-  checker_.Touch(in.body);
+  checker_.Expect({.touched = in.body});
   const IkResult at = SolveIk(checker_.model(), checker_.data(), arm(), g.grasp, in.seeds, in.grasp_ik,
                               [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
   if (at.ok) return at.q;
@@ -262,7 +260,7 @@ std::optional<Eigen::VectorXd> ArmManipulator::GraspIk(const RemovalInputs& in, 
 }
 
 std::optional<Eigen::VectorXd> ArmManipulator::PregraspIk(const Grasp& g, const Eigen::VectorXd& at_grasp) {
-  checker_.Touch(-1);
+  checker_.Expect({});
   const IkResult before = SolveIk(checker_.model(), checker_.data(), arm(), g.pregrasp, {at_grasp}, {},
                                   [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
   if (!before.ok) return std::nullopt;
@@ -271,7 +269,7 @@ std::optional<Eigen::VectorXd> ArmManipulator::PregraspIk(const Grasp& g, const 
 
 std::vector<Eigen::VectorXd> ArmManipulator::Approach(const RemovalInputs& in, const Grasp& g,
                                                       const Eigen::VectorXd& at_pregrasp) {
-  checker_.Touch(in.body);
+  checker_.Expect({.touched = in.body});
   return Line(at_pregrasp, g.grasp, 8);
 }
 
@@ -281,12 +279,11 @@ std::vector<Eigen::VectorXd> ArmManipulator::Lift(const RemovalInputs& in, const
   mjData* d = checker_.data();
   arm().Set(d, at_grasp);
   mj_kinematics(m, d);
-  checker_.Touch(-1);
-  checker_.Hold(in.body, d);
+  checker_.Expect({.held = in.body});
   ToolPose lifted = ToolPoseIn(d, arm());
   lifted.position.z() += std::clamp(in.headroom - 0.002, 0.0, 0.01);
   std::vector<Eigen::VectorXd> out = Line(at_grasp, lifted, 2);
-  if (out.empty()) checker_.Release();
+  if (out.empty()) checker_.Expect({});
   return out;
 }
 
@@ -298,7 +295,7 @@ bool ArmManipulator::RetreatClear(const RemovalInputs& in, const StandPose& stan
     SetStand(checker_.data(), stand.Moved(in.retreat_direction, std::min(back, in.retreat)));
     clear = checker_.Valid(lifted);
   }
-  checker_.Release();
+  checker_.Expect({});
   return clear;
 }
 
@@ -307,6 +304,7 @@ bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, cons
   const mjModel* m = checker_.model();
   mjData* d = checker_.data();
   // Tucked -> pregrasp, the object an obstacle.
+  checker_.Expect({});
   checker_.SyncScene(in.world);  // (the world's gripper: set it as this grasp has it again)
   SetStand(d, stand);
   SetFingers(d, g.opening);

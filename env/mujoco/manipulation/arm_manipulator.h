@@ -112,8 +112,10 @@ class ArmManipulator {
   std::vector<StandPose> Stands(const Box3& box, const ContainerFrame& frame) const;
   std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
 
-  // PlanRemoval's stages, in order: each leaves the collision checker as the next one expects. A stage that fails
-  // moves on to the next grasp (or stand); the tally words the refusal.
+  // PlanRemoval's stages, in order. Each says what its checks count (CheckContacts: what is touched, what is held),
+  // but RetreatClear, which carries what Lift took hold of; StandFits and Paths set the scene the checks see (the
+  // world's poses, the stand, the focus). A stage that fails moves on to the next grasp (or stand); the tally words
+  // the refusal.
   struct RemovalTally;
   struct RemovalInputs;
   std::vector<Grasp> GraspsInWorld(const Box3& box, const ContainerFrame& frame,

@@ -220,7 +220,7 @@ TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWit
   arm.arm().Set(d, ahead);
   mj_kinematics(m, d);
   const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - ToolPoseIn(d, arm.arm()).position;
-  checker.Hold(body, d);
+  checker.Expect({.held = body});
   Eigen::VectorXd turned = ahead;
   turned[0] = -0.5;  // shoulder pan
   checker.Valid(turned);
@@ -228,8 +228,8 @@ TEST_F(ArmRemovalTest, TheCheckerSeesTheArmInTheCupboardAndMovesTheHeldObjectWit
   const Eigen::Vector3d now = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - tool.position;
   EXPECT_NEAR(now.norm(), offset.norm(), 1e-9);
   EXPECT_GT((now - offset).norm(), 0.1);  // it turned with the tool
-  checker.Release();
-  EXPECT_EQ(checker.held(), -1);
+  checker.Expect({});
+  EXPECT_EQ(checker.contacts().held, -1);
 }
 
 // Focus leaves out only what the arm cannot touch: over random arm configurations and finger openings at a stand in
@@ -304,10 +304,10 @@ TEST_F(ArmRemovalTest, FocusLeavesOutOnlyWhatTheArmCannotReach) {
       const int qpos = m->jnt_qposadr[m->body_jntadr[body]];
       Eigen::Map<Eigen::Vector3d>(d->qpos + qpos) = tool.position + 0.5 * (box.max[1] - box.min[1]) * tool.rotation.col(0);
       mj_kinematics(m, d);
-      checker.Hold(body, d);
+      checker.Expect({.held = body});
       arm.SetStand(d, stand.Moved({0.0, -1.0}, 0.3));
       const bool ok = checker.Valid(q);
-      checker.Release();
+      checker.Expect({});
       return ok;
     };
     ASSERT_EQ(check(0.3 + held_size), check(INFINITY)) << "held, configuration " << k;
@@ -347,7 +347,7 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
       EXPECT_GT(plan.base_retreat, 0.0);
       // Replayed: the path to the pregrasp with the object an obstacle, the approach touching it.
       ArmCollisionChecker& check = replay.checker();
-      check.Release();
+      check.Expect({});
       check.SyncScene(world.data());
       replay.SetStand(check.data(), plan.stand);
       replay.SetFingers(check.data(), plan.grasp.opening);  // the gripper as the removal has it
@@ -359,9 +359,9 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
           }
         }
       };
-      check.Touch(-1);
+      check.Expect({});
       replayed(plan.to_pregrasp, "the path to the grasp");
-      check.Touch(body);
+      check.Expect({.touched = body});
       replayed(plan.approach, "the approach");
       const RemovalPlan again = arm.PlanRemoval(world.data(), body, box, world.container_frame(c), domain.containers[static_cast<size_t>(c)].interior, 5);
       ASSERT_TRUE(again.ok());
