@@ -174,11 +174,16 @@ std::vector<Eigen::VectorXd> ArmManipulator::Line(const Eigen::VectorXd& q, cons
 
 PlanResult ArmManipulator::PlanPath(const mjData* world, const StandPose& stand, const Eigen::VectorXd& from,
                                     const Eigen::VectorXd& to, uint64_t seed) {
-  checker_.Expect({});
-  checker_.SyncScene(world);
-  SetStand(checker_.data(), stand);
-  checker_.Focus(0.0);
+  SetCheckScene({world, stand, std::nullopt, 0.0});
   return planner_->Plan(arm().chain.Clamp(from), arm().chain.Clamp(to), seed);
+}
+
+void ArmManipulator::SetCheckScene(const CheckScene& scene) {
+  checker_.Expect({});
+  checker_.SyncScene(scene.world);
+  SetStand(checker_.data(), scene.stand);
+  if (scene.opening) SetFingers(checker_.data(), *scene.opening);
+  if (scene.focus) checker_.Focus(*scene.focus);  // from where the robot now stands
 }
 
 // How far PlanRemoval's attempts got, and why grasps failed, for the refusal's text.
@@ -232,11 +237,8 @@ std::vector<Grasp> ArmManipulator::GraspsInWorld(const Box3& box, const Containe
 }
 
 bool ArmManipulator::StandFits(const RemovalInputs& in, const StandPose& stand) {
-  checker_.Expect({});
-  checker_.SyncScene(in.world);
-  SetStand(checker_.data(), stand);
   // Out of the checks: what the arm cannot reach from here, holding the object, the base backed up.
-  checker_.Focus(in.retreat + in.held_size);
+  SetCheckScene({in.world, stand, std::nullopt, in.retreat + in.held_size});
   return checker_.Valid(home_);  // the tucked arm must fit where the robot stands
 }
 
@@ -304,10 +306,7 @@ bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, cons
   const mjModel* m = checker_.model();
   mjData* d = checker_.data();
   // Tucked -> pregrasp, the object an obstacle.
-  checker_.Expect({});
-  checker_.SyncScene(in.world);  // (the world's gripper: set it as this grasp has it again)
-  SetStand(d, stand);
-  SetFingers(d, g.opening);
+  SetCheckScene({in.world, stand, g.opening, std::nullopt});  // the gripper as this grasp has it
   const PlanResult path = planner_->Plan(home_, at_pregrasp, in.seed);
   plan->stand = stand;
   plan->grasp = g;
@@ -317,9 +316,7 @@ bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, cons
     return false;
   }
   // Back to the tucked arm once the object is put down: the base backed up, the object gone from the scene.
-  checker_.SyncScene(in.world);
-  SetStand(d, stand.Moved(in.retreat_direction, in.retreat));
-  SetFingers(d, g.opening);
+  SetCheckScene({in.world, stand.Moved(in.retreat_direction, in.retreat), g.opening, std::nullopt});
   const int object_qpos = m->jnt_qposadr[m->body_jntadr[in.body]];
   d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
   const PlanResult home = planner_->Plan(lifted, home_, in.seed + 1);

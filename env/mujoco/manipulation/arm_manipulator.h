@@ -112,9 +112,20 @@ class ArmManipulator {
   std::vector<StandPose> Stands(const Box3& box, const ContainerFrame& frame) const;
   std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
 
+  // The scene the checks see, as one value, set whole: the world's poses, the robot standing at `stand`, its
+  // gripper open by `opening` (none: as the world has it), and, when `focus` is given, what the arm cannot reach from
+  // there plus that margin left out of the checks (ArmCollisionChecker::Focus; none: the last focus kept). What the
+  // checks count goes back to the arm alone (CheckContacts{}).
+  struct CheckScene {
+    const mjData* world = nullptr;
+    StandPose stand;
+    std::optional<double> opening, focus;
+  };
+  void SetCheckScene(const CheckScene& scene);
+
   // PlanRemoval's stages, in order. Each says what its checks count (CheckContacts: what is touched, what is held),
-  // but RetreatClear, which carries what Lift took hold of; StandFits and Paths set the scene the checks see (the
-  // world's poses, the stand, the focus). A stage that fails moves on to the next grasp (or stand); the tally words
+  // but RetreatClear, which carries what Lift took hold of; StandFits and Paths set the scene the checks see
+  // (SetCheckScene). A stage that fails moves on to the next grasp (or stand); the tally words
   // the refusal.
   struct RemovalTally;
   struct RemovalInputs;
