@@ -22,7 +22,6 @@ class RobotRig {
   // robot posed for the last container: the world resets the state after building its parts.
   RobotRig(ScenePhysics& physics, const MujocoWorldOptions& options);
 
-  bool has_robot() const { return camera_ >= 0; }
   // The camera that shows container c: the robot's head camera, or the fixed camera of c without a robot.
   int ViewCamera(int c) const { return camera_ >= 0 ? camera_ : c; }
   // The camera of the last pose (PoseToLookAt), where a picture is taken from; container 0's before any.
