@@ -30,7 +30,10 @@ RobotRig::RobotRig(ScenePhysics& physics, const MujocoWorldOptions& options)
   if (camera_ < 0) {
     throw InputError(options.robot_extras, "camera.name", "no camera '" + options.robot_camera + "' on the robot");
   }
-  const auto urdf = LoadCheckedUrdf(options.robot_urdf);
+}
+
+RobotTravel::RobotTravel(RobotRig& rig, const std::string& urdf_path, int containers) {
+  const auto urdf = LoadCheckedUrdf(urdf_path);
   const auto speed = [&](const char* name, double* value) {
     const auto joint = urdf->getJoint(name);
     if (joint && joint->limits && joint->limits->velocity > 0.0) *value = joint->limits->velocity;
@@ -38,11 +41,11 @@ RobotRig::RobotRig(ScenePhysics& physics, const MujocoWorldOptions& options)
   speed("torso_lift_joint", &torso_speed_);
   speed("head_pan_joint", &head_pan_speed_);
   speed("head_tilt_joint", &head_tilt_speed_);
-  for (int c = 0; c < static_cast<int>(physics_.domain().containers.size()); ++c) {
-    PoseToLookAt(c);
-    look_placements_.push_back(PlacementNow());
+  // PoseToLookAt's pose depends on the container alone.
+  for (int c = 0; c < containers; ++c) {
+    rig.PoseToLookAt(c);
+    look_placements_.push_back(rig.PlacementNow());
   }
-  last_camera_ = -1;  // no look yet
 }
 
 int RobotRig::PoseToLookAt(int c) {
@@ -138,7 +141,7 @@ RobotPlacement RobotRig::PlacementNow() const {
           JointValue(m, d, "head_pan_joint"), JointValue(m, d, "head_tilt_joint")};
 }
 
-double RobotRig::TravelSeconds(const RobotPlacement& from, const RobotPlacement& to) const {
+double RobotTravel::Seconds(const RobotPlacement& from, const RobotPlacement& to) const {
   // The base turns the short way round (its yaw joint has no limits).
   const double turn = std::abs(std::remainder(to.yaw - from.yaw, 2.0 * M_PI));
   return std::hypot(to.x - from.x, to.y - from.y) / kBaseSpeed + turn / kBaseTurnSpeed +

@@ -1,9 +1,10 @@
 // The robot as the MuJoCo world poses it between removals: driving its base in front of a cupboard, tucking the
 // arms, raising the torso, and turning the head so that its camera looks into the cupboard (a Gauss-Newton solve of
-// pan and tilt), and what moving between such placements takes. Without a robot (no robot_urdf) each cupboard's
-// fixed camera looks and nothing moves.
+// pan and tilt); and, for a remover that charges motion, what moving between such placements takes (RobotTravel).
+// Without a robot (no robot_urdf) each cupboard's fixed camera looks and nothing moves.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "env/mujoco/mujoco_world_options.h"
@@ -18,8 +19,7 @@ struct RobotPlacement {
 
 class RobotRig {
  public:
-  // Throws InputError naming options.robot_extras when the robot has no camera options.robot_camera. Leaves the
-  // robot posed for the last container: the world resets the state after building its parts.
+  // Throws InputError naming options.robot_extras when the robot has no camera options.robot_camera.
   RobotRig(ScenePhysics& physics, const MujocoWorldOptions& options);
 
   // The camera that shows container c: the robot's head camera, or the fixed camera of c without a robot.
@@ -33,18 +33,30 @@ class RobotRig {
   int PoseToLookAt(int c);
 
   RobotPlacement PlacementNow() const;  // as the physics state has the robot
-  const RobotPlacement& LookPlacement(int c) const { return look_placements_[static_cast<size_t>(c)]; }
-  // Driving the base (kBaseSpeed, turning the short way at kBaseTurnSpeed), the torso, and the head (pan and tilt
-  // together) at the URDF's velocity limits, one after the other.
-  double TravelSeconds(const RobotPlacement& from, const RobotPlacement& to) const;
 
  private:
   ScenePhysics& physics_;
   double stand_off_;
   int camera_ = -1;       // the head camera, -1 without a robot
   int last_camera_ = -1;  // of the last PoseToLookAt
-  double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;  // the URDF's velocity limits
-  std::vector<RobotPlacement> look_placements_;  // by container; empty without a robot
+};
+
+// Where the robot stands for each look, and what moving between placements takes: for a remover that charges the
+// seconds the robot moves (ArmRemover), so worlds that charge no motion do no more than pose.
+class RobotTravel {
+ public:
+  // Poses the robot for every container to learn its placements (leaving it posed for the last: the world resets
+  // the state after building its parts), and reads the torso's and the head's velocity limits from the URDF.
+  RobotTravel(RobotRig& rig, const std::string& urdf, int containers);
+
+  const RobotPlacement& LookPlacement(int c) const { return look_placements_[static_cast<size_t>(c)]; }
+  // Driving the base (kBaseSpeed, turning the short way at kBaseTurnSpeed), the torso, and the head (pan and tilt
+  // together) at the URDF's velocity limits, one after the other.
+  double Seconds(const RobotPlacement& from, const RobotPlacement& to) const;
+
+ private:
+  double torso_speed_ = 1.0, head_pan_speed_ = 1.0, head_tilt_speed_ = 1.0;
+  std::vector<RobotPlacement> look_placements_;  // by container
 };
 
 }  // namespace rummage

@@ -38,7 +38,10 @@ const char* BodyName(const mjModel* m, int body) {
 }  // namespace
 
 ArmRemover::ArmRemover(ScenePhysics& physics, RobotRig& rig, const MujocoWorldOptions& options)
-    : physics_(physics), rig_(rig), settle_seconds_(options.settle_seconds) {
+    : physics_(physics),
+      rig_(rig),
+      travel_(rig, options.robot_urdf, static_cast<int>(physics.domain().containers.size())),
+      settle_seconds_(options.settle_seconds) {
   for (const std::string& side : options.ArmSides()) {
     ArmOptions arm = options.arm;
     arm.urdf = options.robot_urdf;
@@ -83,11 +86,11 @@ void ArmRemover::Reset(uint64_t seed) {
   robot_at_ = rig_.PlacementNow();
 }
 
-double ArmRemover::LookCost(int c) const { return rig_.TravelSeconds(robot_at_, rig_.LookPlacement(c)); }
+double ArmRemover::LookCost(int c) const { return travel_.Seconds(robot_at_, travel_.LookPlacement(c)); }
 
 void ArmRemover::Looked(int c, StepInfo* info) {
   info->motion_s = LookCost(c);
-  robot_at_ = rig_.LookPlacement(c);
+  robot_at_ = travel_.LookPlacement(c);
 }
 
 double ArmRemover::Cost(int o) const {
@@ -131,8 +134,8 @@ double ArmRemover::ArmDrivingSeconds(int o, const RemovalPlan& plan) const {
   const RobotPlacement backed{b.x, b.y, b.yaw, b.torso, kRemovalHeadPan, kRemovalHeadTilt};
   const Eigen::Vector3d slot = SideTableSlot(physics_.NumRemoved());
   const int c = physics_.domain().objects[static_cast<size_t>(o)].container;
-  return rig_.TravelSeconds(robot_at_, stand) + 2.0 * std::hypot(slot.x() - backed.x, slot.y() - backed.y) / kBaseSpeed +
-         rig_.TravelSeconds(backed, rig_.LookPlacement(c));
+  return travel_.Seconds(robot_at_, stand) + 2.0 * std::hypot(slot.x() - backed.x, slot.y() - backed.y) / kBaseSpeed +
+         travel_.Seconds(backed, travel_.LookPlacement(c));
 }
 
 double ArmRemover::ArmRemovalSeconds(int o, const RemovalPlan& plan) const {
@@ -344,7 +347,7 @@ bool ArmRemover::Remove(int o, StepResult* result) {
   result->info.motion_s = result->cost;
   result->info.arm_planning_s = planning;
   result->info.extras["arm_cost_estimate_s"] = estimate;  // what Cost said before the removal
-  robot_at_ = rig_.LookPlacement(physics_.domain().objects[static_cast<size_t>(o)].container);  // it looks again
+  robot_at_ = travel_.LookPlacement(physics_.domain().objects[static_cast<size_t>(o)].container);  // it looks again
   return true;
 }
 

@@ -92,6 +92,7 @@ class ArmRemover final : public Remover {
 
   ScenePhysics& physics_;
   RobotRig& rig_;
+  RobotTravel travel_;  // where each look stands, and what the robot's moves take
   double settle_seconds_;
   uint64_t seed_ = 0;
   std::vector<ArmDrive> arms_;
