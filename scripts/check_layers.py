@@ -8,6 +8,8 @@ module's headers and those of any module on a lower level; never a higher level,
 own level (the worlds' backends and the policies are peers: a policy never includes a backend, a backend never
 includes a policy). Includes that name no module of the tree (system and library headers) are not checked. A C++
 file outside every module is an error too, so a new folder must be given its place here.
+
+It also refuses the system headers in BANNED_HEADERS anywhere in the tree, tests included.
 """
 import pathlib
 import re
@@ -28,6 +30,12 @@ LEVEL = {module: level for level, modules in enumerate(LAYERS) for module in mod
 SOURCE_SUFFIXES = {".h", ".hpp", ".cc", ".cpp"}
 SKIPPED_FOLDERS = {".git", "build", "out", "results"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
+SYSTEM_INCLUDE = re.compile(r'^\s*#\s*include\s+<([^>]+)>')
+# Headers no file may use, and why.
+BANNED_HEADERS = {
+    "regex": "libstdc++'s std::regex recurses once per character and overflows the stack on long input; "
+             "scan with a loop or parse with the format's parser",
+}
 
 
 def module_of(relative_path):
@@ -58,6 +66,9 @@ def check(root):
             continue
         text = (root / relative).read_text(encoding="utf-8", errors="replace")
         for number, line in enumerate(text.splitlines(), start=1):
+            banned = SYSTEM_INCLUDE.match(line)
+            if banned and banned.group(1) in BANNED_HEADERS:
+                problems.append(f"{relative}:{number}: includes <{banned.group(1)}>: {BANNED_HEADERS[banned.group(1)]}")
             match = INCLUDE.match(line)
             if not match:
                 continue

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string_view>
 #include <map>
-#include <regex>
 
 #include "benchmark/runner/results_store.h"
 #include "core/atomic_file.h"
@@ -28,15 +28,30 @@ struct ShardDir {
   std::string path;
 };
 
+// "shard-K-of-N" with K and N of 1 to 5 digits.
+bool ParseShardDirName(const std::string& name, int* index, int* count) {
+  size_t at = 0;
+  const auto literal = [&](std::string_view word) {
+    if (name.compare(at, word.size(), word) != 0) return false;
+    at += word.size();
+    return true;
+  };
+  const auto number = [&](int* value) {
+    const size_t start = at;
+    *value = 0;
+    while (at < name.size() && at - start < 5 && name[at] >= '0' && name[at] <= '9') *value = *value * 10 + (name[at++] - '0');
+    return at > start && (at == name.size() || name[at] < '0' || name[at] > '9');
+  };
+  return literal("shard-") && number(index) && literal("-of-") && number(count) && at == name.size();
+}
+
 std::vector<ShardDir> FindShards(const std::string& dir, bool none_ok = false) {
-  static const std::regex kName(R"(shard-(\d{1,5})-of-(\d{1,5}))");
   std::vector<ShardDir> shards;
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    std::smatch m;
-    const std::string name = entry.path().filename().string();
-    if (entry.is_directory() && std::regex_match(name, m, kName)) {
-      shards.push_back({std::stoi(m[1]), std::stoi(m[2]), entry.path().string()});
+    int index = 0, count = 0;
+    if (entry.is_directory() && ParseShardDirName(entry.path().filename().string(), &index, &count)) {
+      shards.push_back({index, count, entry.path().string()});
     }
   }
   if (error && !(none_ok && error == std::errc::no_such_file_or_directory)) {

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <regex>
+#include <string_view>
 
 #include "benchmark/runner/shards.h"
 #include "core/error.h"
@@ -16,6 +16,30 @@ std::string Quote(const std::string& word) {
   std::string out = "'";
   for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+constexpr size_t kMaxSlurmWord = 256;  // Slurm's own names are far shorter; the bound keeps the script readable
+
+// Letters, digits and the punctuation Slurm's partition and time formats use: no spaces, quotes or newlines.
+bool IsSlurmWord(const std::string& word) {
+  if (word.size() > kMaxSlurmWord) return false;
+  for (const char c : word) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    std::string_view("_.,:+-").find(c) != std::string_view::npos;
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// Slurm shows job names in squeue: keep letters, digits and _.-, up to kMaxSlurmWord characters.
+std::string JobName(const std::string& name) {
+  std::string out = name.substr(0, kMaxSlurmWord);
+  for (char& c : out) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+                    c == '-';
+    if (!ok) c = '_';
+  }
+  return out;
 }
 
 // "0-3,5,7-8" for sorted indices.
@@ -39,12 +63,16 @@ std::optional<OptionProblem> SlurmOptions::Problem() const {
   if (cpus_per_task < 1 || cpus_per_task > 256) return OptionProblem{"cpus-per-task", "cpus per task must be in [1, 256]"};
   if (gpus_per_task < 0 || gpus_per_task > 16) return OptionProblem{"gpus-per-task", "gpus per task must be in [0, 16]"};
   if (max_running < 0) return OptionProblem{"max-running", "max running must be 0 (no limit) or more"};
-  // Written into #SBATCH lines: no spaces, quotes or newlines.
-  static const std::regex kWord(R"([A-Za-z0-9_.,:+-]*)");
-  if (!std::regex_match(partition, kWord)) {
-    return OptionProblem{"partition", "partition names letters, digits and _.,:+- only"};
+  // Written into #SBATCH lines: no spaces, quotes or newlines. Checked with a plain loop: libstdc++'s std::regex
+  // recursed once per character, and a 100 000-letter partition overflowed the stack.
+  if (!IsSlurmWord(partition)) {
+    return OptionProblem{"partition", fmt::format("partition names letters, digits and _.,:+- only, at most {} characters",
+                                                  kMaxSlurmWord)};
   }
-  if (!std::regex_match(time, kWord)) return OptionProblem{"time", "time is Slurm's format, e.g. 02:00:00 or 1-00:00:00"};
+  if (!IsSlurmWord(time)) {
+    return OptionProblem{"time", fmt::format("time is Slurm's format, e.g. 02:00:00 or 1-00:00:00, at most {} characters",
+                                             kMaxSlurmWord)};
+  }
   return std::nullopt;
 }
 
@@ -68,7 +96,7 @@ std::vector<int> IncompleteShards(const std::string& dir, int shards) {
 std::string SlurmScript(const std::string& rummage, const std::string& suite, const std::string& dir,
                         const std::string& job_name, const SlurmOptions& options, const std::vector<int>& shards) {
   std::string script = "#!/bin/bash\n# Written by `rummage bench slurm`: one array task per shard not yet complete.\n";
-  script += "#SBATCH --job-name=" + std::regex_replace(job_name, std::regex("[^A-Za-z0-9_.-]"), "_") + "\n";
+  script += "#SBATCH --job-name=" + JobName(job_name) + "\n";
   script += "#SBATCH --array=" + ArraySpec(shards) +
             (options.max_running > 0 ? "%" + std::to_string(options.max_running) : "") + "\n";
   script += "#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n";

@@ -6,7 +6,8 @@ rummage_library(motion
   urdf_model.cc
   arm_chain.cc
   joint_space_planner.cc
+  planner_param_bounds.cc
   trajectory.cc
   grasps.cc)
 target_link_libraries(rummage_motion PUBLIC urdfdom::urdfdom_model rummage::core Eigen3::Eigen
-  PRIVATE console_bridge::console_bridge ompl::ompl)
+  PRIVATE console_bridge::console_bridge ompl::ompl fmt::fmt)

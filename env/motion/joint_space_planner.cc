@@ -38,6 +38,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "env/motion/planner_param_bounds.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -122,7 +123,8 @@ ob::SpaceInformationPtr MakeSpace(const ArmChain& chain) {
   return std::make_shared<ob::SpaceInformation>(space);
 }
 
-// Sets settings.params on the planner; the first unknown name or refused value, keyed by the parameter's name.
+// Sets settings.params on the planner; the first unknown name or refused value, keyed by the parameter's name. Our
+// bounds (planner_param_bounds.h) decide first: OMPL's ParamSet takes any number it can parse.
 std::optional<OptionProblem> ApplyParams(ob::Planner& planner, const PlannerSettings& settings) {
   for (const auto& [name, value] : settings.params) {
     if (!planner.params().hasParam(name)) {
@@ -130,9 +132,13 @@ std::optional<OptionProblem> ApplyParams(ob::Planner& planner, const PlannerSett
       for (const auto& [n, unused] : planner.params().getParams()) known += (known.empty() ? "" : ", ") + n;
       return OptionProblem{name, "planner " + settings.planner + " has no parameter '" + name + "' (it has: " + known + ")"};
     }
+    std::string ompl_text;
+    if (std::optional<std::string> bad = PlannerParamValueProblem(name, value, &ompl_text)) {
+      return OptionProblem{name, "planner " + settings.planner + ": " + *bad};
+    }
     bool set = false;
     try {
-      set = planner.params().setParam(name, value);
+      set = planner.params().setParam(name, ompl_text);
     } catch (const std::exception&) {  // OMPL throws when the text is no number
     }
     if (!set) return OptionProblem{name, "planner " + settings.planner + " refuses the value '" + value + "'"};

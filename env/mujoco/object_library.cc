@@ -1,15 +1,18 @@
 #include "env/mujoco/object_library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <tinyxml.h>
 
 #include "core/error.h"
 #include "core/json_io.h"
@@ -21,6 +24,77 @@ namespace {
 
 constexpr double kSizeTolerance = 0.001;    // metres, against the catalog
 constexpr double kCentreTolerance = 1e-6;   // metres, of the bounding box's centre from the body origin
+constexpr int kMaxXmlDepth = 64;            // element levels; an object asset needs four or five
+
+// The deepest element nesting, by a plain scan that skips comments, CDATA, declarations and quoted values; both XML
+// parsers that read an asset (TinyXML here, MuJoCo's) recurse once per level.
+int XmlNestingDepth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  size_t i = 0;
+  const auto skip_past = [&](const char* end) {
+    const size_t at = text.find(end, i);
+    i = at == std::string::npos ? text.size() : at + std::char_traits<char>::length(end);
+  };
+  while (i < text.size()) {
+    if (text[i] != '<') {
+      ++i;
+    } else if (text.compare(i, 4, "<!--") == 0) {
+      i += 4;
+      skip_past("-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      i += 9;
+      skip_past("]]>");
+    } else if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0) {
+      i += 2;
+      skip_past(">");
+    } else if (text.compare(i, 2, "</") == 0) {
+      --depth;
+      i += 2;
+      skip_past(">");
+    } else {
+      // An opening tag: to its '>', outside quoted values; "/>" closes it at once.
+      char quote = 0;
+      bool self_closing = false;
+      for (++i; i < text.size(); ++i) {
+        const char c = text[i];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          self_closing = text[i - 1] == '/';
+          ++i;
+          break;
+        }
+      }
+      if (!self_closing) deepest = std::max(deepest, ++depth);
+    }
+  }
+  return deepest;
+}
+
+// Calls visit(name, value) for every attribute of every element of an MJCF text.
+template <typename Visit>
+void ForEachAttribute(const std::string& text, const std::string& file, Visit&& visit) {
+  if (XmlNestingDepth(text) > kMaxXmlDepth) {
+    throw InputError(file, "mjcf", "XML nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
+  }
+  TiXmlDocument document;
+  document.Parse(text.c_str());
+  if (document.Error()) {
+    throw InputError(file, "mjcf", fmt::format("not well-formed XML (line {}): {}", document.ErrorRow(), document.ErrorDesc()));
+  }
+  std::vector<const TiXmlElement*> open = {document.RootElement()};
+  while (!open.empty()) {
+    const TiXmlElement* element = open.back();
+    open.pop_back();
+    if (!element) continue;
+    for (const TiXmlAttribute* a = element->FirstAttribute(); a; a = a->Next()) visit(a->Name(), a->Value());
+    for (const TiXmlElement* child = element->FirstChildElement(); child; child = child->NextSiblingElement()) {
+      open.push_back(child);
+    }
+  }
+}
 
 }  // namespace
 
@@ -52,11 +126,11 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
   asset.file = file;
   asset.text = ReadTextFile(file);  // also the clear error for a missing file
   // MuJoCo's parser reads "nan" and "inf" as numbers and then, e.g., derives a mass from the density instead of the
-  // one written: refuse numeric attribute values (all tokens numbers) with a non-finite one.
-  static const std::regex kAttribute(R"re(([A-Za-z_]+)\s*=\s*(["'])([^"']*)\2)re");
-  for (auto it = std::sregex_iterator(asset.text.begin(), asset.text.end(), kAttribute); it != std::sregex_iterator();
-       ++it) {
-    std::istringstream tokens((*it)[3].str());
+  // one written: refuse numeric attribute values (all tokens numbers) with a non-finite one. The attributes are read
+  // with TinyXML (the parser urdfdom brings), not a regex: libstdc++'s regex recurses per character and a long
+  // comment overflowed the stack.
+  ForEachAttribute(asset.text, file, [&file](const std::string& name, const std::string& value) {
+    std::istringstream tokens(value);
     std::string token;
     bool numeric = true, finite = true, zero = true;
     while (numeric && tokens >> token) {
@@ -66,12 +140,10 @@ ObjectAsset LoadObjectAsset(const std::string& file, const ObjectType& type) {
       finite &= std::isfinite(v);
       zero &= v == 0.0;
     }
-    if (numeric && !finite) throw InputError(file, (*it)[1].str(), "a non-finite number (" + (*it)[3].str() + ")");
+    if (numeric && !finite) throw InputError(file, name, "a non-finite number (" + value + ")");
     // MuJoCo renders a geom with a zero quaternion nowhere (it is never detected) instead of refusing it.
-    if (numeric && zero && (*it)[1].str() == "quat") {
-      throw InputError(file, "quat", "a zero quaternion (" + (*it)[3].str() + ") has no orientation");
-    }
-  }
+    if (numeric && zero && name == "quat") throw InputError(file, "quat", "a zero quaternion (" + value + ") has no orientation");
+  });
   char error[1024] = {};
   InstallMujocoHandlers();
   MjModelPtr model(mj_loadXML(file.c_str(), nullptr, error, sizeof(error)));

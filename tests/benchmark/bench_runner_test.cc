@@ -471,6 +471,10 @@ TEST(SlurmTest, TheJobArrayHoldsTheShardsLeftAndItsTasksCompleteTheRun) {
   ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 0"), {"--shards"});
   ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 2 --partition 'a b'"), {"--partition"});
   ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 2 --time '1;2'"), {"--time"});
+  // Regression: a 100 000-letter partition overflowed std::regex's recursion (a segfault); now a bounded word.
+  ExpectCleanError(RunRummage("bench slurm " + suite + " -o " + Dir("x") + " --shards 2 --dry-run --partition " +
+                              std::string(100000, 'p')),
+                   {"--partition", "at most 256 characters"});
   setenv("PATH", "/nonexistent", 1);
   const auto missing = RunRummage("bench slurm " + suite + " -o " + Dir("y") + " --shards 2");
   setenv("PATH", path.c_str(), 1);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/check_layers.py passes a tree whose includes go down, and fails, naming the file and line, on an include
 # that goes up a layer, on one between peers (a backend including a policy, the old motion arrow) and on a file in
-# no layer.
+# no layer, and on a banned header (<regex>).
 # Usage: layering_check_test.sh SOURCE_DIR
 set -euo pipefail
 check="$1/scripts/check_layers.py"
@@ -33,5 +33,8 @@ sed -i '2d' "$tree/env/motion/arm_chain.h"
 mkdir -p "$tree/elsewhere" && echo 'int x;' > "$tree/elsewhere/thing.cc"
 expect_refused nowhere "elsewhere/thing.cc: in no layer"
 rm -r "$tree/elsewhere"
+echo '#include <regex>' >> "$tree/benchmark/trial.cc"
+expect_refused regex "benchmark/trial.cc:2: includes <regex>"
+sed -i '2d' "$tree/benchmark/trial.cc"
 python3 "$check" "$tree" >/dev/null || { echo "the mended tree was refused"; exit 1; }
-echo "layering check: 4 refusals and 2 passes as expected"
+echo "layering check: 5 refusals and 2 passes as expected"

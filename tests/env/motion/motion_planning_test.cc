@@ -7,6 +7,7 @@
 #include "core/random.h"
 #include "env/motion/arm_chain.h"
 #include "env/motion/joint_space_planner.h"
+#include "env/motion/planner_param_bounds.h"
 #include "env/motion/trajectory.h"
 #include "tests/test_helpers.h"
 
@@ -145,13 +146,57 @@ TEST(JointSpacePlannerTest, UnknownPlannersParametersAndValuesAreRefusedByName) 
                             {"suite.json", "params.goal_bias", "no parameter", "range"});
   s.params = {{"range", "fast"}};
   testing::ExpectInputError([&] { JointSpacePlanner(Planar(), OutsideWall, s, "suite.json"); },
-                            {"suite.json", "params.range", "refuses the value 'fast'"});
+                            {"suite.json", "params.range", "must be a number in (0, 10000], not 'fast'"});
   s.params = {{"range", "0.2"}};
   JointSpacePlanner ok(Planar(), OutsideWall, s, "suite.json");
   EXPECT_TRUE(ok.Plan(Eigen::Vector2d(-0.8, -0.8), Eigen::Vector2d(0.8, -0.8), 1).ok());
   s.time_limit = 0.0;
   testing::ExpectInputError([&] { JointSpacePlanner(Planar(), OutsideWall, s, "suite.json"); }, {"suite.json", "time_limit"});
   testing::ExpectInputError([] { JointSpacePlanner::PlannerParams("nope"); }, {"unknown planner 'nope'"});
+}
+
+// OMPL's ParamSet takes any number it can parse; the bounds are ours, and every parameter an offered planner declares
+// has them (a parameter a new OMPL adds is refused until it gets bounds, never passed through unchecked).
+TEST(JointSpacePlannerTest, EveryDeclaredParameterHasBoundsAndValuesOutsideThemAreRefused) {
+  for (const std::string& planner : JointSpacePlanner::PlannerNames()) {
+    for (const auto& [name, unused] : JointSpacePlanner::PlannerParams(planner)) {
+      EXPECT_TRUE(HasPlannerParamBounds(name)) << planner << "." << name;
+      PlannerSettings s;
+      s.planner = planner;
+      for (const char* bad : {"-1e9", "1e300", "nan", "", "x", "1 2"}) {
+        s.params = {{name, bad}};
+        const std::optional<OptionProblem> problem = PlannerParamsProblem(s);
+        if (name == "cost_threshold" && std::string(bad) == "1e300") continue;  // no upper bound: OMPL's default is inf
+        ASSERT_TRUE(problem) << planner << "." << name << " = '" << bad << "'";
+        EXPECT_EQ(problem->key, name);
+        EXPECT_NE(problem->message.find("must be"), std::string::npos) << problem->message;
+      }
+    }
+  }
+  PlannerSettings s;
+  s.params = {{"range", "-3"}};  // the newcomer's value, accepted before
+  ASSERT_TRUE(s.Problem());
+  EXPECT_EQ(s.Problem()->key, "params.range");
+  EXPECT_EQ(s.Problem()->message, "planner rrtconnect: range must be a number in (0, 10000], not '-3'");
+  s.params = {{"range", "0"}};
+  EXPECT_TRUE(s.Problem()) << "0 is OMPL's 'choose for me': leave the key out instead";
+  s.planner = "rrt";
+  s.params = {{"goal_bias", "1.5"}};
+  ASSERT_TRUE(s.Problem());
+  EXPECT_EQ(s.Problem()->message, "planner rrt: goal_bias must be a number in [0, 1], not '1.5'");
+  s.params = {{"goal_bias", "1"}, {"intermediate_states", "true"}, {"range", "0.25"}};
+  EXPECT_FALSE(s.Problem());
+  s.planner = "prm";
+  s.params = {{"max_nearest_neighbors", "300.0"}};  // an integral number is an integer
+  EXPECT_FALSE(s.Problem());
+  s.params = {{"max_nearest_neighbors", "2.5"}};
+  ASSERT_TRUE(s.Problem());
+  EXPECT_NE(s.Problem()->message.find("an integer in [1, 1000]"), std::string::npos);
+  std::string ompl_text;
+  EXPECT_FALSE(PlannerParamValueProblem("max_nearest_neighbors", "300.0", &ompl_text));
+  EXPECT_EQ(ompl_text, "300");
+  EXPECT_FALSE(PlannerParamValueProblem("intermediate_states", "false", &ompl_text));
+  EXPECT_EQ(ompl_text, "0");
 }
 
 TEST(JointSpacePlannerTest, SettingsAreCheckedWithoutAnArmAsThePlannerWouldCheckThem) {
@@ -170,7 +215,7 @@ TEST(JointSpacePlannerTest, SettingsAreCheckedWithoutAnArmAsThePlannerWouldCheck
   PlannerSettings s;
   s.params = {{"range", "fast"}};
   ASSERT_TRUE(PlannerParamsProblem(s));
-  EXPECT_NE(PlannerParamsProblem(s)->message.find("refuses the value 'fast'"), std::string::npos);
+  EXPECT_NE(PlannerParamsProblem(s)->message.find("not 'fast'"), std::string::npos);
   s.params = {{"range", "0.3"}};
   EXPECT_FALSE(s.Problem());
   s.planner = "nope";

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 
+#include "core/json_io.h"
 #include "core/random.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/mjcf_model.h"
@@ -174,7 +175,8 @@ INSTANTIATE_TEST_SUITE_P(
     Inputs, BadAssetTest,
     ::testing::Values(
         BadAsset{"NotMjcf", "<mujoco><worldbody><geom type='blob'/></worldbody></mujoco>", "mjcf", "MuJoCo cannot compile"},
-        BadAsset{"Malformed", "<mujoco><worldbody>", "mjcf", "MuJoCo cannot compile"},
+        BadAsset{"Malformed", "<mujoco><worldbody>", "mjcf", "not well-formed XML"},
+        BadAsset{"MismatchedTag", "<mujoco><worldbody></body></mujoco>", "mjcf", "not well-formed XML"},
         BadAsset{"TwoBodies",
                  "<mujoco><worldbody><body><freejoint/>" GOOD_GEOM "</body><body><freejoint/>" GOOD_GEOM
                  "</body></worldbody></mujoco>",
@@ -205,6 +207,30 @@ INSTANTIATE_TEST_SUITE_P(
                  "</body></worldbody></mujoco>",
                  "geom 0", "must belong to the body"}),
     [](const auto& test) { return std::string(test.param.name); });
+
+// Regression: the attributes were scanned with std::regex, whose executor recursed once per character, and a 5 MB
+// comment overflowed the stack. A long comment is harmless now; nesting past the limit is refused before any parser.
+TEST(ObjectLibraryTest, LongCommentsLoadAndDeepNestingIsRefused) {
+  const std::string cup = KitchenCatalog().type(testing::KitchenType("cup")).mjcf;
+  std::string text = ReadTextFile(cup);
+  text.insert(text.find("<mujoco"), "<!-- " + std::string(size_t{5} << 20, 'x') + " -->\n");
+  const std::string commented = testing::WriteTempFile("long-comment.xml", text);
+  const ObjectAsset asset = LoadObjectAsset(commented, KitchenCatalog().type(testing::KitchenType("cup")));
+  EXPECT_EQ(asset.geoms.size(), LoadObjectAsset(cup, KitchenCatalog().type(testing::KitchenType("cup"))).geoms.size());
+
+  std::string deep = "<mujoco>";
+  for (int i = 0; i < 100000; ++i) deep += "<a>";
+  const std::string nested = testing::WriteTempFile("deep.xml", deep);
+  testing::ExpectInputError([&] { LoadObjectAsset(nested, KitchenCatalog().type(testing::KitchenType("cup"))); },
+                            {nested, "mjcf", "nested deeper than 64 levels"});
+  // Comments, quoted '>' and self-closing tags do not count as levels.
+  std::string shallow = "<mujoco><!-- <a><a><a> -->";
+  for (int i = 0; i < 1000; ++i) shallow += "<geom name='x>y'/>";
+  shallow += "</mujoco>";
+  const std::string flat = testing::WriteTempFile("flat.xml", shallow);
+  testing::ExpectInputError([&] { LoadObjectAsset(flat, KitchenCatalog().type(testing::KitchenType("cup"))); },
+                            {flat, "MuJoCo cannot compile"});
+}
 
 TEST(ObjectLibraryTest, MissingAssetsNameTheCatalogField) {
   testing::ExpectInputError([] { LoadObjectAsset("/nonexistent/cup.xml", KitchenCatalog().type(0)); },

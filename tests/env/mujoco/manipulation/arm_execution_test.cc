@@ -327,6 +327,11 @@ TEST_F(ArmExecutionTest, BadArmSuiteOptionsAreRefusedWithFileAndField) {
                             {file, "mujoco.arm_planner_params.nope"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"range": "fast"})"),
                             {file, "mujoco.arm_planner_params.range", "fast"});
+  // OMPL takes any number for range; the bounds are ours (the newcomer's -3 started the suite before).
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"range": -3})"),
+                            {file, "mujoco.arm_planner_params.range", "must be a number in (0, 10000], not '-3'"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner": "rrt", "arm_planner_params": {"goal_bias": 2})"),
+                            {file, "mujoco.arm_planner_params.goal_bias", "[0, 1]"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": [1])"),
                             {file, "mujoco.arm_planner_params", "must be an object"});
   // A good one loads.
