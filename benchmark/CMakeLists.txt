@@ -23,6 +23,7 @@ rummage_library(bench_runner
   runner/suite.cc
   runner/trial.cc
   runner/trial_record.cc
+  runner/trial_outcomes.cc
   runner/trial_selection.cc
   runner/shards.cc
   runner/slurm.cc

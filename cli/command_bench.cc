@@ -80,20 +80,28 @@ void RegisterBenchCommand(CLI::App& app) {
     }
     if (!run_args->shard.empty()) run_args->options.shard = ShardSpec::Parse(run_args->shard, "--shard");
     if (video->count() > 0) {  // given, even empty: an empty list is refused, not ignored
+      run_args->options.filmed = TrialSelection::Parse(run_args->video, suite.num_trials(), "--video");
       run_args->options.observe =
-          MakeTrialVideos(suite, TrialSelection::Parse(run_args->video, suite.num_trials(), "--video"),
-                          run_args->video_args.Options(), run_args->options.output_dir);
+          MakeTrialVideos(suite, *run_args->options.filmed, run_args->video_args.Options(), run_args->options.output_dir);
     }
     const RunSummary summary = RunSuite(suite, registry, run_args->options);
     const size_t done = summary.already_done + summary.ran;
+    if (summary.filmed_already_done > 0) {
+      std::cerr << fmt::format("rummage: warning: --video: {} of the selected trials were done before this run and are "
+                               "not filmed; film one with `rummage episode {} --trial N -o FILE.mp4`, or run into a "
+                               "new results directory\n",
+                               summary.filmed_already_done, run_args->suite);
+    }
     if (run_args->json) {
       WriteJson({{"suite", suite.name}, {"output", run_args->options.output_dir}, {"total", summary.total},
                  {"already_done", summary.already_done}, {"ran", summary.ran}, {"interrupted", summary.interrupted},
-                 {"seconds", summary.seconds}},
+                 {"seconds", summary.seconds}, {"outcomes", summary.outcomes.ToJson()},
+                 {"filmed_already_done", summary.filmed_already_done}},
                 "-");
     } else {
-      std::cout << fmt::format("{}: {} of {} trials done ({} new in {:.1f} s) -> {}\n", suite.name, done,
-                               summary.total, summary.ran, summary.seconds, run_args->options.output_dir);
+      std::cout << fmt::format("{}: {} of {} trials done ({} new in {:.1f} s{}) -> {}\n", suite.name, done,
+                               summary.total, summary.ran, summary.seconds,
+                               summary.ran > 0 ? ": " + summary.outcomes.Text() : "", run_args->options.output_dir);
     }
     if (summary.interrupted) {
       std::cerr << "rummage: interrupted; completed trials are saved, run the same command again to resume\n";
@@ -222,15 +230,26 @@ void RegisterBenchCommand(CLI::App& app) {
       WriteJson(summary, "-");
       return;
     }
-    std::cout << fmt::format("{:<10} {:<16} {:>6} {:>7} {:>7} {:>9} {:>7} {:>8}\n", "target", "policy", "trials",
-                             "found%", "median", "IQR", "p90", "ECE");
+    // Columns as wide as their longest label (a label longer than a fixed width pushed its row out of line).
+    size_t target_width = 6, policy_width = 6;
+    for (const auto& row : summary["rows"]) {
+      target_width = std::max(target_width, row["target"].get<std::string>().size());
+      policy_width = std::max(policy_width, row["policy_label"].get<std::string>().size());
+    }
+    std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>7} {:>7} {:>9} {:>7} {:>8}  {}\n", "target", target_width, "policy",
+                             policy_width, "trials", "found%", "median", "IQR", "p90", "ECE", "how they ended");
     auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("never") : fmt::format("{:.1f}", v.get<double>()); };
     for (const auto& row : summary["rows"]) {
-      std::cout << fmt::format("{:<10} {:<16} {:>6} {:>6.1f}% {:>7} {:>4}-{:<4} {:>7} {:>8}\n",
-                               row["target"].get<std::string>(), row["policy_label"].get<std::string>(),
+      std::string ended;
+      for (const auto& [name, n] : row["outcomes"]["statuses"].items()) {
+        ended += (ended.empty() ? "" : ", ") + fmt::format("{} {}", n.get<int>(), name);
+      }
+      std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>6.1f}% {:>7} {:>4}-{:<4} {:>7} {:>8}  {}\n",
+                               row["target"].get<std::string>(), target_width, row["policy_label"].get<std::string>(),
+                               policy_width,
                                row["trials"].get<size_t>(), 100.0 * row["found_fraction"].get<double>(),
                                show(row["median"]), show(row["q25"]), show(row["q75"]), show(row["p90"]),
-                               row["ece"].is_null() ? "-" : fmt::format("{:.3f}", row["ece"].get<double>()));
+                               row["ece"].is_null() ? "-" : fmt::format("{:.3f}", row["ece"].get<double>()), ended);
     }
     std::cout << "wrote " << report_args->options.dir << "/report.md and summary.json"
               << (report_args->options.plots ? " and the figures" : "") << "\n";

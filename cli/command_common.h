@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <stdexcept>
 #include <string>
 
 #include "inference/composition_prior.h"
@@ -21,5 +22,14 @@ void WriteJson(const nlohmann::json& json, const std::string& path);
 // A command's main output (e.g. MJCF text): written atomically to path, or printed when path is "-" unless a JSON
 // summary takes stdout instead (json_summary).
 void WriteOutput(const std::string& text, const std::string& path, bool json_summary);
+
+// A command that did its work but whose result says something went wrong (rummage episode: a trial that ended by
+// a fault outside the search). main prints "rummage: <what>" and exits with kFaultExit, after the command printed
+// and wrote what it made.
+class CommandFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+constexpr int kFaultExit = 3;
 
 }  // namespace rummage::cli

@@ -10,6 +10,7 @@
 
 #include "benchmark/runner/suite.h"
 #include "benchmark/runner/trial.h"
+#include "benchmark/runner/trial_outcomes.h"
 #include "benchmark/video/episode_recorder.h"
 #include "benchmark/video/trial_videos.h"
 #include "cli/command_common.h"
@@ -39,11 +40,11 @@ struct EpisodeArgs {
 };
 
 // The summary both forms print.
-nlohmann::json Summary(const EpisodeArgs& args, const EpisodeRecorder& recorder, const std::string& status,
-                       int moved) {
-  return {{"output", recorder.writer().path()}, {"status", status}, {"items_moved", moved},
-          {"frames", recorder.writer().frames()}, {"codec", recorder.writer().codec()},
-          {"fps", args.video.options.video.fps}, {"strip", args.strip}};
+nlohmann::json Summary(const EpisodeArgs& args, const EpisodeRecorder& recorder, const EpisodeResult& result) {
+  return {{"output", recorder.writer().path()}, {"status", EpisodeStatusName(result.status)},
+          {"status_detail", result.detail}, {"items_moved", result.removals.size()},
+          {"refusals", result.refusals_by_kind}, {"frames", recorder.writer().frames()},
+          {"codec", recorder.writer().codec()}, {"fps", args.video.options.video.fps}, {"strip", args.strip}};
 }
 
 void WriteStrip(const EpisodeArgs& args, const EpisodeRecorder& recorder) {
@@ -53,13 +54,21 @@ void WriteStrip(const EpisodeArgs& args, const EpisodeRecorder& recorder) {
   WriteFileAtomically(args.strip, EncodePng(strip));
 }
 
-void Report(const EpisodeArgs& args, const EpisodeRecorder& recorder, const std::string& status, int moved) {
+// Prints the summary; a trial that ended by a fault outside the search (EndedBySearch) then fails the command, with
+// its reason, once the video and strip are written.
+void Report(const EpisodeArgs& args, const EpisodeRecorder& recorder, const EpisodeResult& result) {
   WriteStrip(args, recorder);
+  const char* status = EpisodeStatusName(result.status);
   if (args.json) {
-    WriteJson(Summary(args, recorder, status, moved), "-");
+    WriteJson(Summary(args, recorder, result), "-");
   } else {
-    std::cout << fmt::format("{}: {} items moved -> {} ({} frames, {})\n", status, moved, recorder.writer().path(),
+    std::cout << fmt::format("{}: {} items moved{} -> {} ({} frames, {})\n", status, result.removals.size(),
+                             result.detail.empty() ? "" : " (" + result.detail + ")", recorder.writer().path(),
                              recorder.writer().frames(), recorder.writer().codec());
+  }
+  if (!EndedBySearch(result.status)) {
+    throw CommandFault(fmt::format("the trial ended as {}, not by the search: {}", status,
+                                   result.detail.empty() ? "no reason given" : result.detail));
   }
 }
 
@@ -83,7 +92,7 @@ void RunSuiteTrial(const EpisodeArgs& args, const RecorderOptions& options) {
     return std::unique_ptr<EpisodeObserver>(new ObserverList({recorder.get()}));
   };
   const TrialRecord record = RunTrial(setup, TrialKey::FromIndex(suite, static_cast<size_t>(args.trial)), observe);
-  Report(args, *recorder, EpisodeStatusName(record.episode.status), record.items_moved());
+  Report(args, *recorder, record.episode);
 }
 
 // A domain file searched by a named policy with its defaults, in the shelf world or the MuJoCo world.
@@ -122,7 +131,7 @@ void RunDomainEpisode(const EpisodeArgs& args, const RecorderOptions& options) {
   episode_options.ground_truth = &domain;
   const EpisodeResult result =
       RunEpisode(*world, *policy, belief, SearchTask(target, &domain), rng, episode_options, &recorder);
-  Report(args, recorder, EpisodeStatusName(result.status), static_cast<int>(result.removals.size()));
+  Report(args, recorder, result);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 // rummage: the command-line front end. Every subcommand prints results (or JSON with --json) and exits 2 with a
 // one-line error naming the file and field on bad input. Anything else that goes wrong is a bug in Rummage: it exits
-// with kInternalErrorExit and says so.
+// with kInternalErrorExit and says so. A command whose result is a fault (a trial that ended outside the search)
+// exits kFaultExit (cli/command_common.h) with the reason.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "cli/command_common.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/version.h"
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
   } catch (const rummage::InputError& e) {
     std::cerr << "rummage: error: " << e.what() << "\n";
     return kBadInputExit;
+  } catch (const rummage::cli::CommandFault& e) {
+    std::cerr << "rummage: " << e.what() << "\n";
+    return rummage::cli::kFaultExit;
   } catch (const std::exception& e) {
     std::cerr << "rummage: internal error (a bug in rummage; please report it with the command that caused it): "
               << e.what() << "\n";

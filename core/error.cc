@@ -19,6 +19,7 @@ std::string FormatInputError(const std::string& source, const std::string& field
 InputError::InputError(std::string source, std::string field, const std::string& problem)
     : std::runtime_error(FormatInputError(source, field, problem)),
       source_(std::move(source)),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      problem_(problem) {}
 
 }  // namespace rummage

@@ -11,11 +11,12 @@
 
 namespace rummage {
 
-// Info has a std::string name. kind ("policy", "world") words the errors.
+// Info has a std::string name.
 template <typename Info>
 class Registry {
  public:
-  explicit Registry(std::string kind) : kind_(std::move(kind)) {}
+  // kind ("policy", "world") words the errors; hint (optional) ends the unknown-name error, e.g. how to add more.
+  explicit Registry(std::string kind, std::string hint = "") : kind_(std::move(kind)), hint_(std::move(hint)) {}
 
   // Throws InputError(origin, info.name, "duplicate <kind> name (already registered by <who>)").
   void Add(Info info, const std::string& origin) {
@@ -34,12 +35,13 @@ class Registry {
     return nullptr;
   }
 
-  // Throws InputError(source, field, "unknown <kind> '<name>' (known: a, b)").
+  // Throws InputError(source, field, "unknown <kind> '<name>' (known: a, b); <hint>").
   const Info& Require(const std::string& name, const std::string& source, const std::string& field) const {
     if (const Info* info = Find(name)) return *info;
     std::string known;
     for (const Info& info : entries_) known += (known.empty() ? "" : ", ") + info.name;
-    throw InputError(source, field, "unknown " + kind_ + " '" + name + "' (known: " + known + ")");
+    throw InputError(source, field,
+                     "unknown " + kind_ + " '" + name + "' (known: " + known + ")" + (hint_.empty() ? "" : "; " + hint_));
   }
 
   // "built-in" or the plugin file that registered name; "nobody" for a name not registered.
@@ -54,7 +56,7 @@ class Registry {
   const std::vector<Info>& entries() const { return entries_; }
 
  private:
-  std::string kind_;
+  std::string kind_, hint_;
   std::vector<Info> entries_;
   std::vector<std::string> origins_;  // parallel to entries_
 };

@@ -30,14 +30,19 @@ bool Domain::RemovalBlocked(int object, const std::vector<bool>& removed, const 
 
 Refusal Domain::RemovalRefusal(int object, const std::vector<bool>& seen, const std::vector<bool>& removed,
                                std::string* text) const {
-  const auto refuse = [&](Refusal refusal, const char* why) {
+  const auto refuse = [&](Refusal refusal, const std::string& why) {
     if (text != nullptr) *text = why;
     return refusal;
   };
-  if (object < 0 || object >= static_cast<int>(objects.size())) return refuse(Refusal::kNoSuchObject, "no such object");
-  if (removed[static_cast<size_t>(object)]) return refuse(Refusal::kAlreadyRemoved, "object was already removed");
-  if (!seen[static_cast<size_t>(object)]) return refuse(Refusal::kNotSeen, "object has not been seen");
-  if (RemovalBlocked(object, removed)) return refuse(Refusal::kBlocked, "another object is in front of it");
+  const std::string name = "object " + std::to_string(object);
+  if (object < 0) return refuse(Refusal::kNoSuchObject, name + " does not exist (ids are never negative)");
+  // Past the last id or not yet seen: the same refusal and the same words, so that asking reveals nothing of which
+  // hidden ids exist (and so how many objects hide).
+  if (object >= static_cast<int>(objects.size()) || !seen[static_cast<size_t>(object)]) {
+    return refuse(Refusal::kNotSeen, name + " has not been seen");
+  }
+  if (removed[static_cast<size_t>(object)]) return refuse(Refusal::kAlreadyRemoved, name + " was already removed");
+  if (RemovalBlocked(object, removed)) return refuse(Refusal::kBlocked, name + ": another object is in front of it");
   return refuse(Refusal::kNone, "");
 }
 

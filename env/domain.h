@@ -32,9 +32,11 @@ struct Domain {
   // Whether an object not yet removed stands in the way of taking `object` out (core/front_view.h); with
   // `among`, only objects flagged there count (e.g. the seen ones).
   bool RemovalBlocked(int object, const std::vector<bool>& removed, const std::vector<bool>* among = nullptr) const;
-  // Why `object` cannot be taken out now (Refusal::kNone if it can): no such object, already removed, not yet
-  // seen, or blocked by any object, seen or not (the physical truth). Both worlds apply this rule, with their own
-  // seen/removed flags per object id; `text` (optional) gets a one-line reason.
+  // Why `object` cannot be taken out now (Refusal::kNone if it can): a negative id (kNoSuchObject), not seen (an id
+  // past the last object too: kNotSeen, in the same words, so that refusals reveal no hidden id), already removed,
+  // or blocked by any object, seen or not (the physical truth, which a robot finds by trying). Both worlds apply
+  // this rule, with their own seen/removed flags per object id; `text` (optional) gets a one-line reason naming
+  // the object.
   Refusal RemovalRefusal(int object, const std::vector<bool>& seen, const std::vector<bool>& removed,
                          std::string* text = nullptr) const;
   // What the searcher may ask to take out of container c (World::RemovableObjects): seen, not removed, and no

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "env/domain.h"
@@ -13,6 +14,8 @@ namespace rummage {
 
 class DomainWorld : public World {
  public:
+  // ActionCost of what the searcher cannot ask for (World::ActionCost).
+  static constexpr double kUnaskable = std::numeric_limits<double>::infinity();
   int num_containers() const override { return static_cast<int>(domain_.containers.size()); }
   const ContainerGeometry& container(int c) const override { return domain_.containers[static_cast<size_t>(c)]; }
   std::vector<int> RemovableObjects(int container) const override {
@@ -20,6 +23,12 @@ class DomainWorld : public World {
   }
 
   const Domain& domain() const { return domain_; }
+  // Whether the searcher may ask to take `object` out: seen and not yet removed (any id, negative or past the last,
+  // is answered; false for those).
+  bool SearcherMayAskToRemove(int object) const {
+    return object >= 0 && object < static_cast<int>(seen_.size()) && seen_[static_cast<size_t>(object)] &&
+           !removed_[static_cast<size_t>(object)];
+  }
   bool IsSeen(int object) const { return seen_[static_cast<size_t>(object)]; }
   bool IsRemoved(int object) const { return removed_[static_cast<size_t>(object)]; }
   // How many objects are out: which side-table slot the next one takes, and which scene a plan was made for.

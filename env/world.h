@@ -60,9 +60,9 @@ struct Action {
 enum class Refusal {
   kNone,
   kNoSuchContainer,
-  kNoSuchObject,
+  kNoSuchObject,  // a negative id; any other id the searcher has not seen is kNotSeen, whether it exists or not
   kAlreadyRemoved,
-  kNotSeen,   // the searcher cannot ask to move what it has not seen
+  kNotSeen,   // the searcher cannot ask to move what it has not seen (nor learn by asking which ids exist)
   kBlocked,   // something in front of the object keeps it in place
   // An arm cannot take the object out (env/mujoco/manipulation/arm_manipulator.h plans arm removals).
   kNoIk,      // no grasp of it is both reachable and collision-free
@@ -135,7 +135,9 @@ class World {
   virtual int num_containers() const = 0;
   virtual const ContainerGeometry& container(int c) const = 0;
   virtual StepResult Step(const Action& action) = 0;
-  // The cost Step would charge for this action (so cost-aware policies can plan with the real costs).
+  // The cost Step would charge for this action (so cost-aware policies can plan with the real costs). The removal
+  // of an object the searcher cannot ask to move (not seen, past the last id, negative, already removed) and a
+  // look at no container cost infinity, all alike: the answer reveals nothing the searcher has not seen.
   virtual double ActionCost(const Action& action) const = 0;
   // Seen, not yet removed objects of container c with no *seen* object in front of them: what the searcher can
   // ask to take out. An unseen object may still be in the way, which Step then refuses (Refusal::kBlocked), as a

@@ -11,4 +11,4 @@ rummage_library(planners
   policies/oracle_policy.cc
   policies/builtin_policies.cc)
 # The World interface and domain vocabulary come from env's headers; a policy never includes a backend.
-target_link_libraries(rummage_planners PUBLIC rummage::inference rummage::env PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(rummage_planners PUBLIC rummage::inference rummage::env PRIVATE ${CMAKE_DL_LIBS} fmt::fmt)

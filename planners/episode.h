@@ -47,7 +47,7 @@ bool ParseEpisodeStatus(const std::string& name, EpisodeStatus* status);
 struct EpisodeOptions {
   int max_removals = 200;  // >= 1
   double planning_budget_s = std::numeric_limits<double>::infinity();  // per decision, > 0; see SearchContext
-  const Domain* ground_truth = nullptr;  // handed to policies that need_ground_truth(), never to others
+  const Domain* ground_truth = nullptr;  // handed to policies whose needs_ground_truth() is true, never to others
   std::optional<OptionProblem> Problem() const;  // the first bad field ("max_removals", "planning_budget_s")
 };
 
@@ -76,6 +76,14 @@ struct EpisodeResult {
 
 // Stop an episode whose policy keeps asking for refused actions (kMaxRefusals in a row), or keeps looking without
 // seeing anything new.
+//
+// What refusals cost: nothing (no item moved, no cost charged), and they count toward no budget; each is recorded
+// (refusals, refusals_by_kind). That is honest because a refusal tells the searcher nothing it has not seen: every
+// unseen id is refused alike (not_seen, the same words, Domain::RemovalRefusal) and costs infinity alike
+// (World::ActionCost). Only the physical refusals say something new (blocked by an object in front; an arm that
+// cannot reach), and a real robot learns those by trying too. An episode still ends: at most kMaxRefusals - 1
+// refusals come between two actions carried out, and each of those counts toward max_removals or kMaxEmptyLooks
+// (or reveals something new, which is finite).
 constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
 
 // The world must be freshly Reset and the belief new. observer may be nullptr. A policy that throws ends its episode

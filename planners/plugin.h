@@ -19,9 +19,11 @@
 //    and WorldFactory::Rendering.
 // 4: the options structs plugins see (PosteriorOptions, ContainerGeometry, EpisodeOptions) report Problem() as an
 //    OptionProblem (core/option_problem.h) instead of IsValid(std::string*).
+// 5: InputError::problem(); Registry's unknown-name hint; DomainWorld::SearcherMayAskToRemove and kUnaskable (an
+//    unseen object's removal costs infinity); the refusal of an unseen id is not_seen whether it exists or not.
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
-#define RUMMAGE_PLUGIN_ABI_VERSION 4
+#define RUMMAGE_PLUGIN_ABI_VERSION 5
 
 namespace rummage {
 

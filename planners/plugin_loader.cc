@@ -2,18 +2,43 @@
 #include <elf.h>
 #include <link.h>
 
+#include <filesystem>
+
 #include "core/error.h"
 #include "planners/plugin.h"
 
 namespace rummage {
 
+namespace {
+
+// Whether the file at path already registered policies here (the same --plugin given twice, perhaps spelled
+// differently): loading it again would clash with itself.
+bool AlreadyLoaded(const std::string& path, const PolicyRegistry& registry) {
+  std::error_code error;
+  for (const PolicyInfo& p : registry.policies()) {
+    const std::string& origin = registry.OriginOf(p.name);
+    if (origin != "built-in" && std::filesystem::equivalent(origin, path, error)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
+  if (AlreadyLoaded(path, registry)) return;
+  // dlopen searches the library path for a name without a '/', never the current folder: a plugin file there is
+  // what a user means.
+  const bool bare = path.find('/') == std::string::npos;
+  const std::string file = bare && std::filesystem::is_regular_file(path) ? "./" + path : path;
   // RTLD_LOCAL: two plugins may use the same internal symbol names. The handle is kept for the process lifetime
   // because the registered factories live in the library.
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = ::dlerror();
-    throw InputError(path, "", std::string("cannot load plugin: ") + (why ? why : "unknown dlopen error"));
+    throw InputError(path, "", std::string("cannot load plugin: ") + (why ? why : "unknown dlopen error") +
+                                   (bare ? " (a name without '/' is looked up on the library path and in the current "
+                                           "folder; give the plugin's path)"
+                                         : ""));
   }
   using EntryPoint = const PluginInfo* (*)();
   void* symbol = ::dlsym(handle, RUMMAGE_PLUGIN_ENTRY_POINT);
@@ -55,8 +80,15 @@ void LoadPolicyPlugin(const std::string& path, PolicyRegistry& registry) {
   try {
     info->register_policies(&staged);
   } catch (const InputError& e) {
-    throw InputError(path, e.field(), "plugin '" + std::string(info->name ? info->name : "?") +
-                                          "' registers a duplicate or invalid policy (" + e.what() + ")");
+    const std::string plugin = "plugin '" + std::string(info->name ? info->name : "?") + "'";
+    const std::string& name = e.field();
+    if (registry.Find(name) != nullptr) {
+      const std::string& owner = registry.OriginOf(name);
+      throw InputError(path, name, plugin + " registers the policy '" + name + "', which " +
+                                       (owner == "built-in" ? std::string("is built in") : owner + " already registered"));
+    }
+    if (staged.Find(name) != nullptr) throw InputError(path, name, plugin + " registers the policy '" + name + "' twice");
+    throw InputError(path, name, plugin + " registers an invalid policy: " + e.problem());
   } catch (const std::exception& e) {
     throw InputError(path, RUMMAGE_PLUGIN_ENTRY_POINT, std::string("plugin registration failed: ") + e.what());
   } catch (...) {

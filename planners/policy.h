@@ -2,6 +2,18 @@
 // with what the searcher knows; it returns a Decision: the next action, or an explicit give-up, and optionally its
 // per-container P(target in c), which the runner records for calibration without asking again (so recording
 // changes nothing). Built-in policies and plugins implement it alike.
+//
+// Lifetime and threads: the runner makes a fresh policy, from its registered factory, for every trial, and calls
+// Reset once and then Choose until the trial ends, all on one thread. Trials run on several threads at once
+// (bench run --threads), so a factory may be called concurrently from several threads: it must be thread-safe,
+// and policies must not share mutable state without locking it.
+//
+// What a policy may take out: SearchContext::RemovableObjects(c) lists, in ascending id order, the objects of c
+// that the searcher has seen, that are not removed, that no *seen* object stands in front of, and that were not
+// refused since the last action carried out. Ids are the world's object ids; an unseen id is refused as not_seen
+// whether or not it exists (Domain::RemovalRefusal). The built-in policies choose a container by their own rule
+// and then take its removable object with the largest front face (width x height as seen), the lower id on a tie
+// (LargestFrontObject, planners/policies/policy_helpers.h).
 #pragma once
 
 #include <limits>
@@ -24,7 +36,7 @@ struct SearchContext {
   SearchBelief& belief;    // what has been seen, and the model's estimates per container
   int target_type;
   Rng& rng;                // the trial's seeded generator
-  const Domain* truth = nullptr;  // the true contents, given only to policies that need_ground_truth()
+  const Domain* truth = nullptr;  // the true contents, given only to policies whose needs_ground_truth() is true
   // Wall-clock seconds a decision should take at most (a budget for lookahead or planning; the runner measures,
   // it does not interrupt).
   double planning_budget_s = std::numeric_limits<double>::infinity();

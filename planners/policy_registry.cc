@@ -1,5 +1,7 @@
 #include "planners/policy_registry.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -24,7 +26,12 @@ PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohm
     for (const ParamSpec& s : info.params) {
       if (s.name == key) spec = &s;
     }
-    if (spec == nullptr) throw InputError(source, where, "policy '" + name + "' has no parameter '" + key + "'");
+    if (spec == nullptr) {
+      std::string names;
+      for (const ParamSpec& s : info.params) names += (names.empty() ? "" : ", ") + s.name;
+      throw InputError(source, where, "policy '" + name + "' has no parameter '" + key + "' (" +
+                                          (names.empty() ? std::string("it takes none") : "it has: " + names) + ")");
+    }
     double v = 0.0;
     switch (spec->type) {
       case ParamSpec::Type::kBool:
@@ -32,8 +39,15 @@ PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohm
         v = value.get<bool>() ? 1.0 : 0.0;
         break;
       case ParamSpec::Type::kInt:
-        if (!value.is_number_integer()) throw InputError(source, where, "expected an integer");
-        v = static_cast<double>(value.get<int64_t>());
+        // 300.0 is the integer 300 (JSON writers and Python's json print whole floats so); 300.5 is not.
+        if (value.is_number_integer()) {
+          v = static_cast<double>(value.get<int64_t>());
+        } else if (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                   value.get<double>() == std::floor(value.get<double>()) && std::fabs(value.get<double>()) < 1e15) {
+          v = value.get<double>();
+        } else {
+          throw InputError(source, where, "expected an integer, not " + value.dump());
+        }
         break;
       case ParamSpec::Type::kDouble:
         if (!value.is_number() || !std::isfinite(value.get<double>())) {
@@ -43,8 +57,7 @@ PolicyParams PolicyRegistry::ValidateParams(const std::string& name, const nlohm
         break;
     }
     if (spec->type != ParamSpec::Type::kBool && (v < spec->min || v > spec->max)) {
-      throw InputError(source, where,
-                       "out of range [" + std::to_string(spec->min) + ", " + std::to_string(spec->max) + "]");
+      throw InputError(source, where, fmt::format("{:g} is out of range [{:g}, {:g}]", v, spec->min, spec->max));
     }
     values.Set(key, v);
   }

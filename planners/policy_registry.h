@@ -59,13 +59,13 @@ class PolicyRegistry {
                               const std::string& field) const;
   // Throws InputError(origin, name, ...) if the factory throws or returns no policy.
   std::unique_ptr<Policy> Create(const std::string& name, const PolicyParams& params) const;
-  // Throws InputError(source, field, "unknown policy ...") listing the known ones.
+  // Throws InputError(source, field, "unknown policy ...") listing the known ones and saying how plugins add more.
   const PolicyInfo& Require(const std::string& name, const std::string& source, const std::string& field) const {
     return policies_.Require(name, source, field);
   }
 
  private:
-  Registry<PolicyInfo> policies_{"policy"};
+  Registry<PolicyInfo> policies_{"policy", std::string("a policy from a plugin needs --plugin FILE.so")};
 };
 
 // Systematic, Sim, Sim+Geom, expected cost per item, information gain, oracle.

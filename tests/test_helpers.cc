@@ -90,6 +90,10 @@ void ExpectCleanError(const CommandResult& result, const std::vector<std::string
 
 std::string SourcePath(const std::string& relative) { return std::string(RUMMAGE_SOURCE_DIR) + "/" + relative; }
 
+std::string ReadFile(const std::string& path) { return Slurp(path); }
+
+std::string ReadSourceFile(const std::string& relative) { return Slurp(SourcePath(relative)); }
+
 const Catalog& KitchenCatalog() {
   static const Catalog catalog = Catalog::Load(SourcePath("models/objects/catalog.json"));
   return catalog;

@@ -61,6 +61,9 @@ CommandResult RunRummage(const std::string& arguments);
 void ExpectCleanError(const CommandResult& result, const std::vector<std::string>& fragments);
 
 std::string SourcePath(const std::string& relative);
+// The whole of a file; "" if it cannot be read. ReadSourceFile: a file of the source tree, relative to its root.
+std::string ReadFile(const std::string& path);
+std::string ReadSourceFile(const std::string& relative);
 
 // The shipped kitchen catalog, the prior fitted to the shipped example containers, and a type index by name.
 const Catalog& KitchenCatalog();

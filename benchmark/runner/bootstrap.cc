@@ -59,6 +59,20 @@ Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint6
   return Quantiles(medians, level);
 }
 
+Interval BootstrapMean(const std::vector<double>& values, int resamples, uint64_t seed, double level) {
+  Check(resamples, level);
+  if (values.empty()) throw std::invalid_argument("bootstrap: no values");
+  Rng rng(seed);
+  std::vector<double> means;
+  means.reserve(static_cast<size_t>(resamples));
+  for (int r = 0; r < resamples; ++r) {
+    double sum = 0.0;
+    for (size_t i = 0; i < values.size(); ++i) sum += values[rng.Below(values.size())];
+    means.push_back(sum / static_cast<double>(values.size()));
+  }
+  return Quantiles(means, level);
+}
+
 PairedComparison ComparePaired(const std::vector<double>& a, const std::vector<double>& b, int resamples,
                                uint64_t seed, double level) {
   Check(resamples, level);

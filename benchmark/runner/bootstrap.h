@@ -20,6 +20,9 @@ double SortedPercentile(const std::vector<double>& sorted, double q);
 // values must not be empty.
 Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint64_t seed, double level = 0.95);
 
+// The same for the mean of finite values (costs, robot seconds); values must not be empty.
+Interval BootstrapMean(const std::vector<double>& values, int resamples, uint64_t seed, double level = 0.95);
+
 // a[i] and b[i] are two policies' items moved on domain i.
 struct PairedComparison {
   size_t domains = 0;

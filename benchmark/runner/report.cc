@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "benchmark/runner/results_store.h"
+#include "benchmark/runner/trial_outcomes.h"
 #include "benchmark/runner/trial_record.h"
 
 extern const char* const kBenchReportPlotScript;
@@ -30,13 +31,17 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 // Bootstrap resamples for the intervals (a report of 6000 trials takes well under a second with them).
 constexpr int kResamples = 2000;
 constexpr uint64_t kBootstrapSeed = 2013;
+// The cost intervals' seeds, apart from the medians' and the orderings' so that adding them changed neither.
+constexpr uint64_t kCostBootstrapSeed = 20130;
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 std::string Show(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "never"; }
 
 struct Group {
   std::vector<double> moved;  // infinity = not found
+  std::vector<double> costs;  // the world's cost per trial (items, volume or seconds)
   std::map<int, double> moved_by_domain;
+  TrialOutcomes outcomes;
   double containers = 0, cost = 0, planning_ms = 0;
   size_t decisions = 0, found = 0;
   std::vector<double> p;
@@ -98,9 +103,11 @@ struct LoadedResults {
   std::string suite_name, suite_hash;
   std::vector<Entry> targets, policies;
   std::vector<std::string> tags;
+  nlohmann::json suite_json;  // the suite as the run read it
   std::map<std::pair<std::string, std::string>, Group> groups;  // (target, policy label)
   size_t trials = 0;
   bool moving_robot = false;  // a world whose robot moves (pr2-arm): the report adds its motion table
+  bool cost_is_items = true;  // every trial cost what it moved (unit costs): no cost columns
 };
 
 LoadedResults LoadResults(const std::string& dir) {
@@ -122,6 +129,7 @@ LoadedResults LoadResults(const std::string& dir) {
     }
     return out;
   };
+  r.suite_json = suite.value();
   r.targets = entries(suite["targets"], "type");
   r.policies = entries(suite["policies"], "name");
   if (suite.Has("tags")) {
@@ -146,6 +154,9 @@ LoadedResults LoadResults(const std::string& dir) {
     g.found += record.found() ? 1 : 0;
     g.containers += record.containers_visited();
     g.cost += record.episode.cost;
+    g.costs.push_back(record.episode.cost);
+    g.outcomes.Add(record);
+    r.cost_is_items &= std::abs(record.episode.cost - record.items_moved()) < 1e-9;
     g.decisions += static_cast<size_t>(record.decisions());
     g.planning_ms += record.planning_ms_total();
     g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
@@ -172,6 +183,9 @@ struct RowStats {
   double median = 0, q25 = 0, q75 = 0, p90 = 0;
   Interval median_ci;
   double mean_containers = 0, mean_cost = 0, ms_per_decision = 0;
+  Interval mean_cost_ci, mean_motion_ci;
+  double mean_motion_s = 0;
+  const TrialOutcomes* outcomes = nullptr;
   bool calibrated = false;
   double ece = 0;
   size_t calibration_pairs = 0;
@@ -209,6 +223,13 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
       row.calibration_pairs = g.p.size();
       row.mean_containers = g.containers / n;
       row.mean_cost = g.cost / n;
+      row.outcomes = &g.outcomes;
+      const uint64_t cost_seed = kCostBootstrapSeed + 2 * rows.size();
+      row.mean_cost_ci = BootstrapMean(g.costs, kResamples, cost_seed);
+      double motion = 0;
+      for (double m : g.motion_s) motion += m;
+      row.mean_motion_s = motion / n;
+      row.mean_motion_ci = BootstrapMean(g.motion_s, kResamples, cost_seed + 1);
       if (r.moving_robot) {
         std::sort(g.motion_s.begin(), g.motion_s.end());
         row.motion_median = SortedPercentile(g.motion_s, 50);
@@ -285,11 +306,15 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                         {"p90", Finite(row.p90)},
                         {"mean_containers_visited", row.mean_containers},
                         {"mean_cost", row.mean_cost},
+                        {"mean_cost_ci95", {row.mean_cost_ci.low, row.mean_cost_ci.high}},
+                        {"outcomes", row.outcomes->ToJson()},
                         {"ms_per_decision", row.ms_per_decision},
                         {"ece", row.calibrated ? nlohmann::json(row.ece) : nlohmann::json(nullptr)},
                         {"calibration_pairs", row.calibration_pairs}};
     if (r.moving_robot) {
       j["median_motion_s"] = row.motion_median;
+      j["mean_motion_s"] = row.mean_motion_s;
+      j["mean_motion_s_ci95"] = {row.mean_motion_ci.low, row.mean_motion_ci.high};
       j["mean_arm_planning_s"] = row.mean_arm_planning_s;
       j["removals"] = row.removals;
       j["arm_refusals"] = row.arm_failures_by_kind;
@@ -311,7 +336,32 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                            {"verdict", pair.verdict}});
   }
   return {{"suite", r.suite_name}, {"suite_hash", r.suite_hash}, {"trials", r.trials},
-          {"rows", rows_json}, {"comparisons", comparisons}};
+          {"cost_is_items", r.cost_is_items}, {"rows", rows_json}, {"comparisons", comparisons}};
+}
+
+// Why a suite tagged paper-fig4 does not measure the paper's Fig. 4a setting (the shelf world, 10 containers, unit
+// costs, Systematic searching for the cup), or "" when it does: a copied suite keeps the tag, and the paper's
+// numbers must not appear beside a different experiment's.
+std::string DiffersFromPaper(const nlohmann::json& suite) {
+  const auto value = [&](const char* key) { return suite.contains(key) ? suite[key] : nlohmann::json(); };
+  // Unset keys take the defaults: the shelf world, 10 containers, unit costs.
+  if (!value("world").is_null() && value("world") != "shelf") return "its world is " + value("world").dump() + ", not \"shelf\"";
+  const nlohmann::json generator = value("generator").is_object() ? value("generator") : nlohmann::json::object();
+  if (generator.contains("containers") && generator["containers"] != 10) {
+    return "its generator.containers is " + generator["containers"].dump() + ", not 10";
+  }
+  for (const char* key : {"min_fill", "max_fill", "concentration"}) {
+    if (generator.contains(key)) return std::string("it sets generator.") + key;
+  }
+  if (!value("cost_model").is_null() && value("cost_model") != "unit") return "its cost_model is " + value("cost_model").dump();
+  const nlohmann::json policies = value("policies"), targets = value("targets");
+  const auto has = [](const nlohmann::json& list, const char* key, const char* name) {
+    if (!list.is_array()) return false;
+    return std::any_of(list.begin(), list.end(), [&](const nlohmann::json& e) { return e.is_object() && e.value(key, "") == name; });
+  };
+  if (!has(policies, "name", "systematic")) return "it runs no systematic policy";
+  if (!has(targets, "type", "cup")) return "it has no cup target";
+  return "";
 }
 
 std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& rows,
@@ -341,6 +391,33 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                                 row.arm_failures, 100.0 * row.removal_success, row.arm_refused_objects,
                                 100.0 * row.object_success, kinds.empty() ? "–" : kinds);
   }
+  std::string outcomes =
+      "| target | policy | trials | how they ended | refusals by kind | most common reasons (trials) |\n"
+      "|---|---|---:|---|---|---|\n";
+  std::string costs = std::string("| target | policy | mean cost | 95% CI |") +
+                      (r.moving_robot ? " robot s / trial (mean) | 95% CI |" : "") + "\n|---|---|---:|---:|" +
+                      (r.moving_robot ? "---:|---:|" : "") + "\n";
+  for (const RowStats& row : rows) {
+    const nlohmann::json o = row.outcomes->ToJson();
+    std::string statuses, refusals, reasons;
+    for (const auto& [name, n] : o["statuses"].items()) statuses += (statuses.empty() ? "" : ", ") + fmt::format("{} {}", n.get<int>(), name);
+    for (const auto& [kind, n] : o["refusals"].items()) refusals += (refusals.empty() ? "" : ", ") + fmt::format("{} {}", kind, n.get<int>());
+    for (const auto& reason : o["reasons"]) {
+      std::string text = reason["reason"].get<std::string>();
+      for (char& c : text) c = c == '|' ? '/' : c;  // a table cell
+      reasons += (reasons.empty() ? "" : "; ") +
+                 fmt::format("{}: {} ({})", reason["status"].get<std::string>(), text, reason["trials"].get<int>());
+    }
+    outcomes += fmt::format("| {} ({}) | {} | {} | {} | {} | {} |\n", row.target->name, row.target->label,
+                            row.policy->label, row.trials, statuses, refusals.empty() ? "–" : refusals,
+                            reasons.empty() ? "–" : reasons);
+    costs += fmt::format("| {} ({}) | {} | {:.2f} | {:.2f}–{:.2f} |", row.target->name, row.target->label,
+                         row.policy->label, row.mean_cost, row.mean_cost_ci.low, row.mean_cost_ci.high);
+    if (r.moving_robot) {
+      costs += fmt::format(" {:.1f} | {:.1f}–{:.1f} |", row.mean_motion_s, row.mean_motion_ci.low, row.mean_motion_ci.high);
+    }
+    costs += "\n";
+  }
   std::string orderings =
       "| target | A | B | domains | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | verdict |\n"
       "|---|---|---|---:|---:|---:|---:|---|\n";
@@ -356,10 +433,25 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                                    r.suite_name, r.trials);
   report += table;
   if (std::find(r.tags.begin(), r.tags.end(), "paper-fig4") != r.tags.end()) {
-    report += "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n";
+    const std::string differs = DiffersFromPaper(r.suite_json);
+    report += differs.empty()
+                  ? "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n"
+                  : "\nThe suite is tagged paper-fig4, but " + differs + ", so the paper's numbers are not shown.\n";
   }
   report += fmt::format("\n95% CI: percentile bootstrap of the median over the policy's trials ({} resamples).\n",
                         kResamples);
+  if (!r.cost_is_items) {
+    report += fmt::format("\n## Costs\n\nWhat the world charged per trial (its cost model: volume, or the seconds the "
+                          "robot moved), which cost-aware policies minimise; mean with a percentile-bootstrap 95% "
+                          "interval over the trials ({} resamples).\n\n",
+                          kResamples);
+    report += costs;
+  }
+  report += "\n## How trials ended\n\nEach trial's status (found; gave_up: the policy had nothing left to try; budget: "
+            "max_removals reached; stalled: looks that showed nothing new; policy_error: refused actions in a row; "
+            "policy_failure: the policy threw; physics_unstable: the simulation diverged), the world's refusals by "
+            "kind, and the most common reasons given by the trials that were not found.\n\n";
+  report += outcomes;
   report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
             "containers (10 bins); see reliability.png.\n";
   if (r.moving_robot) {

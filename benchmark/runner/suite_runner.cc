@@ -113,6 +113,7 @@ void CheckRendering(const Suite& suite, const RunOptions& options) {
 // (TrialWorldCache). At most options.stop_after trials are planned.
 struct PendingWork {
   size_t total = 0, already_done = 0;
+  size_t filmed_done = 0;  // trials options.filmed selects that are already done: no video will be made of them
   std::vector<size_t> trials;                     // pending trial indices, ascending
   std::vector<std::pair<size_t, size_t>> groups;  // [first, last) ranges of `trials`
 };
@@ -122,7 +123,11 @@ PendingWork PlanPending(const Suite& suite, const RunOptions& options, const Res
   for (size_t i = 0; i < suite.num_trials(); ++i) {
     if (options.shard && !options.shard->Holds(i, suite.policies.size())) continue;
     ++work.total;
-    if (!store.completed().count(i)) work.trials.push_back(i);
+    if (!store.completed().count(i)) {
+      work.trials.push_back(i);
+    } else if (options.filmed && options.filmed->Contains(i)) {
+      ++work.filmed_done;
+    }
   }
   work.already_done = work.total - work.trials.size();
   const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, work.trials.size()) : work.trials.size();
@@ -139,12 +144,12 @@ PendingWork PlanPending(const Suite& suite, const RunOptions& options, const Res
 
 // Runs the planned groups on `threads` threads, appending each record as it is made, until done or a stop is
 // requested (a signal, or the first trial that throws: its exception is rethrown once every thread has stopped).
-// Returns how many trials ran.
+// Returns how many trials ran; *outcomes gets how each ended.
 size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const RunOptions& options, int threads,
-                     ResultsStore& store, ProgressBar* bar) {
+                     ResultsStore& store, ProgressBar* bar, TrialOutcomes* outcomes) {
   std::atomic<size_t> next{0}, ran{0};
   std::exception_ptr failure;
-  std::mutex failure_mutex;
+  std::mutex failure_mutex, outcomes_mutex;
   auto worker = [&] {
     TrialWorldCache cache;
     while (!g_stop_requested.load()) {
@@ -153,7 +158,10 @@ size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const Run
       for (size_t slot = work.groups[group].first; slot < work.groups[group].second && !g_stop_requested.load(); ++slot) {
         try {
           const TrialKey key = TrialKey::FromIndex(setup.suite, work.trials[slot]);
-          store.Append(RunTrial(setup, key, options.observe, &cache).ToJson());
+          const TrialRecord record = RunTrial(setup, key, options.observe, &cache);
+          store.Append(record.ToJson());
+          std::lock_guard<std::mutex> lock(outcomes_mutex);
+          outcomes->Add(record);
         } catch (...) {
           std::lock_guard<std::mutex> lock(failure_mutex);
           if (!failure) failure = std::current_exception();
@@ -198,10 +206,11 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   RunSummary summary;
   summary.total = work.total;
   summary.already_done = work.already_done;
+  summary.filmed_already_done = work.filmed_done;
   StopSignals signals;
   std::unique_ptr<ProgressBar> bar;
   if (options.progress) bar = std::make_unique<ProgressBar>(suite.name, summary.total, summary.already_done);
-  summary.ran = RunWorkerPool(setup, work, options, threads, store, bar.get());
+  summary.ran = RunWorkerPool(setup, work, options, threads, store, bar.get(), &summary.outcomes);
   summary.interrupted = g_stop_requested.load() && summary.already_done + summary.ran < summary.total;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

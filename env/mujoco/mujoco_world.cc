@@ -65,10 +65,11 @@ void MujocoWorld::Reset(uint64_t seed) {
 double MujocoWorld::ActionCost(const Action& action) const {
   if (!remover_) throw std::logic_error("a view-only MujocoWorld has no action costs");
   if (action.kind == Action::Kind::kLook) {
-    if (action.container < 0 || action.container >= num_containers()) return 0.0;
+    if (action.container < 0 || action.container >= num_containers()) return kUnaskable;
     return remover_->LookCost(action.container);
   }
-  if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
+  // An unseen object's plan would reveal where it is and whether it can be reached.
+  if (!SearcherMayAskToRemove(action.object)) return kUnaskable;
   return remover_->Cost(action.object);
 }
 

@@ -36,8 +36,10 @@ void ShelfWorld::Reset(uint64_t /*seed*/) {
 }
 
 double ShelfWorld::ActionCost(const Action& action) const {
-  if (action.kind == Action::Kind::kLook) return options_.look_cost;
-  if (action.object < 0 || action.object >= static_cast<int>(domain_.objects.size())) return 0.0;
+  if (action.kind == Action::Kind::kLook) {
+    return action.container >= 0 && action.container < num_containers() ? options_.look_cost : kUnaskable;
+  }
+  if (!SearcherMayAskToRemove(action.object)) return kUnaskable;
   return RemovalCost(options_.cost_model, domain_.objects[static_cast<size_t>(action.object)].box);
 }
 

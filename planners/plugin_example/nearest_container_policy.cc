@@ -1,6 +1,6 @@
 // Example plugin: "nearest-first" searches containers in index order (as if they stood in a row and the robot
-// walked along it), taking out the front object with the largest face, but skips a container once Algorithm 1
-// gives the target a probability below `min_probability` there.
+// walked along it), taking out the first of its removable objects (the lowest id, SearchContext::RemovableObjects),
+// but skips a container once Algorithm 1 gives the target a probability below `min_probability` there.
 #include "planners/plugin.h"  // from <prefix>/include/rummage, set by rummage::planners
 #include "planners/policy.h"
 

@@ -1,6 +1,7 @@
 # benchmark/: the suite runner and its records, reports, demos, videos (video_decode reads them back).
 rummage_test_program(rummage_benchmark_tests
   trial_record_test.cc
+  trial_outcomes_test.cc
   trial_selection_test.cc
   results_store_test.cc
   suite_runner_test.cc
@@ -14,7 +15,7 @@ rummage_test_program(rummage_benchmark_tests
   video_decode.cc
   video_test.cc)
 target_link_libraries(rummage_benchmark_tests PRIVATE rummage::bench_runner rummage::reports rummage::video
-  rummage::pr2_demo PkgConfig::FFMPEG)
+  rummage::pr2_demo PkgConfig::FFMPEG fmt::fmt)
 
 # A real one-node Slurm cluster (root only; skipped with the reason otherwise): 4 shards, one killed and resubmitted.
 add_test(NAME SlurmClusterShardedRunEqualsSingleMachine

@@ -1,5 +1,6 @@
 // The suite runner end to end through the rummage binary: thread-count independence, resuming after a kill,
 // torn lines, refusing a different suite, and bad suite files (exit 2, nothing written).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -222,9 +223,40 @@ TEST(BenchRunnerTest, ASuiteWithoutLabelsReportsAndPlots) {
   for (const char* file : {"fig4_cup.png", "fig4_pot.png", "fig5_footprint.png", "reliability.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
+  // The paper's tag brings the paper's numbers only to the paper's setting: this copy has 4 containers, not 10.
   std::ifstream report(dir + "/report.md");
   const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
-  EXPECT_NE(md.find("Paper (Wong"), std::string::npos);
+  EXPECT_EQ(md.find("Paper (Wong"), std::string::npos);
+  EXPECT_NE(md.find("The suite is tagged paper-fig4, but its generator.containers is 4, not 10, so the paper's numbers "
+                    "are not shown."),
+            std::string::npos)
+      << md;
+}
+
+// Costs that are not items get their own table, with intervals: the volume cost model here.
+TEST(BenchRunnerTest, CostsThatAreNotItemsGetColumns) {
+  const std::string text = R"({"name": "volume", "catalog": ")" + SourcePath("models/objects/catalog.json") +
+                           R"(", "generator": {"name": "kitchen", "containers": 3}, "cost_model": "volume",
+      "policies": [{"name": "systematic"}, {"name": "expected-cost"}], "targets": [{"type": "cup"}], "trials": 4, "seed": 4})";
+  const std::string suite = WriteTempFile("volume.json", text);
+  const std::string dir = Dir("volume");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
+  ASSERT_EQ(RunRummage("bench report " + dir + " --no-plots").exit_code, 0);
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+  EXPECT_FALSE(summary["cost_is_items"].get<bool>());
+  std::ifstream report(dir + "/report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  ASSERT_NE(md.find("## Costs"), std::string::npos) << md;
+  for (const auto& row : summary["rows"]) {
+    const double mean = row["mean_cost"].get<double>();
+    EXPECT_LE(row["mean_cost_ci95"][0].get<double>(), mean);
+    EXPECT_GE(row["mean_cost_ci95"][1].get<double>(), mean);
+    EXPECT_NE(md.find(fmt::format("| {} | {:.2f} | {:.2f}–{:.2f} |", row["policy_label"].get<std::string>(), mean,
+                                  row["mean_cost_ci95"][0].get<double>(), row["mean_cost_ci95"][1].get<double>())),
+              std::string::npos)
+        << md;
+  }
 }
 
 // Runs the suite into a new dir and returns the first line of its trials.jsonl ("" if the run failed).

@@ -85,5 +85,14 @@ TEST_F(PaperSuiteTest, TheOracleIsNeverBeaten) {
   }
 }
 
+// The shipped paper suite is the paper's setting: its report quotes the paper's numbers.
+TEST_F(PaperSuiteTest, TheReportQuotesThePaper) {
+  const auto report = testing::RunRummage("bench report " + dir_ + " --no-plots");
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string md = testing::ReadFile(dir_ + "/report.md");
+  EXPECT_NE(md.find("Paper (Wong et al. 2013, Fig. 4a)"), std::string::npos) << md;
+  EXPECT_NE(md.find("## How trials ended"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rummage

@@ -89,3 +89,26 @@ TEST(TrialRecordTest, EveryWrittenKeyIsReadBackOrCheckedAndNamedWhenMissing) {
 
 }  // namespace
 }  // namespace rummage
+
+namespace rummage {
+namespace {
+
+// The record schema's number is written once in the docs (the heading of formats.md's "Trial records"), and the plot
+// script reads the same one (the README said 2 and formats.md 3 and 4 at once).
+TEST(TrialRecordTest, TheDocsAndThePlotScriptStateTheSchemaNumberOnce) {
+  const std::string formats = testing::ReadSourceFile("docs/formats.md");
+  const std::string heading = "## Trial records (schema " + std::to_string(TrialRecord::kSchemaVersion) + ")";
+  EXPECT_NE(formats.find(heading), std::string::npos) << heading;
+  for (const std::string& stale : {"schema_version` 3", "record_schema_version` (3", "always 4", "always 3"}) {
+    EXPECT_EQ(formats.find(stale), std::string::npos) << stale;
+  }
+  const std::string readme = testing::ReadSourceFile("README.md");
+  for (int v = 1; v <= TrialRecord::kSchemaVersion + 1; ++v) {
+    EXPECT_EQ(readme.find("schema " + std::to_string(v)), std::string::npos) << "the README states schema " << v;
+  }
+  const std::string script = testing::ReadSourceFile("benchmark/plots/bench_report.py");
+  EXPECT_NE(script.find("SCHEMA_VERSION = " + std::to_string(TrialRecord::kSchemaVersion) + "\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rummage

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/test_helpers.h"
@@ -216,7 +218,26 @@ TEST(HardeningTest, MisbehavingPluginsAreNamedNotFatal) {
   const std::string copy = std::filesystem::path(WriteTempFile("anchor-plugin", "")).parent_path().string() + "/copy.so";
   std::filesystem::copy_file(shared, copy, std::filesystem::copy_options::overwrite_existing);
   ExpectCleanError(RunRummage("policies --plugin " + shared + " --plugin " + copy),
-                   {copy, "shared-name", "already registered by " + shared});
+                   {copy, "shared-name", "plugin 'misbehaving' registers the policy 'shared-name', which " + shared +
+                                             " already registered"});
+  EXPECT_EQ(RunRummage("policies --plugin " + shared + " --plugin " + copy).err.find("built-in"), std::string::npos);
+  // The same plugin twice, however spelled, is loaded once.
+  const std::string dotted = std::filesystem::path(shared).parent_path().string() + "/./" +
+                             std::filesystem::path(shared).filename().string();
+  const auto twice = RunRummage("policies --plugin " + shared + " --plugin " + dotted);
+  EXPECT_EQ(twice.exit_code, 0) << twice.err;
+  EXPECT_NE(twice.out.find("shared-name"), std::string::npos) << twice.out;
+  // A bare file name is found in the current folder; one that is nowhere says how names are looked up.
+  const std::string folder = std::filesystem::path(copy).parent_path().string();
+  std::filesystem::copy_file(shared, folder + "/librummage_here.so", std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(std::system(("cd " + folder + " && " RUMMAGE_CLI_PATH " policies --plugin librummage_here.so >/dev/null").c_str()), 0);
+  ExpectCleanError(RunRummage("policies --plugin libnowhere.so"), {"libnowhere.so", "give the plugin's path"});
+  // An unknown policy says where more come from.
+  const std::string tiny = WriteTempFile(
+      "unknown-policy.json", R"({"name": "u", "catalog": ")" + kCatalog + R"(", "generator": {"name": "kitchen", "containers": 2},
+      "policies": [{"name": "my-policy"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})");
+  ExpectCleanError(RunRummage("bench run " + tiny + " -o " + tiny + ".out"),
+                   {tiny, "policies[0].name", "unknown policy 'my-policy'", "--plugin"});
   ExpectCleanError(RunRummage("policies --plugin " RUMMAGE_TEST_PLUGIN_1 " --plugin " + shared),
                    {RUMMAGE_TEST_PLUGIN_1});
   // A factory that returns nothing is refused when the suite is read, before anything is written.
@@ -250,6 +271,42 @@ TEST(HardeningTest, MisbehavingPluginsAreNamedNotFatal) {
   }
   EXPECT_EQ(failures, 2);
   EXPECT_EQ(found, 2);
+  // The run's summary, the report and `rummage episode` say what happened (they said "4 of 4 trials done" and
+  // "0.0 %" before, and the episode exited 0).
+  EXPECT_NE(run.out.find("2 found, 2 policy_failure (the policy threw: something that is not a std::exception)"),
+            std::string::npos) << run.out;
+  ASSERT_EQ(RunRummage("bench report " + dir + " --no-plots").exit_code, 0);
+  std::ifstream report_in(dir + "/report.md");
+  const std::string report((std::istreambuf_iterator<char>(report_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("## How trials ended"), std::string::npos) << report;
+  EXPECT_NE(report.find("| 2 policy_failure | – | policy_failure: the policy threw: something that is not a "
+                        "std::exception (2) |"),
+            std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("## Costs"), std::string::npos) << "unit costs are items: no cost columns";
+  std::ifstream summary_in(dir + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summary_in);
+  for (const auto& row : summary["rows"]) {
+    if (row["policy"] != "choose-throws") continue;
+    EXPECT_EQ(row["outcomes"]["statuses"], (nlohmann::json{{"policy_failure", 2}}));
+    EXPECT_EQ(row["outcomes"]["reasons"][0]["status"], "policy_failure");
+  }
+  const std::string video = dir + "/episode.mp4";
+  const auto episode = RunRummage("episode " + throw_suite + " --trial 0 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
+  EXPECT_EQ(episode.exit_code, 3) << episode.err;
+  EXPECT_NE(episode.err.find("rummage: the trial ended as policy_failure, not by the search: the policy threw"),
+            std::string::npos) << episode.err;
+  EXPECT_TRUE(std::filesystem::exists(video)) << "the video is written before the command fails";
+  const auto searched = RunRummage("episode " + throw_suite + " --trial 1 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
+  EXPECT_EQ(searched.exit_code, 0) << searched.err;
+  // --video on a resumed run's finished trials films nothing, and says so in one line.
+  const auto refilm = RunRummage("bench run " + throw_suite + " -o " + dir + " --no-progress --video 0-1 --plugin "
+                                 RUMMAGE_TEST_PLUGIN_4);
+  EXPECT_EQ(refilm.exit_code, 0) << refilm.err;
+  EXPECT_NE(refilm.err.find("rummage: warning: --video: 2 of the selected trials were done before this run and are "
+                            "not filmed"),
+            std::string::npos) << refilm.err;
+  EXPECT_EQ(std::count(refilm.err.begin(), refilm.err.end(), '\n'), 1) << refilm.err;
 }
 
 }  // namespace

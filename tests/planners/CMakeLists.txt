@@ -4,7 +4,7 @@ rummage_test_program(rummage_planners_tests
   policies_test.cc
   episode_test.cc
   plugin_abi_test.cc)
-target_link_libraries(rummage_planners_tests PRIVATE rummage::planners rummage::bench_runner)
+target_link_libraries(rummage_planners_tests PRIVATE rummage::planners rummage::bench_runner fmt::fmt)
 target_compile_definitions(rummage_planners_tests PRIVATE
   RUMMAGE_PLUGIN_API_HEADERS="${RUMMAGE_PLUGIN_API_HEADERS}")
 

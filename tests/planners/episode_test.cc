@@ -185,7 +185,91 @@ TEST(EpisodeTest, RefusalsInARowEndTheEpisodeAsAPolicyError) {
   const Outcome run = RunScripted(policy, CupBehindCarton());
   EXPECT_EQ(run.result.status, EpisodeStatus::kPolicyError);
   EXPECT_EQ(run.result.refusals, kMaxRefusals);
-  EXPECT_NE(run.result.detail.find("no such object"), std::string::npos) << run.result.detail;
+  EXPECT_NE(run.result.detail.find("object 99 has not been seen"), std::string::npos) << run.result.detail;
+}
+
+// A policy that probes for hidden objects: it asks to remove every id below kProbedIds that it has not seen, and
+// reads what the world answers (the refusal's kind and words, with the id taken out, and ActionCost), before it
+// chooses among the removable objects by what it heard. If the answers depended on which hidden ids exist, so would
+// its choice.
+class ProbingPolicy final : public Policy {
+ public:
+  static constexpr int kProbedIds = 16;
+  Decision Choose(SearchContext& context) override {
+    if (probing_ >= 0) {  // the answer to the last probe
+      std::string words = context.last_error;
+      const std::string id = std::to_string(probing_);
+      for (size_t at = words.find(id); at != std::string::npos; at = words.find(id)) words.replace(at, id.size(), "N");
+      heard += RefusalName(context.last_refusal) + std::string(" '") + words + "' cost " +
+               std::to_string(context.world.ActionCost(Action::Remove(probing_))) + "\n";
+    }
+    while (++probing_ < kProbedIds) {
+      if (context.belief.Find(probing_) == nullptr) return Decision::Act(Action::Remove(probing_));
+    }
+    const std::vector<int> removable = context.RemovableObjects(0);
+    if (removable.empty()) return Decision::GiveUp("nothing left");
+    return Decision::Act(Action::Remove(removable[std::hash<std::string>()(heard) % removable.size()]));
+  }
+  std::string heard;
+
+ private:
+  int probing_ = -1;
+};
+
+// The carton's domain with two more objects hidden behind the carton: ids 3 and 4 exist in it and not in the other.
+Domain CupBehindCartonWithMoreHidden() {
+  Domain d = CupBehindCarton();
+  d.objects.push_back({Type("spice_jar"), 0, Box3{{0.0, 0.23, 0.0}, {0.05, 0.28, 0.09}}});
+  d.objects.push_back({Type("can"), 0, Box3{{0.06, 0.23, 0.0}, {0.13, 0.30, 0.11}}});
+  return d;
+}
+
+// A world that answers as Rummage did before: an id past the last object is refused as no_such_object.
+class LeakyWorld final : public World {
+ public:
+  explicit LeakyWorld(const Domain& domain) : shelf_(domain, ShelfWorldOptions{}), objects_(domain.objects.size()) {}
+  void Reset(uint64_t seed) override { shelf_.Reset(seed); }
+  int num_containers() const override { return shelf_.num_containers(); }
+  const ContainerGeometry& container(int c) const override { return shelf_.container(c); }
+  StepResult Step(const Action& action) override {
+    if (action.kind == Action::Kind::kRemove && action.object >= static_cast<int>(objects_)) {
+      return StepResult::Refused(Refusal::kNoSuchObject, "no such object");
+    }
+    return shelf_.Step(action);
+  }
+  double ActionCost(const Action& action) const override { return shelf_.ActionCost(action); }
+  std::vector<int> RemovableObjects(int c) const override { return shelf_.RemovableObjects(c); }
+  std::vector<int> ObjectsInView(int c) override { return shelf_.ObjectsInView(c); }
+
+ private:
+  ShelfWorld shelf_;
+  size_t objects_;
+};
+
+// What the probing policy hears, and so what it does, is the same whether two more objects hide or not; the same
+// policy against a world that leaks (no_such_object past the last id) hears the difference, so the probe works.
+TEST(EpisodeTest, ProbingUnseenIdsRevealsNothing) {
+  const auto probe = [](World& world, const Domain& domain) {
+    ProbingPolicy policy;
+    SearchBelief belief(KitchenPrior(), KitchenCatalog(), domain.containers, policy.posterior_options());
+    Rng rng(1);
+    const EpisodeResult result =
+        RunEpisode(world, policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{}, nullptr);
+    std::vector<int> removed;
+    for (const EpisodeResult::Removal& r : result.removals) removed.push_back(r.object);
+    return std::make_pair(policy.heard, removed);
+  };
+  const Domain fewer = CupBehindCarton(), more = CupBehindCartonWithMoreHidden();
+  ShelfWorld fewer_world(fewer, ShelfWorldOptions{}), more_world(more, ShelfWorldOptions{});
+  const auto [heard_fewer, removed_fewer] = probe(fewer_world, fewer);
+  const auto [heard_more, removed_more] = probe(more_world, more);
+  EXPECT_EQ(std::count(heard_fewer.begin(), heard_fewer.end(), '\n'), ProbingPolicy::kProbedIds - 2);  // 0, 2 seen
+  EXPECT_EQ(heard_fewer, heard_more);
+  EXPECT_NE(heard_fewer.find("not_seen 'remove: object N has not been seen' cost inf"), std::string::npos) << heard_fewer;
+  ASSERT_FALSE(removed_fewer.empty());
+  EXPECT_EQ(removed_fewer.front(), removed_more.front()) << "the first decision after probing";
+  LeakyWorld leaky_fewer(fewer), leaky_more(more);
+  EXPECT_NE(probe(leaky_fewer, fewer).first, probe(leaky_more, more).first) << "the probe cannot tell a leak";
 }
 
 TEST(EpisodeTest, LookingWithoutSeeingAnythingNewStalls) {

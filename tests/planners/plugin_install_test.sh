@@ -49,8 +49,11 @@ expect_error() {  # expect_error FRAGMENT ARGS...: exit code 2 and one line nami
   printf '%s' "$err" | grep -q -- "$fragment" || fail "expected '$fragment' in: $err"
 }
 expect_error "plugin ABI 1," policies --plugin "$work/plugin-abi/librummage_example_plugin.so"
-expect_error "duplicate" policies --plugin "$plugin" --plugin "$plugin"
+# The same plugin twice is loaded once; a copy under another name clashes, and the error names the first file.
+"$rummage" policies --plugin "$plugin" --plugin "$plugin" | grep -q nearest-first || fail "the same plugin twice was not loaded once"
+cp "$plugin" "$work/copy-of-plugin.so"
+expect_error "which $plugin already registered" policies --plugin "$plugin" --plugin "$work/copy-of-plugin.so"
 expect_error "cannot load plugin" policies --plugin "$work/no-such-plugin.so"
 expect_error "entry point not found" policies --plugin "$(ls /lib/x86_64-linux-gnu/libm.so.6 /usr/lib/*/libm.so.6 2>/dev/null | head -n 1)"
-expect_error "unknown policy 'nearest-first'" bench run "$work/suite.json" -o "$work/results2"
+expect_error "unknown policy 'nearest-first'.*--plugin" bench run "$work/suite.json" -o "$work/results2"
 echo "plugin test passed"

@@ -1,5 +1,8 @@
 // Each built-in policy on small hand-made domains where the right choice is known.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <memory>
 
@@ -238,14 +241,25 @@ TEST(PolicyRegistryTest, ParametersAreTypedAndRanged) {
                 .Int("samples"),
             50);
   EXPECT_EQ(registry.ValidateParams("sim-geom", nullptr, "s.json", "p").Int("samples"), 300);
+  // Ranges as people write them (they were printed with %f: [10.000000, 100000.000000]).
+  const PolicyInfo* sim_geom = registry.Find("sim-geom");
+  const auto samples = std::find_if(sim_geom->params.begin(), sim_geom->params.end(),
+                                    [](const ParamSpec& p) { return p.name == "samples"; });
+  ASSERT_NE(samples, sim_geom->params.end());
   testing::ExpectInputError([&] { registry.ValidateParams("sim-geom", {{"samples", 5}}, "s.json", "p"); },
-                            {"s.json", "p.samples", "out of range"});
+                            {"s.json", "p.samples", fmt::format("5 is out of range [{:g}, {:g}]", samples->min, samples->max)});
   testing::ExpectInputError([&] { registry.ValidateParams("sim-geom", {{"samples", 0.5}}, "s.json", "p"); },
-                            {"p.samples", "integer"});
+                            {"p.samples", "expected an integer, not 0.5"});
+  // A whole number written as a float is that integer.
+  EXPECT_EQ(registry.ValidateParams("sim-geom", nlohmann::json::parse(R"({"samples": 300.0})"), "s.json", "p").Int("samples"),
+            300);
   testing::ExpectInputError([&] { registry.ValidateParams("sim", {{"temperature", 1}}, "s.json", "p"); },
-                            {"p.temperature", "no parameter"});
+                            {"p.temperature", "policy 'sim' has no parameter 'temperature' (it has: "});
+  testing::ExpectInputError([&] { registry.ValidateParams("systematic", {{"x", 1}}, "s.json", "p"); },
+                            {"p.x", "(it takes none)"});
   testing::ExpectInputError([&] { registry.Require("greedy", "s.json", "policies[0].name"); },
-                            {"s.json", "policies[0].name", "unknown policy 'greedy'", "sim-geom"});
+                            {"s.json", "policies[0].name", "unknown policy 'greedy'", "sim-geom",
+                             "a policy from a plugin needs --plugin FILE.so"});
   testing::ExpectInputError([&] { RegisterBuiltinPolicies(registry); }, {"systematic", "duplicate"});
 }
 

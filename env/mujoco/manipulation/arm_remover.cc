@@ -322,7 +322,7 @@ bool ArmRemover::Remove(int o, StepResult* result) {
   const RemovalPlan& plan = cached.plan;
   const double planning = std::exchange(arm_planning_pending_, 0.0);
   const auto refuse = [&](Refusal kind, const std::string& text) {
-    *result = StepResult::Refused(kind, "remove: " + text);
+    *result = StepResult::Refused(kind, "remove object " + std::to_string(o) + ": " + text);
     result->info.arm_planning_s = planning;
     result->info.sim_time = physics_.data()->time;
     return false;

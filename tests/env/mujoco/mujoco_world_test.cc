@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -671,11 +673,24 @@ TEST_F(MujocoWorldTest, VolumeCostsAndCurrentPoses) {
   ShelfWorldOptions shelf_options;
   shelf_options.cost_model = CostModel::kVolume;
   ShelfWorld shelf(domain, shelf_options);
-  for (int o = 0; o < 3; ++o) {
-    EXPECT_DOUBLE_EQ(world.ActionCost(Action::Remove(o)), shelf.ActionCost(Action::Remove(o)));
-    EXPECT_GT(world.ActionCost(Action::Remove(o)), 0.5);
+  // Costs are answered for what the searcher has seen; an unseen object costs what a missing one does.
+  MujocoWorld costs(domain, KitchenCatalog(), KitchenObjects(), options);
+  EXPECT_EQ(costs.ActionCost(Action::Remove(0)), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(costs.ActionCost(Action::Remove(0)), costs.ActionCost(Action::Remove(99)));
+  std::vector<int> seen;
+  for (int c = 0; c < costs.num_containers(); ++c) {
+    costs.Step(Action::Look(c));
+    shelf.Step(Action::Look(c));
+    for (int o = 0; o < 3; ++o) {
+      if (costs.IsSeen(o) && shelf.IsSeen(o) && std::find(seen.begin(), seen.end(), o) == seen.end()) seen.push_back(o);
+    }
   }
-  EXPECT_NE(world.ActionCost(Action::Remove(0)), world.ActionCost(Action::Remove(2)));
+  ASSERT_GE(seen.size(), 2u);
+  for (int o : seen) {
+    EXPECT_DOUBLE_EQ(costs.ActionCost(Action::Remove(o)), shelf.ActionCost(Action::Remove(o)));
+    EXPECT_GT(costs.ActionCost(Action::Remove(o)), 0.5);
+  }
+  EXPECT_NE(costs.ActionCost(Action::Remove(seen[0])), costs.ActionCost(Action::Remove(seen[1])));
   // Push the can 2 cm sideways before the first look: it is reported where it now stands.
   const int q = world.model()->jnt_qposadr[world.model()->body_jntadr[mj_name2id(world.model(), mjOBJ_BODY, "object_2")]];
   world.mutable_data()->qpos[q] += 0.02;
@@ -689,7 +704,10 @@ TEST_F(MujocoWorldTest, VolumeCostsAndCurrentPoses) {
     EXPECT_NEAR(s.box.max[1], domain.objects[2].box.max[1], 1e-9);
   }
   EXPECT_TRUE(found_can);
-  EXPECT_EQ(world.Step(Action::Remove(5)).info.refusal, Refusal::kNoSuchObject);
+  // Past the last id: refused as an unseen object is, in the same words (the hidden cup is object 1).
+  EXPECT_EQ(world.Step(Action::Remove(5)).info.refusal, Refusal::kNotSeen);
+  EXPECT_EQ(world.Step(Action::Remove(5)).info.refusal_text, "remove: object 5 has not been seen");
+  EXPECT_EQ(world.Step(Action::Remove(1)).info.refusal_text, "remove: object 1 has not been seen");
 }
 
 // A detector that always confuses types never truly finds the target: trials that stop on a reported target are

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include <limits>
+
 #include <algorithm>
 
 #include "env/kitchen_domains.h"
@@ -79,13 +83,24 @@ TEST(ShelfWorldTest, RemovalPreconditionsAreErrorsNotCrashes) {
   EXPECT_NE(world.Step(Action::Remove(1)).info.refusal_text.find("not been seen"), std::string::npos);
   world.Step(Action::Look(0));
   EXPECT_EQ(world.RemovableObjects(0), (std::vector<int>{0, 2}));
-  EXPECT_EQ(world.Step(Action::Remove(7)).info.refusal, Refusal::kNoSuchObject);
-  EXPECT_NE(world.Step(Action::Remove(-1)).info.refusal_text.find("no such object"), std::string::npos);
+  // An id past the last object is refused as an existing unseen one is, in the same words: refusals reveal no
+  // hidden id. Their costs are alike too.
+  const StepResult hidden = world.Step(Action::Remove(1)), absent = world.Step(Action::Remove(7));
+  EXPECT_EQ(absent.info.refusal, Refusal::kNotSeen);
+  EXPECT_EQ(hidden.info.refusal_text, "remove: object 1 has not been seen");
+  EXPECT_EQ(absent.info.refusal_text, "remove: object 7 has not been seen");
+  EXPECT_EQ(world.ActionCost(Action::Remove(1)), world.ActionCost(Action::Remove(7)));
+  EXPECT_EQ(world.ActionCost(Action::Remove(1)), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isfinite(world.ActionCost(Action::Remove(0))));
+  EXPECT_EQ(world.Step(Action::Remove(-1)).info.refusal, Refusal::kNoSuchObject);
+  EXPECT_NE(world.Step(Action::Remove(-1)).info.refusal_text.find("object -1 does not exist"), std::string::npos);
   EXPECT_EQ(world.Step(Action::Look(3)).info.refusal, Refusal::kNoSuchContainer);
   ASSERT_TRUE(world.Step(Action::Remove(0)).ok);
   const StepResult twice = world.Step(Action::Remove(0));
   EXPECT_FALSE(twice.ok);
   EXPECT_EQ(twice.info.refusal, Refusal::kAlreadyRemoved);
+  EXPECT_EQ(twice.info.refusal_text, "remove: object 0 was already removed");
+  EXPECT_EQ(world.ActionCost(Action::Remove(0)), std::numeric_limits<double>::infinity());
 }
 
 // What the searcher may ask to remove is judged on what it has seen: an unseen object in front does not take a seen

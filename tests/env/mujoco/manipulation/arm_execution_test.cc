@@ -295,7 +295,10 @@ TEST_F(ArmExecutionTest, LooksCostTheRobotsTravel) {
   scripted.removal = RemovalStrategy::kScripted;
   MujocoWorld plain(domain, KitchenCatalog(), KitchenObjects(), scripted);
   EXPECT_EQ(plain.ActionCost(Action::Look(3)), 0.0);
-  EXPECT_EQ(plain.ActionCost(Action::Remove(0)), 1.0);
+  EXPECT_EQ(plain.ActionCost(Action::Remove(0)), std::numeric_limits<double>::infinity()) << "not seen yet";
+  ASSERT_TRUE(plain.Step(Action::Look(0)).ok);
+  ASSERT_FALSE(plain.RemovableObjects(0).empty());
+  EXPECT_EQ(plain.ActionCost(Action::Remove(plain.RemovableObjects(0).front())), 1.0);
 }
 
 std::string SuiteWith(const std::string& mujoco_extra) {

@@ -397,7 +397,7 @@ TEST_F(ArmRemovalTest, BadArmOptionsAreRefusedByName) {
                             {"suite.json", "planner.params.nope", "has no parameter 'nope'"});
   options.planner.params = {{"range", "fast"}};
   testing::ExpectInputError([&] { ArmManipulator(world.model(), options); },
-                            {"suite.json", "planner.params.range", "refuses the value 'fast'"});
+                            {"suite.json", "planner.params.range", "not 'fast'"});
   options.planner.params.clear();
   options.max_acceleration = -1;
   testing::ExpectInputError([&] { ArmManipulator(world.model(), options); }, {"suite.json", "max_acceleration"});
