@@ -12,7 +12,7 @@ add_executable(rummage
   command_episode.cc
   video_args.cc
   sampler_args.cc)
-target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::video rummage::media rummage::pr2_demo CLI11::CLI11 fmt::fmt)
+target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::video rummage::media rummage::pr2_demo CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_features(rummage PRIVATE cxx_std_20)
 rummage_set_warnings(rummage)
 install(TARGETS rummage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,10 @@
 // rummage posterior --prior P --observed cup=3,can=1 --samples N --seed S [--json]
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
+#include <vector>
 
 #include "cli/command_common.h"
 #include "cli/commands.h"
@@ -31,11 +34,21 @@ void RegisterPosteriorCommand(CLI::App& app) {
     Rng rng(args->sampler.seed);
     const PosteriorSamples samples = sampler.Sample(counts, rng);
     const Eigen::VectorXd mean = samples.Mean();
+    // Each type's quantiles on its own thread in turn (a million samples: selections of a million values each).
+    const int types = static_cast<int>(prior.num_types());
+    std::vector<std::vector<double>> levels(prior.num_types());
+    const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, types);
+    const auto select = [&](int first) {
+      for (int t = first; t < types; t += threads) levels[static_cast<size_t>(t)] = samples.Quantiles(t, {0.05, 0.5, 0.95});
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(select, t);
+    select(0);
+    for (std::thread& t : pool) t.join();
     nlohmann::json theta_mean = nlohmann::json::object(), quantiles = nlohmann::json::object();
     for (size_t t = 0; t < prior.num_types(); ++t) {
-      const int ti = static_cast<int>(t);
-      theta_mean[prior.types()[t]] = mean[ti];
-      quantiles[prior.types()[t]] = {samples.Quantile(ti, 0.05), samples.Quantile(ti, 0.5), samples.Quantile(ti, 0.95)};
+      theta_mean[prior.types()[t]] = mean[static_cast<int>(t)];
+      quantiles[prior.types()[t]] = levels[t];
     }
     if (args->json) {
       nlohmann::json out = {{"types", prior.types()},

@@ -13,4 +13,4 @@ rummage_library(inference
   container_belief.cc)
 target_link_libraries(rummage_inference
   PUBLIC rummage::core Eigen3::Eigen
-  PRIVATE Ceres::ceres rummage_octomap)
+  PRIVATE Ceres::ceres rummage_octomap Threads::Threads)

@@ -1,5 +1,7 @@
 #include "inference/mcmc_diagnostics.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,12 +14,13 @@ double EffectiveSampleSize(const double* x, size_t n, size_t stride) {
   double mean = 0.0;
   for (size_t i = 0; i < n; ++i) mean += x[i * stride];
   mean /= static_cast<double>(n);
-  std::vector<double> centred(n);
-  for (size_t i = 0; i < n; ++i) centred[i] = x[i * stride] - mean;
+  Eigen::VectorXd centred(static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) centred[static_cast<Eigen::Index>(i)] = x[i * stride] - mean;
+  // Eigen's dot product runs in SIMD lanes: the lags the estimator needs (a handful for a well-mixing chain) cost a
+  // few passes over contiguous memory.
   auto autocovariance = [&](size_t lag) {
-    double sum = 0.0;
-    for (size_t i = 0; i + lag < n; ++i) sum += centred[i] * centred[i + lag];
-    return sum / static_cast<double>(n);
+    const Eigen::Index m = static_cast<Eigen::Index>(n - lag);
+    return centred.head(m).dot(centred.segment(static_cast<Eigen::Index>(lag), m)) / static_cast<double>(n);
   };
   const double variance = autocovariance(0);
   if (!(variance > 1e-300)) return static_cast<double>(n);

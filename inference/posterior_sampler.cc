@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 #include "inference/mcmc_diagnostics.h"
@@ -30,16 +31,48 @@ Eigen::VectorXd PosteriorSamples::Mean() const {
   return n > 0 ? Eigen::VectorXd(mean / n) : mean;
 }
 
-double PosteriorSamples::Quantile(int type, double p) const {
+double PosteriorSamples::Quantile(int type, double p) const { return Quantiles(type, {p}).front(); }
+
+std::vector<double> PosteriorSamples::Quantiles(int type, const std::vector<double>& levels) const {
   const int n = num_samples();
   std::vector<double> values(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) values[static_cast<size_t>(i)] = sample(i)[type];
-  std::sort(values.begin(), values.end());
-  const double position = std::clamp(p, 0.0, 1.0) * (n - 1);
-  const size_t lower = static_cast<size_t>(std::floor(position));
-  const size_t upper = std::min(lower + 1, values.size() - 1);
-  const double fraction = position - static_cast<double>(lower);
-  return values[lower] * (1.0 - fraction) + values[upper] * fraction;
+  if (levels.empty()) return {};
+  // The order statistics each level needs (its lower neighbour), distinct and ascending.
+  std::vector<size_t> lower(levels.size());
+  for (size_t k = 0; k < levels.size(); ++k) {
+    lower[k] = static_cast<size_t>(std::floor(std::clamp(levels[k], 0.0, 1.0) * (n - 1)));
+  }
+  std::vector<size_t> ranks = lower;
+  std::sort(ranks.begin(), ranks.end());
+  ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
+  // Multiselect: the middle rank first over the whole range, then each half's ranks within that half only.
+  const auto select = [&](auto&& self, size_t first_rank, size_t last_rank, size_t from, size_t to) -> void {
+    if (first_rank >= last_rank) return;
+    const size_t middle = first_rank + (last_rank - first_rank) / 2;
+    const auto begin = values.begin();
+    std::nth_element(begin + static_cast<std::ptrdiff_t>(from), begin + static_cast<std::ptrdiff_t>(ranks[middle]),
+                     begin + static_cast<std::ptrdiff_t>(to));
+    self(self, first_rank, middle, from, ranks[middle]);
+    self(self, middle + 1, last_rank, ranks[middle] + 1, to);
+  };
+  select(select, 0, ranks.size(), 0, values.size());
+  std::vector<double> out(levels.size());
+  for (size_t k = 0; k < levels.size(); ++k) {
+    const double position = std::clamp(levels[k], 0.0, 1.0) * (n - 1);
+    const double fraction = position - static_cast<double>(lower[k]);
+    double next = values[lower[k]];
+    if (fraction > 0.0 && lower[k] + 1 < values.size()) {
+      // The next order statistic: the smallest of what lies between this rank and the next selected one (or the
+      // end), since selection left everything beyond that no smaller.
+      const auto after = std::upper_bound(ranks.begin(), ranks.end(), lower[k]);
+      const size_t bound = after == ranks.end() ? values.size() : *after + 1;
+      next = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lower[k] + 1),
+                               values.begin() + static_cast<std::ptrdiff_t>(bound));
+    }
+    out[k] = values[lower[k]] * (1.0 - fraction) + next * fraction;
+  }
+  return out;
 }
 
 PosteriorSampler::PosteriorSampler(const CompositionPrior& prior, const PosteriorOptions& options)
@@ -63,19 +96,30 @@ void CheckCounts(const Eigen::VectorXd& counts, size_t num_types) {
   }
 }
 
-// Fills the kept-sample diagnostics that both samplers share.
+// Fills the kept-sample diagnostics that both samplers share: the smallest ESS over the types. Long chains (a
+// million samples from `rummage posterior`) share the types out over the cores; the per-type values do not depend
+// on how they were shared.
 void FinishDiagnostics(PosteriorSamples& samples, bool compute_ess) {
   if (!compute_ess) {
     samples.ess = -1.0;
     return;
   }
-  const int n = samples.num_samples();
-  double ess = static_cast<double>(n);
-  for (int k = 0; k < samples.num_types; ++k) {
-    ess = std::min(ess, EffectiveSampleSize(samples.theta.data() + k, static_cast<size_t>(n),
-                                            static_cast<size_t>(samples.num_types)));
-  }
-  samples.ess = ess;
+  const int n = samples.num_samples(), types = samples.num_types;
+  std::vector<double> per_type(static_cast<size_t>(types), static_cast<double>(n));
+  const auto run = [&](int first, int step) {
+    for (int k = first; k < types; k += step) {
+      per_type[static_cast<size_t>(k)] = EffectiveSampleSize(samples.theta.data() + k, static_cast<size_t>(n),
+                                                             static_cast<size_t>(types));
+    }
+  };
+  constexpr int kSamplesPerThread = 100000;
+  const int threads = std::clamp(std::min(static_cast<int>(std::thread::hardware_concurrency()), n / kSamplesPerThread),
+                                 1, types);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(run, t, threads);
+  run(0, threads);
+  for (std::thread& t : pool) t.join();
+  samples.ess = std::min(static_cast<double>(n), *std::min_element(per_type.begin(), per_type.end()));
 }
 
 }  // namespace
@@ -161,12 +205,11 @@ PosteriorSamples PosteriorSampler::SampleWithProposal(const Eigen::VectorXd& cou
   PosteriorSamples out;
   out.num_types = T;
   out.mode_eta = mode.eta;
-  out.theta.resize(static_cast<size_t>(options_.num_samples) * T);
+  out.theta.reserve(static_cast<size_t>(options_.num_samples) * T);  // filled as kept, not zeroed first
 
   double current_weight = log_weight(m.data(), 0.0, theta_current.data());
   const long steps = static_cast<long>(options_.burn_in) + static_cast<long>(options_.num_samples) * options_.thin;
   long accepted = 0;
-  int kept = 0;
   for (long step = 1; step <= steps; ++step) {
     double norm2 = 0.0;
     for (int i = 0; i < d; ++i) {
@@ -192,8 +235,7 @@ PosteriorSamples PosteriorSampler::SampleWithProposal(const Eigen::VectorXd& cou
       ++accepted;
     }
     if (step > options_.burn_in && (step - options_.burn_in) % options_.thin == 0) {
-      std::copy(theta_current.begin(), theta_current.end(), out.theta.begin() + static_cast<long>(kept) * T);
-      ++kept;
+      out.theta.insert(out.theta.end(), theta_current.begin(), theta_current.end());
     }
   }
   out.acceptance_rate = static_cast<double>(accepted) / static_cast<double>(steps);

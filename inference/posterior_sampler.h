@@ -45,6 +45,9 @@ struct PosteriorSamples {
   Eigen::VectorXd Mean() const;
   // Empirical quantile (linear interpolation) of theta_type, p in [0, 1].
   double Quantile(int type, double p) const;
+  // The same for several levels at once, in their order: theta_type is copied once and each level selected in
+  // linear time (std::nth_element), not sorted; a million samples take milliseconds, not a sort per level.
+  std::vector<double> Quantiles(int type, const std::vector<double>& levels) const;
 };
 
 class PosteriorSampler {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "inference/mcmc_diagnostics.h"
 #include "inference/posterior_mode.h"
@@ -192,6 +194,43 @@ TEST(PosteriorModeTest, GradientVanishesAndHessianMatchesFiniteDifferences) {
   const PosteriorMode cold = FindPosteriorMode(prior, more);
   const PosteriorMode warm = FindPosteriorMode(prior, more, &mode.eta);
   EXPECT_LT((cold.eta - warm.eta).norm(), 1e-5);
+}
+
+// Quantiles by selection equal those of a full sort, for any levels in any order, repeated or at the ends, over
+// random samples with ties.
+TEST(PosteriorSamplerTest, QuantilesBySelectionEqualASortsOverRandomInputs) {
+  Rng rng(77);
+  for (int round = 0; round < 200; ++round) {
+    PosteriorSamples samples;
+    samples.num_types = 1 + static_cast<int>(rng.Below(4));
+    const int n = 1 + static_cast<int>(rng.Below(round < 100 ? 12 : 3000));
+    const bool ties = rng.Below(2) == 0;
+    for (int i = 0; i < n * samples.num_types; ++i) {
+      samples.theta.push_back(ties ? static_cast<double>(rng.Below(5)) : rng.Uniform());
+    }
+    std::vector<double> levels;
+    const int count = 1 + static_cast<int>(rng.Below(6));
+    for (int k = 0; k < count; ++k) {
+      const uint64_t kind = rng.Below(4);
+      levels.push_back(kind == 0 ? 0.0 : kind == 1 ? 1.0 : kind == 2 ? 0.5 : rng.Uniform());
+    }
+    for (int t = 0; t < samples.num_types; ++t) {
+      std::vector<double> sorted;
+      for (int i = 0; i < n; ++i) sorted.push_back(samples.sample(i)[t]);
+      std::sort(sorted.begin(), sorted.end());
+      const std::vector<double> got = samples.Quantiles(t, levels);
+      ASSERT_EQ(got.size(), levels.size());
+      for (size_t k = 0; k < levels.size(); ++k) {
+        const double position = levels[k] * (n - 1);
+        const size_t lower = static_cast<size_t>(std::floor(position));
+        const size_t upper = std::min(lower + 1, sorted.size() - 1);
+        const double fraction = position - static_cast<double>(lower);
+        const double expected = sorted[lower] * (1.0 - fraction) + sorted[upper] * fraction;
+        EXPECT_DOUBLE_EQ(got[k], expected) << "round " << round << " level " << levels[k] << " n " << n;
+        EXPECT_DOUBLE_EQ(samples.Quantile(t, levels[k]), expected);
+      }
+    }
+  }
 }
 
 TEST(PosteriorSamplerTest, RejectsBadOptionsAndCounts) {
