@@ -96,7 +96,7 @@ void RegisterBenchAuditCommand(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "audit", "Run trials with the belief checked against the truth at every decision: where a hidden target is");
   auto args = std::make_shared<AuditArgs>();
-  cmd->add_option("suite", args->suite, "Suite file")->required();
+  cmd->add_option("suite", args->suite, "Suite file, or a shipped suite's name (e.g. paper-fig4)")->required();
   cmd->add_option("--trials", args->trials, "Trials to run (e.g. 0-29,40 or all)")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Also write every decision's audit as JSON");
   cmd->add_option("--plugin", args->plugins, "Policy plugin shared library (repeatable)");

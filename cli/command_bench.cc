@@ -57,7 +57,7 @@ void RegisterBenchCommand(CLI::App& app) {
     bool json = false, no_progress = false;
   };
   auto run_args = std::make_shared<RunArgs>();
-  run->add_option("suite", run_args->suite, "Suite file, e.g. benchmark/suites/paper-fig4.json")->required();
+  run->add_option("suite", run_args->suite, "Suite file, or a shipped suite's name: paper-fig4, mujoco-pr2, ...")->required();
   run->add_option("-o,--output", run_args->options.output_dir, "Results directory (resumed if it exists)")->required();
   run->add_option("--threads", run_args->options.threads, "Worker threads (0 = all cores)")->capture_default_str();
   run->add_option("--plugin", run_args->plugins, "Policy plugin shared library (repeatable)");
@@ -134,7 +134,7 @@ void RegisterBenchCommand(CLI::App& app) {
     bool dry_run = false;
   };
   auto slurm_args = std::make_shared<SlurmArgs>();
-  slurm->add_option("suite", slurm_args->suite, "Suite file")->required();
+  slurm->add_option("suite", slurm_args->suite, "Suite file, or a shipped suite's name")->required();
   slurm->add_option("-o,--output", slurm_args->dir, "Results directory (shared by the nodes)")->required();
   slurm->add_option("--shards", slurm_args->options.shards, "Number of shards N (array tasks)")->required();
   slurm->add_option("--partition", slurm_args->options.partition, "Slurm partition");
@@ -149,12 +149,12 @@ void RegisterBenchCommand(CLI::App& app) {
   slurm->callback([slurm_args] {
     SlurmArgs& a = *slurm_args;
     const PolicyRegistry registry = MakeRegistry(a.options.plugins);
-    LoadSuite(a.suite, registry, MakeWorldRegistry());  // a bad suite fails here, not on every node
+    const Suite loaded = LoadSuite(a.suite, registry, MakeWorldRegistry());  // a bad suite fails here, not on every node
     if (const std::optional<OptionProblem> problem = a.options.Problem()) {
       throw InputError("--" + problem->key, "", problem->message);
     }
     const auto absolute = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal().string(); };
-    const std::string dir = absolute(a.dir), suite = absolute(a.suite);
+    const std::string dir = absolute(a.dir), suite = absolute(loaded.path);
     if (dir.find_first_of(" \t\n%'\"") != std::string::npos) {
       throw InputError("--output", "", "the results path goes into #SBATCH lines: no spaces, quotes or %");
     }

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/video_args.h"
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "env/mujoco/egl_context.h"
 #include "env/mujoco/mujoco_world.h"
@@ -51,6 +52,15 @@ void RegisterPr2Demo(CLI::App* demo) {
   args->video.AddTo(pr2);
   pr2->callback([args] {
     if (args->strip_frames < 1 || args->strip_frames > 16) throw InputError("--strip-frames", "", "expected 1 to 16");
+    // The default names the shipped demo relative to the source tree; from elsewhere (an installed rummage), the
+    // shipped copy under the data root.
+    if (std::error_code error; !std::filesystem::exists(args->demo_file, error) &&
+                               std::filesystem::path(args->demo_file).is_relative()) {
+      if (const std::optional<std::string> root = DataRoot()) {
+        const std::string shipped = *root + "/" + args->demo_file;
+        if (std::filesystem::exists(shipped, error)) args->demo_file = shipped;
+      }
+    }
     const RecorderOptions video_options = args->video.Options();
     MakeDirectory(args->output);
     const std::string stem = args->output + "/pr2_search";

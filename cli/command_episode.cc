@@ -139,7 +139,7 @@ void RunDomainEpisode(const EpisodeArgs& args, const RecorderOptions& options) {
 void RegisterEpisodeCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("episode", "Run one episode (a suite's trial, or a domain file) and write its video");
   auto args = std::make_shared<EpisodeArgs>();
-  auto* suite = cmd->add_option("suite", args->suite, "Suite file: run its trial --trial exactly as bench run does");
+  auto* suite = cmd->add_option("suite", args->suite, "Suite file or shipped suite name: run its trial --trial exactly as bench run does");
   auto* trial = cmd->add_option("--trial", args->trial, "Trial index of the suite (as in trials.jsonl)");
   auto* domain = cmd->add_option("--domain", args->domain, "Instead: a domain file (docs/formats.md)")->excludes(suite);
   trial->needs(suite);

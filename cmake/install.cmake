@@ -36,3 +36,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rummageConfigVersion.cmak
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rummageConfig.cmake ${PROJECT_BINARY_DIR}/rummageConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rummage)
+# The shipped data, so that an installed rummage runs on its own (core/data_paths.h): the catalog and object assets,
+# the robot, the training containers and the demo under share/rummage/models, the suites under
+# share/rummage/benchmark/suites (the same layout as the source tree, so the suites' ../../models/... paths hold).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/rummage)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/benchmark/suites DESTINATION ${CMAKE_INSTALL_DATADIR}/rummage/benchmark)

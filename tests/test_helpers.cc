@@ -52,8 +52,8 @@ std::string WriteTempFile(const std::string& name, const std::string& text) {
                       : std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + ".setup-" +
                             std::to_string(getpid());
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rummage_tests" / leaf;
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path path = dir / name;
+  const std::filesystem::path path = dir / name;  // name may hold folders
+  std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << text;
   return path.string();
 }

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "core/json_io.h"
 
@@ -57,7 +58,8 @@ std::string Suite::Hash() const {
 }
 
 
-Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const WorldRegistry& worlds) {
+Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry, const WorldRegistry& worlds) {
+  const std::string path = FindSuite(name_or_path, name_or_path);
   Suite suite;
   suite.path = path;
   suite.json = ReadJsonFile(path);
@@ -83,8 +85,10 @@ Suite LoadSuite(const std::string& path, const PolicyRegistry& registry, const W
                             "', which does not honour them");
     }
   }
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  suite.catalog_path = (base / root["catalog"].AsString()).lexically_normal().string();
+  suite.catalog_path = ResolveBesideOrShipped(root["catalog"].AsString(), path);
+  if (std::error_code error; !std::filesystem::is_regular_file(suite.catalog_path, error)) {
+    root["catalog"].Fail("no such file " + suite.catalog_path + " (looked beside the suite and among the shipped suites)");
+  }
   suite.catalog = Catalog::Load(suite.catalog_path);
   WorldConfig config;
   config.suite_path = path;

@@ -62,6 +62,8 @@ struct Suite {
 // Throws InputError(path, field, ...) on anything wrong: missing fields, unknown world, generator, policy,
 // policy parameter or type, bad numbers, a field the chosen world does not honour (another world's block), a
 // target that fits in no container.
-Suite LoadSuite(const std::string& path, const PolicyRegistry& policies, const WorldRegistry& worlds);
+// name_or_path: a suite file, or a shipped suite's name ("paper-fig4", core/data_paths.h). The suite's relative paths
+// (catalog, robot) resolve beside it, then among the shipped suites, so a copied suite keeps working.
+Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& policies, const WorldRegistry& worlds);
 
 }  // namespace rummage

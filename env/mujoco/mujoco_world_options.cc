@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/data_paths.h"
 #include "env/motion/joint_space_planner.h"
 
 namespace rummage {
@@ -21,9 +22,10 @@ const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
     field.type = "path";
     field.meaning = meaning;
     field.read = [member](const JsonField& value, O& o) {
-      const std::filesystem::path dir = std::filesystem::path(value.source()).parent_path();
-      o.*member = (dir / value.AsString()).lexically_normal().string();
-      if (!std::filesystem::exists(o.*member)) value.Fail("no such file " + o.*member);
+      o.*member = ResolveBesideOrShipped(value.AsString(), value.source());
+      if (!std::filesystem::exists(o.*member)) {
+        value.Fail("no such file " + o.*member + " (looked beside the suite and among the shipped suites)");
+      }
     };
     field.show = [](const O&) { return std::string("none"); };
     field.outside = "no/such/robot.file";

@@ -3,4 +3,5 @@ rummage_test_program(rummage_core_tests
   json_io_test.cc
   atomic_file_test.cc
   random_test.cc
-  enum_names_test.cc)
+  enum_names_test.cc
+  data_paths_test.cc)

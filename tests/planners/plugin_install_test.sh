@@ -56,4 +56,20 @@ expect_error "which $plugin already registered" policies --plugin "$plugin" --pl
 expect_error "cannot load plugin" policies --plugin "$work/no-such-plugin.so"
 expect_error "entry point not found" policies --plugin "$(ls /lib/x86_64-linux-gnu/libm.so.6 /usr/lib/*/libm.so.6 2>/dev/null | head -n 1)"
 expect_error "unknown policy 'nearest-first'.*--plugin" bench run "$work/suite.json" -o "$work/results2"
+# The package works on its own: the shipped data is installed, a shipped suite runs by name from a folder outside
+# the source tree, and a copy of a shipped suite keeps working wherever it is put.
+for file in share/rummage/models/objects/catalog.json share/rummage/models/robots/pr2/pr2.urdf \
+            share/rummage/models/training/kitchen-example.json share/rummage/benchmark/suites/paper-fig4.json; do
+  [ -f "$work/prefix/$file" ] || fail "$file not installed"
+done
+mkdir -p "$work/elsewhere"
+(cd "$work/elsewhere" && "$rummage" bench run paper-fig4-ci -o by-name --no-progress --stop-after 2 >/dev/null) ||
+  fail "the shipped suite paper-fig4-ci did not run by name from $work/elsewhere"
+[ "$(wc -l < "$work/elsewhere/by-name/trials.jsonl")" -eq 2 ] || fail "the suite run by name wrote no records"
+cp "$work/prefix/share/rummage/benchmark/suites/mujoco-pr2-scripted.json" "$work/elsewhere/copied.json"
+(cd "$work/elsewhere" && "$rummage" bench run copied.json -o copied --no-progress --stop-after 1 >/dev/null) ||
+  fail "a copied shipped suite did not find its catalog and robot"
+sed 's|"catalog": "[^"]*"|"catalog": "../nowhere/catalog.json"|' "$work/elsewhere/copied.json" > "$work/elsewhere/broken.json"
+expect_error "broken.json: catalog: no such file" bench run "$work/elsewhere/broken.json" -o "$work/elsewhere/broken"
+expect_error "no suite file 'paper-fig5' and no shipped suite of that name (shipped: .*paper-fig4" bench run paper-fig5 -o "$work/x"
 echo "plugin test passed"
