@@ -25,6 +25,17 @@ seed container models/containers/*.json tests/fuzz/regressions/container-*.json
 seed suite benchmark/suites/*.json
 seed urdf models/robots/pr2/pr2.urdf tests/fuzz/regressions/urdf-*.urdf
 seed object_asset models/objects/mjcf/*.xml
+seed demo models/demos/pr2-search/demo.json
+# The suites' "mujoco" blocks, the trial lists and shard specs, Slurm options and video flags as users write them.
+mkdir -p "$seeds/mujoco_options" "$seeds/selection" "$seeds/slurm" "$seeds/video_flags"
+for suite in benchmark/suites/mujoco-*.json; do
+  /usr/bin/python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1])).get("mujoco", {})))' "$suite" \
+    > "$seeds/mujoco_options/$(basename "$suite")"
+done
+printf '\x000-3,17' > "$seeds/selection/trials"; printf '\x00all' > "$seeds/selection/all"
+printf '\x011/4' > "$seeds/selection/shard"
+printf 'short\n02:00:00\nrummage-paper\n4 2 0 2\n' > "$seeds/slurm/options"
+printf -- '--video-width\x00640\x00--video-camera\x00both\x00--video-crf\x0023' > "$seeds/video_flags/flags"
 # Seeds the program writes: a fitted prior, a generated domain, trial records.
 rummage=$build/bin/rummage
 mkdir -p "$seeds/prior" "$seeds/domain" "$seeds/results_line"
@@ -48,7 +59,8 @@ SUITE
 split -l 1 "$work/results/trials.jsonl" "$seeds/results_line/line-"
 
 failed=0
-for harness in catalog prior training container suite domain results_line urdf object_asset; do
+for harness in catalog prior training container suite domain results_line urdf object_asset demo mujoco_options \
+               selection slurm video_flags; do
   corpus=$build/fuzz-corpus/$harness
   mkdir -p "$corpus"
   log=$build/fuzz-$harness.log

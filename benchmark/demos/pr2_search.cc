@@ -118,37 +118,52 @@ std::vector<double> ProbabilityOfTheOne(const std::vector<double>& p) {
   return odds;
 }
 
-Pr2SearchResult RunPr2Search(const std::string& demo_file, const Pr2SearchHooks& hooks) {
+Pr2SearchSetup ReadPr2Search(const std::string& demo_file) {
   const nlohmann::json json = ReadJsonFile(demo_file);
   const JsonField root(json, demo_file);
   root.ExpectObject();
   root.ExpectOnlyKeys({"description", "catalog", "training", "domain", "policy", "seed", "mujoco"});
   const std::filesystem::path dir = std::filesystem::path(demo_file).parent_path();
-  const std::string catalog_path = Relative(root["catalog"], dir), training_path = Relative(root["training"], dir);
-  const std::string domain_path = Relative(root["domain"], dir);
-  const Catalog catalog = Catalog::Load(catalog_path);
-  const Domain domain = Domain::FromJson(ReadJsonFile(domain_path), catalog, domain_path);
+  Pr2SearchSetup setup;
+  setup.catalog_path = Relative(root["catalog"], dir);
+  setup.training_path = Relative(root["training"], dir);
+  setup.domain_path = Relative(root["domain"], dir);
+  setup.catalog = Catalog::Load(setup.catalog_path);
+  setup.domain = Domain::FromJson(ReadJsonFile(setup.domain_path), setup.catalog, setup.domain_path);
   std::vector<std::string> types;
-  for (const ObjectType& t : catalog.types()) types.push_back(t.name);
-  const CompositionPrior prior = FitPrior(types, LoadTrainingContainers(training_path), PriorFitOptions{}, training_path);
-  const uint64_t seed = root.Has("seed") ? root["seed"].AsUint64() : 2013;
+  for (const ObjectType& t : setup.catalog.types()) types.push_back(t.name);
+  setup.prior = FitPrior(types, LoadTrainingContainers(setup.training_path), PriorFitOptions{}, setup.training_path);
+  setup.seed = root.Has("seed") ? root["seed"].AsUint64() : 2013;
 
   PolicyRegistry policies;
   RegisterBuiltinPolicies(policies);
   const JsonField policy_block = root["policy"];
   policy_block.ExpectOnlyKeys({"name", "params"});
-  const std::string policy_name = policy_block["name"].AsString();
-  policies.Require(policy_name, demo_file, policy_block["name"].path());
+  setup.policy_name = policy_block["name"].AsString();
+  policies.Require(setup.policy_name, demo_file, policy_block["name"].path());
   static const nlohmann::json kNoParams = nullptr;
-  const std::unique_ptr<Policy> policy = policies.Create(
-      policy_name, policies.ValidateParams(policy_name, policy_block.Has("params") ? policy_block["params"].value() : kNoParams,
-                                           demo_file, policy_block.path() + ".params"));
+  setup.policy_params = policies.ValidateParams(
+      setup.policy_name, policy_block.Has("params") ? policy_block["params"].value() : kNoParams, demo_file,
+      policy_block.path() + ".params");
+  setup.mujoco = root["mujoco"].value();
+  return setup;
+}
+
+Pr2SearchResult RunPr2Search(const std::string& demo_file, const Pr2SearchHooks& hooks) {
+  const Pr2SearchSetup setup = ReadPr2Search(demo_file);
+  const Catalog& catalog = setup.catalog;
+  const Domain& domain = setup.domain;
+  const CompositionPrior& prior = *setup.prior;
+  const uint64_t seed = setup.seed;
+  PolicyRegistry policies;
+  RegisterBuiltinPolicies(policies);
+  const std::unique_ptr<Policy> policy = policies.Create(setup.policy_name, setup.policy_params);
 
   WorldRegistry worlds;
   RegisterMujocoWorld(worlds);
-  const nlohmann::json& mujoco = root["mujoco"].value();
-  const std::unique_ptr<WorldFactory> factory =
-      worlds.Require("mujoco", demo_file, "mujoco").configure(WorldConfig{demo_file, &mujoco, CostModel::kUnit, &catalog, catalog_path});
+  const std::unique_ptr<WorldFactory> factory = worlds.Require("mujoco", demo_file, "mujoco")
+                                                    .configure(WorldConfig{demo_file, &setup.mujoco, CostModel::kUnit,
+                                                                           &catalog, setup.catalog_path});
   const std::unique_ptr<World> world = factory->Create(domain);
   world->Reset(seed);
 

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,7 +21,9 @@
 #include "env/domain.h"
 #include "env/world.h"
 #include "inference/catalog.h"
+#include "inference/composition_prior.h"
 #include "planners/episode.h"
+#include "planners/policy_registry.h"
 
 namespace rummage {
 
@@ -51,6 +54,20 @@ struct Pr2SearchHooks {
   // Called with every row as soon as its probabilities are known (after the first looks, after each removal).
   std::function<void(const Pr2SearchResult& so_far, const Pr2SearchStep& row)> on_row;
 };
+
+// A demo file read and checked, before any world is built: everything but the "mujoco" block, which the MuJoCo
+// world's factory reads. Throws InputError naming the file and field.
+struct Pr2SearchSetup {
+  std::string catalog_path, training_path, domain_path;
+  Catalog catalog;
+  Domain domain;
+  std::optional<CompositionPrior> prior;  // always set
+  std::string policy_name;
+  PolicyParams policy_params;
+  uint64_t seed = 2013;
+  nlohmann::json mujoco;  // the world block, as written
+};
+Pr2SearchSetup ReadPr2Search(const std::string& demo_file);
 
 // Runs the demo file's search. An EglContext must be current on the calling thread. Deterministic in the demo
 // file's seed. Throws InputError naming the file and field for a bad demo file or anything it names.

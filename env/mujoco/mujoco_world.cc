@@ -91,11 +91,13 @@ StepResult MujocoWorld::Step(const Action& action) {
   try {
     return StepUnguarded(action, warnings);
   } catch (const PhysicsError& e) {
-    // MuJoCo gave up on this state (mju_error): the step's physics are void, which ends the episode as unstable.
+    // MuJoCo gave up on this state (mju_error), or a removal found the simulation diverged (its warnings say so):
+    // the step's physics are void, which ends the episode as unstable.
     StepResult result;
     result.info.physics_unstable = true;
+    const bool diverged = warnings.Unstable();
     result.info.physics_warnings = warnings.Take();
-    ++result.info.physics_warnings["error"];
+    if (!diverged) ++result.info.physics_warnings["error"];
     result.info.sim_time = physics_->data()->time;
     return result;
   }

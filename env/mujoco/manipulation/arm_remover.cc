@@ -5,6 +5,7 @@
 #include <limits>
 #include <utility>
 
+#include "env/mujoco/physics_health.h"
 #include "env/mujoco/scene_mjcf.h"
 
 namespace rummage {
@@ -258,6 +259,15 @@ Refusal ArmRemover::Execute(int o, const RemovalPlan& plan, std::string* why, do
   for (size_t j = 0; j < robot_qpos_.size(); ++j) drive_qpos_[j] = physics_.data()->qpos[robot_qpos_[j]];
   physics_.SetDriver([this] { DriveRobot(); });
   const auto fail = [&](Refusal refusal, const std::string& what) {
+    // A failure because the simulation diverged (MuJoCo reset its data, so the object was "dropped" or the arm
+    // "hit" something) is no refusal: putting the world back would hide it. The step ends as unstable, with the
+    // engine's warnings left to count (MujocoWorld::Step).
+    const mjData* now = physics_.data();
+    for (int k : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+      if (now->warning[k].number != undo_->warning[k].number || now->time < undo_->time) {
+        throw PhysicsError("the simulation diverged while the arm removed object " + std::to_string(o) + " (" + what + ")");
+      }
+    }
     *why = what;
     physics_.SetDriver(nullptr);
     Carry(-1);

@@ -13,6 +13,7 @@
 #include "env/mujoco/mujoco_world_factory.h"
 #include "env/mujoco/scene_mjcf.h"
 #include "env/shelf_sim/shelf_world.h"
+#include "planners/episode.h"
 #include "planners/policy_registry.h"
 #include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
@@ -348,6 +349,64 @@ TEST_F(ArmExecutionTest, BadArmSuiteOptionsAreRefusedWithFileAndField) {
           R"(", "generator": {"name": "kitchen", "containers": 4, "training_containers": 9}, "mujoco": {"removal": "pr2-arm"},
           "policies": [{"name": "systematic"}], "targets": [{"type": "cup"}], "trials": 1, "seed": 1})");
   testing::ExpectInputError([&] { LoadSuite(bare, policies, worlds); }, {"arm_suite_bare.json", "mujoco.removal", "need the robot"});
+}
+
+// Breaks the simulation during the arm's first removal: at its 200th physics frame (the arm on its way in), a NaN
+// velocity on another object of the same cupboard, which the removal simulates (the other cupboards' objects are
+// held still).
+class DivergeDuringTheFirstRemoval final : public EpisodeObserver {
+ public:
+  explicit DivergeDuringTheFirstRemoval(MujocoWorld& world) : world_(world) {}
+  void OnDecision(const SearchContext&, const Decision& decision) override {
+    if (decision.status == Decision::Status::kAct && decision.action.kind == Action::Kind::kRemove && object_ < 0) {
+      object_ = decision.action.object;
+    }
+  }
+  void OnPhysicsFrame(const PhysicsFrame&) override {
+    if (object_ < 0 || broken_ || ++frames_ < 200) return;
+    const int container = world_.domain().objects[static_cast<size_t>(object_)].container;
+    for (size_t o = 0; o < world_.domain().objects.size(); ++o) {
+      if (static_cast<int>(o) == object_ || world_.domain().objects[o].container != container) continue;
+      const std::string name = "object_" + std::to_string(o);
+      const int body = mj_name2id(world_.model(), mjOBJ_BODY, name.c_str());
+      world_.mutable_data()->qvel[world_.model()->jnt_dofadr[world_.model()->body_jntadr[body]]] = std::nan("");
+      broken_ = true;
+      return;
+    }
+  }
+
+ private:
+  MujocoWorld& world_;
+  int object_ = -1, frames_ = 0;
+  bool broken_ = false;
+};
+
+// A scene that diverges during an arm removal ends its episode as physics_unstable, with the engine's warning
+// counted; the episode returns (a suite goes on with its next trial).
+TEST_F(ArmExecutionTest, ASceneThatDivergesDuringARemovalIsPhysicsUnstable) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  int tried = 0;
+  // The first domain whose first looks do not show the target (rendering may, where the front layer leaves a gap).
+  for (uint64_t index = 1; index < 12; ++index) {
+    const Domain domain = generator.Generate(1, index, Type("cup"));
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
+    world.Reset(3);
+    const auto policy = registry.Create("systematic", registry.ValidateParams("systematic", nullptr, "t", "p"));
+    SearchBelief belief(testing::KitchenPrior(), KitchenCatalog(), domain.containers, policy->posterior_options());
+    Rng rng(1);
+    DivergeDuringTheFirstRemoval diverge(world);
+    const EpisodeResult episode =
+        RunEpisode(world, *policy, belief, SearchTask(domain.target_type, &domain), rng, EpisodeOptions{}, &diverge);
+    if (episode.planning_ms.empty()) continue;  // found by the first looks: no removal to break
+    ++tried;
+    EXPECT_EQ(episode.status, EpisodeStatus::kPhysicsUnstable) << EpisodeStatusName(episode.status) << ": " << episode.detail;
+    EXPECT_GT(episode.physics_warnings.count("bad_qvel"), 0u);
+    EXPECT_LE(episode.removals.size(), 1u);
+    break;
+  }
+  EXPECT_EQ(tried, 1) << "no domain needed a removal";
 }
 
 }  // namespace

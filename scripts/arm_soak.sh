@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# Long runs and faults of a pr2-arm suite (benchmark/suites/mujoco-pr2.json), measured, not asserted by a unit test
+# (they take minutes). Each part prints one result line; the script exits non-zero if a check fails.
+#   rss      bench run of 200 trials on 2 threads: the process's resident memory after every 20 trials
+#   kill     kill -9 during a removal, then resume: records equal to an uninterrupted run (timing left out)
+#   threads  the same trials on 1 and on 2 threads: equal records
+#   disk     a results folder on a 4 MB tmpfs that fills while a video is written (root only)
+# Usage: scripts/arm_soak.sh BUILD_BIN_DIR [rss|kill|threads|disk|all]
+set -euo pipefail
+bin="$1"; what="${2:-all}"
+here="$(cd "$(dirname "$0")/.." && pwd)"
+work="$(mktemp -d /var/tmp/rummage-arm-soak.XXXXXX)"
+cleanup() { mountpoint -q "$work/tmpfs" 2>/dev/null && umount "$work/tmpfs"; rm -rf "$work"; }
+trap cleanup EXIT
+rummage="$bin/rummage"
+failed=0
+# The shipped suite with `trials` domains, written beside the shipped suites' folder layout (a/b/ under a link).
+suite_with() {  # suite_with TRIALS FILE
+  mkdir -p "$work/a/b"; ln -sfn "$here/models" "$work/models"
+  /usr/bin/python3 - "$here/benchmark/suites/mujoco-pr2.json" "$1" "$2" <<'PY'
+import json, sys
+suite = json.load(open(sys.argv[1]))
+suite["trials"] = int(sys.argv[2])
+suite["name"] = "mujoco-pr2-soak"
+json.dump(suite, open(sys.argv[3], "w"), indent=1)
+PY
+}
+records() {  # records DIR: the records sorted by trial, without their wall-clock timing
+  /usr/bin/python3 - "$1/trials.jsonl" <<'PY'
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+for r in sorted(rows, key=lambda r: r["trial"]):
+    r.pop("timing", None)
+    print(json.dumps(r, sort_keys=True))
+PY
+}
+lines() { [ -f "$1" ] && wc -l < "$1" || echo 0; }
+
+if [ "$what" = rss ] || [ "$what" = all ]; then
+  suite_with 25 "$work/a/b/rss.json"  # 25 domains x 2 targets x 4 policies = 200 trials
+  "$rummage" bench run "$work/a/b/rss.json" -o "$work/rss" --threads 2 --no-progress >/dev/null &
+  pid=$!
+  samples=""
+  next=20
+  while kill -0 "$pid" 2>/dev/null; do
+    done_now=$(lines "$work/rss/trials.jsonl")
+    if [ "$done_now" -ge "$next" ]; then
+      rss=$(awk '/VmRSS/ {print $2}' "/proc/$pid/status" 2>/dev/null || echo 0)
+      samples="$samples $done_now:$((rss / 1024))"
+      next=$((next + 20))
+    fi
+    sleep 1
+  done
+  wait "$pid"
+  echo "rss: trials:MiB of the process (2 workers) after each 20 trials:$samples"
+fi
+
+if [ "$what" = kill ] || [ "$what" = threads ] || [ "$what" = all ]; then
+  suite_with 2 "$work/a/b/small.json"  # 16 trials
+  "$rummage" bench run "$work/a/b/small.json" -o "$work/one" --threads 1 --no-progress >/dev/null
+fi
+
+if [ "$what" = kill ] || [ "$what" = all ]; then
+  "$rummage" bench run "$work/a/b/small.json" -o "$work/killed" --threads 1 --no-progress >/dev/null 2>&1 &
+  pid=$!
+  # Kill 1.5 s after the third record arrives: a pr2-arm trial spends most of its time removing.
+  while [ "$(lines "$work/killed/trials.jsonl")" -lt 3 ] && kill -0 "$pid" 2>/dev/null; do sleep 0.1; done
+  sleep 1.5
+  kill -9 "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  before=$(lines "$work/killed/trials.jsonl")
+  "$rummage" bench run "$work/a/b/small.json" -o "$work/killed" --threads 1 --no-progress >/dev/null
+  if diff <(records "$work/one") <(records "$work/killed") >/dev/null; then
+    echo "kill: killed with $before of 16 records on disk, resumed: all 16 records equal the uninterrupted run's"
+  else
+    echo "kill: FAILED: the resumed records differ from the uninterrupted run's"; failed=1
+    diff <(records "$work/one") <(records "$work/killed") | head -c 2000
+  fi
+fi
+
+if [ "$what" = threads ] || [ "$what" = all ]; then
+  "$rummage" bench run "$work/a/b/small.json" -o "$work/two" --threads 2 --no-progress >/dev/null
+  if diff <(records "$work/one") <(records "$work/two") >/dev/null; then
+    echo "threads: 16 records equal on 1 and on 2 threads"
+  else
+    differing=$(diff <(records "$work/one") <(records "$work/two") | grep -c '^<' || true)
+    echo "threads: FAILED: $differing of 16 records differ between 1 and 2 threads"; failed=1
+  fi
+fi
+
+if [ "$what" = disk ] || [ "$what" = all ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "disk: skipped (needs root to mount a tmpfs)"
+  else
+    suite_with 1 "$work/a/b/disk.json"
+    mkdir -p "$work/tmpfs"
+    mount -t tmpfs -o size=4m tmpfs "$work/tmpfs"
+    set +e
+    err=$("$rummage" bench run "$work/a/b/disk.json" -o "$work/tmpfs/results" --threads 1 --no-progress \
+          --video all --video-width 1280 --video-height 720 2>&1 >/dev/null)
+    code=$?
+    set -e
+    final=$(find "$work/tmpfs/results/videos" -name '*.mp4' 2>/dev/null | wc -l)
+    torn=$(/usr/bin/python3 -c '
+import json, sys
+bad = 0
+for line in open(sys.argv[1]):
+    try: json.loads(line)
+    except ValueError: bad += 1
+print(bad)' "$work/tmpfs/results/trials.jsonl" 2>/dev/null || echo 0)
+    if [ "$code" -ne 0 ] && [ "$final" -eq 0 ] && [ "$torn" -eq 0 ] && [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ]; then
+      echo "disk: exit $code, no video under a final name, $(lines "$work/tmpfs/results/trials.jsonl") whole records, one line: $err"
+    else
+      echo "disk: FAILED: exit $code, $final videos under a final name, $torn torn records, message: $err"; failed=1
+    fi
+  fi
+fi
+exit $failed
