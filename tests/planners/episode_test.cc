@@ -109,29 +109,38 @@ TEST(EpisodeTest, AnObserverSeesEveryDecisionAndStepInOrder) {
   EXPECT_EQ(policy.refusals_seen, (std::vector<Refusal>{Refusal::kNone, Refusal::kNotSeen}));
 }
 
-// A shelf world with an arm that cannot take some objects: refuses their removal with an arm failure, each the
-// given number of times (-1: always).
-class ClumsyArmWorld final : public World {
+// A shelf world whose Step a test world changes; everything else is the shelf world's.
+class ShelfWorldWith : public World {
  public:
-  ClumsyArmWorld(const Domain& domain, std::map<int, std::pair<Refusal, int>> refuse)
-      : shelf_(domain, ShelfWorldOptions{}), refuse_(std::move(refuse)) {}
+  explicit ShelfWorldWith(const Domain& domain) : shelf_(domain, ShelfWorldOptions{}) {}
   void Reset(uint64_t seed) override { shelf_.Reset(seed); }
   int num_containers() const override { return shelf_.num_containers(); }
   const ContainerGeometry& container(int c) const override { return shelf_.container(c); }
-  StepResult Step(const Action& action) override {
-    const auto it = refuse_.find(action.object);
-    if (action.kind == Action::Kind::kRemove && it != refuse_.end() && it->second.second != 0) {
-      --it->second.second;
-      return StepResult::Refused(it->second.first, "the arm cannot");
-    }
-    return shelf_.Step(action);
-  }
+  StepResult Step(const Action& action) override { return shelf_.Step(action); }
   double ActionCost(const Action& action) const override { return shelf_.ActionCost(action); }
   std::vector<int> RemovableObjects(int c) const override { return shelf_.RemovableObjects(c); }
   std::vector<int> ObjectsInView(int c) override { return shelf_.ObjectsInView(c); }
 
  private:
   ShelfWorld shelf_;
+};
+
+// A shelf world with an arm that cannot take some objects: refuses their removal with an arm failure, each the
+// given number of times (-1: always).
+class ClumsyArmWorld final : public ShelfWorldWith {
+ public:
+  ClumsyArmWorld(const Domain& domain, std::map<int, std::pair<Refusal, int>> refuse)
+      : ShelfWorldWith(domain), refuse_(std::move(refuse)) {}
+  StepResult Step(const Action& action) override {
+    const auto it = refuse_.find(action.object);
+    if (action.kind == Action::Kind::kRemove && it != refuse_.end() && it->second.second != 0) {
+      --it->second.second;
+      return StepResult::Refused(it->second.first, "the arm cannot");
+    }
+    return ShelfWorldWith::Step(action);
+  }
+
+ private:
   std::map<int, std::pair<Refusal, int>> refuse_;
 };
 
@@ -225,24 +234,17 @@ Domain CupBehindCartonWithMoreHidden() {
 }
 
 // A world that answers as Rummage did before: an id past the last object is refused as no_such_object.
-class LeakyWorld final : public World {
+class LeakyWorld final : public ShelfWorldWith {
  public:
-  explicit LeakyWorld(const Domain& domain) : shelf_(domain, ShelfWorldOptions{}), objects_(domain.objects.size()) {}
-  void Reset(uint64_t seed) override { shelf_.Reset(seed); }
-  int num_containers() const override { return shelf_.num_containers(); }
-  const ContainerGeometry& container(int c) const override { return shelf_.container(c); }
+  explicit LeakyWorld(const Domain& domain) : ShelfWorldWith(domain), objects_(domain.objects.size()) {}
   StepResult Step(const Action& action) override {
     if (action.kind == Action::Kind::kRemove && action.object >= static_cast<int>(objects_)) {
       return StepResult::Refused(Refusal::kNoSuchObject, "no such object");
     }
-    return shelf_.Step(action);
+    return ShelfWorldWith::Step(action);
   }
-  double ActionCost(const Action& action) const override { return shelf_.ActionCost(action); }
-  std::vector<int> RemovableObjects(int c) const override { return shelf_.RemovableObjects(c); }
-  std::vector<int> ObjectsInView(int c) override { return shelf_.ObjectsInView(c); }
 
  private:
-  ShelfWorld shelf_;
   size_t objects_;
 };
 
