@@ -46,31 +46,35 @@ void Check(int resamples, double level) {
 
 }  // namespace
 
-Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint64_t seed, double level) {
+namespace {
+
+// The level interval of statistic(resample) over `resamples` resamples of values, drawn with replacement.
+template <typename Statistic>
+Interval Bootstrap(const std::vector<double>& values, int resamples, uint64_t seed, double level, Statistic statistic) {
   Check(resamples, level);
   if (values.empty()) throw std::invalid_argument("bootstrap: no values");
   Rng rng(seed);
-  std::vector<double> resample(values.size()), medians;
-  medians.reserve(static_cast<size_t>(resamples));
+  std::vector<double> resample(values.size()), statistics;
+  statistics.reserve(static_cast<size_t>(resamples));
   for (int r = 0; r < resamples; ++r) {
     for (double& v : resample) v = values[rng.Below(values.size())];
-    medians.push_back(Median(resample));
+    statistics.push_back(statistic(resample));
   }
-  return Quantiles(medians, level);
+  return Quantiles(statistics, level);
+}
+
+}  // namespace
+
+Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint64_t seed, double level) {
+  return Bootstrap(values, resamples, seed, level, [](std::vector<double>& resample) { return Median(resample); });
 }
 
 Interval BootstrapMean(const std::vector<double>& values, int resamples, uint64_t seed, double level) {
-  Check(resamples, level);
-  if (values.empty()) throw std::invalid_argument("bootstrap: no values");
-  Rng rng(seed);
-  std::vector<double> means;
-  means.reserve(static_cast<size_t>(resamples));
-  for (int r = 0; r < resamples; ++r) {
+  return Bootstrap(values, resamples, seed, level, [](std::vector<double>& resample) {
     double sum = 0.0;
-    for (size_t i = 0; i < values.size(); ++i) sum += values[rng.Below(values.size())];
-    means.push_back(sum / static_cast<double>(values.size()));
-  }
-  return Quantiles(means, level);
+    for (double v : resample) sum += v;
+    return sum / static_cast<double>(resample.size());
+  });
 }
 
 PairedComparison ComparePaired(const std::vector<double>& a, const std::vector<double>& b, int resamples,

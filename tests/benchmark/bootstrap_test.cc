@@ -30,6 +30,25 @@ TEST(BootstrapTest, MedianIntervalCoversTheTrueMedianAtItsLevel) {
   EXPECT_LT(coverage, 0.99);
 }
 
+// The cost columns' interval: the true mean of an exponential (1) inside it at about its level.
+TEST(BootstrapTest, MeanIntervalCoversTheTrueMeanAtItsLevel) {
+  Rng rng(2);
+  int covered = 0;
+  constexpr int kRepeats = 400;
+  for (int r = 0; r < kRepeats; ++r) {
+    std::vector<double> values(101);
+    for (double& v : values) v = -std::log(rng.UniformPositive());
+    const Interval ci = BootstrapMean(values, 500, static_cast<uint64_t>(r));
+    EXPECT_LE(ci.low, ci.high);
+    covered += ci.low <= 1.0 && 1.0 <= ci.high;
+  }
+  const double coverage = static_cast<double>(covered) / kRepeats;
+  EXPECT_GT(coverage, 0.90);
+  EXPECT_LT(coverage, 0.99);
+  EXPECT_EQ(BootstrapMean({2, 2, 2}, 50, 1).low, 2.0);
+  EXPECT_THROW(BootstrapMean({}, 50, 1), std::invalid_argument);
+}
+
 TEST(BootstrapTest, MedianOfCountsAndNeverFound) {
   EXPECT_EQ(BootstrapMedian({3, 3, 3, 3}, 100, 7).low, 3.0);
   EXPECT_EQ(BootstrapMedian({3, 3, 3, 3}, 100, 7).high, 3.0);
