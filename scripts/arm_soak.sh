@@ -4,7 +4,7 @@
 #   rss      bench run of 200 trials on 2 threads: the process's resident memory after every 20 trials
 #   kill     kill -9 during a removal, then resume: records equal to an uninterrupted run (timing left out)
 #   threads  the same trials on 1 and on 2 threads: equal records
-#   disk     a results folder on a 4 MB tmpfs that fills while a video is written (root only)
+#   disk     a results folder on a 2 MB tmpfs that fills while a video is written (root only)
 # Usage: scripts/arm_soak.sh BUILD_BIN_DIR [rss|kill|threads|disk|all]
 set -euo pipefail
 bin="$1"; what="${2:-all}"
@@ -74,7 +74,9 @@ if [ "$what" = kill ] || [ "$what" = all ]; then
     echo "kill: killed with $before of 16 records on disk, resumed: all 16 records equal the uninterrupted run's"
   else
     echo "kill: FAILED: the resumed records differ from the uninterrupted run's"; failed=1
-    diff <(records "$work/one") <(records "$work/killed") | head -c 2000
+    differing=$(diff <(records "$work/one") <(records "$work/killed") | grep -c '^<' || true)
+    echo "kill: $differing of 16 records differ; the first:"
+    { diff <(records "$work/one") <(records "$work/killed") || true; } | head -c 2000; echo
   fi
 fi
 
@@ -94,11 +96,12 @@ if [ "$what" = disk ] || [ "$what" = all ]; then
   else
     suite_with 1 "$work/a/b/disk.json"
     mkdir -p "$work/tmpfs"
-    mount -t tmpfs -o size=4m tmpfs "$work/tmpfs"
+    mount -t tmpfs -o size=2m tmpfs "$work/tmpfs"
     set +e
-    err=$("$rummage" bench run "$work/a/b/disk.json" -o "$work/tmpfs/results" --threads 1 --no-progress \
+    out=$("$rummage" bench run "$work/a/b/disk.json" -o "$work/tmpfs/results" --threads 1 --no-progress \
           --video all --video-width 1280 --video-height 720 2>&1 >/dev/null)
     code=$?
+    err=$(grep '^rummage:' <<<"$out" || true)  # the error, without the rendering notice every rendered run prints
     set -e
     final=$(find "$work/tmpfs/results/videos" -name '*.mp4' 2>/dev/null | wc -l)
     torn=$(/usr/bin/python3 -c '

@@ -291,14 +291,6 @@ TEST(HardeningTest, MisbehavingPluginsAreNamedNotFatal) {
     EXPECT_EQ(row["outcomes"]["statuses"], (nlohmann::json{{"policy_failure", 2}}));
     EXPECT_EQ(row["outcomes"]["reasons"][0]["status"], "policy_failure");
   }
-  const std::string video = dir + "/episode.mp4";
-  const auto episode = RunRummage("episode " + throw_suite + " --trial 0 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
-  EXPECT_EQ(episode.exit_code, 3) << episode.err;
-  EXPECT_NE(episode.err.find("rummage: the trial ended as policy_failure, not by the search: the policy threw"),
-            std::string::npos) << episode.err;
-  EXPECT_TRUE(std::filesystem::exists(video)) << "the video is written before the command fails";
-  const auto searched = RunRummage("episode " + throw_suite + " --trial 1 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
-  EXPECT_EQ(searched.exit_code, 0) << searched.err;
   // --video on a resumed run's finished trials films nothing, and says so in one line.
   const auto refilm = RunRummage("bench run " + throw_suite + " -o " + dir + " --no-progress --video 0-1 --plugin "
                                  RUMMAGE_TEST_PLUGIN_4);
@@ -307,6 +299,24 @@ TEST(HardeningTest, MisbehavingPluginsAreNamedNotFatal) {
                             "not filmed"),
             std::string::npos) << refilm.err;
   EXPECT_EQ(std::count(refilm.err.begin(), refilm.err.end(), '\n'), 1) << refilm.err;
+}
+
+// `rummage episode` exits 3 with the reason when its trial ended by a fault outside the search (here the policy
+// threw), after writing the video; a trial the search ended exits 0. (A rendering test: its own name, so the
+// sanitizer stage runs it with the rendering tests, without leak detection for Mesa's driver.)
+TEST(EpisodeCommandTest, ATrialEndedByAFaultExitsWithItsReason) {
+  const std::string throw_suite = WriteTempFile(
+      "throws.json", R"({"name": "t", "catalog": ")" + kCatalog + R"(", "generator": {"name": "kitchen", "containers": 2},
+      "policies": [{"name": "choose-throws"}, {"name": "systematic"}], "targets": [{"type": "cup"}], "trials": 2,
+      "seed": 1})");
+  const std::string video = throw_suite + ".mp4";
+  const auto episode = RunRummage("episode " + throw_suite + " --trial 0 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
+  EXPECT_EQ(episode.exit_code, 3) << episode.err;
+  EXPECT_NE(episode.err.find("rummage: the trial ended as policy_failure, not by the search: the policy threw"),
+            std::string::npos) << episode.err;
+  EXPECT_TRUE(std::filesystem::exists(video)) << "the video is written before the command fails";
+  const auto searched = RunRummage("episode " + throw_suite + " --trial 1 -o " + video + " --plugin " RUMMAGE_TEST_PLUGIN_4);
+  EXPECT_EQ(searched.exit_code, 0) << searched.err;
 }
 
 }  // namespace
