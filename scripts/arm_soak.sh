@@ -103,7 +103,11 @@ if [ "$what" = disk ] || [ "$what" = all ]; then
     code=$?
     err=$(grep '^rummage:' <<<"$out" || true)  # the error, without the rendering notice every rendered run prints
     set -e
-    final=$(find "$work/tmpfs/results/videos" -name '*.mp4' 2>/dev/null | wc -l)
+    # The video being written when the disk filled must not be left under its final name; those of trials that
+    # finished before are whole, as are the records.
+    failed_video=$(grep -o '[^ ]*\.mp4' <<<"$err" | head -n 1 || true)
+    left=$([ -n "$failed_video" ] && [ -e "$failed_video" ] && echo yes || echo no)
+    finished=$(find "$work/tmpfs/results/videos" -name '*.mp4' 2>/dev/null | wc -l)
     torn=$(/usr/bin/python3 -c '
 import json, sys
 bad = 0
@@ -111,10 +115,13 @@ for line in open(sys.argv[1]):
     try: json.loads(line)
     except ValueError: bad += 1
 print(bad)' "$work/tmpfs/results/trials.jsonl" 2>/dev/null || echo 0)
-    if [ "$code" -ne 0 ] && [ "$final" -eq 0 ] && [ "$torn" -eq 0 ] && [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ]; then
-      echo "disk: exit $code, no video under a final name, $(lines "$work/tmpfs/results/trials.jsonl") whole records, one line: $err"
+    records_done=$(lines "$work/tmpfs/results/trials.jsonl")
+    if [ "$code" -ne 0 ] && [ -n "$failed_video" ] && [ "$left" = no ] && [ "$torn" -eq 0 ] &&
+       [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ]; then
+      echo "disk: exit $code; $records_done whole records and $finished whole videos of the trials before; the video" \
+           "being written not under its final name; one line: $err"
     else
-      echo "disk: FAILED: exit $code, $final videos under a final name, $torn torn records, message: $err"; failed=1
+      echo "disk: FAILED: exit $code, failed video left: $left, $torn torn records, message: $err"; failed=1
     fi
   fi
 fi
