@@ -93,7 +93,8 @@ struct StepInfo {
   double disturbance_m = 0.0;   // removals: the largest displacement of any object left in the containers
   double motion_s = 0.0;        // seconds the robot moved for this action (worlds with a robot that moves)
   double arm_planning_s = 0.0;  // wall-clock seconds of arm motion planning this step needed (0 if a plan was cached)
-  // Physics warnings raised during this step, counted per kind (e.g. "contact_full", "bad_qacc").
+  // Physics warnings raised during this step, counted per kind (e.g. "contact_full", "bad_qacc"), and arm paths
+  // whose planning the wall-clock guard cut short ("arm_planning_time_guard": the record then depends on the machine).
   std::map<std::string, int> physics_warnings;
   bool physics_unstable = false;  // the simulation diverged (and was reset by the engine): results are void
   // A world's own extras, recorded as they are (name -> value).

@@ -4,8 +4,12 @@
 #   rss      bench run of 200 trials on 2 threads: the process's resident memory after every 20 trials
 #   kill     kill -9 during a removal, then resume: records equal to an uninterrupted run (timing left out)
 #   threads  the same trials on 1 and on 2 threads: equal records
+#   loaded   the same trials on 2 threads, filmed (--video all), while two busy processes load both cores: records
+#            equal to the unloaded 1-thread run's (arm paths are planned to a work budget, not a time limit)
 #   disk     a results folder on a 2 MB tmpfs that fills while a video is written (root only)
-# Usage: scripts/arm_soak.sh BUILD_BIN_DIR [rss|kill|threads|disk|all]
+# Usage: scripts/arm_soak.sh BUILD_BIN_DIR [rss|kill|threads|loaded|disk|all]
+# SOAK_SUITE=FILE (a suite under benchmark/suites; mujoco-pr2.json by default) measures another suite, e.g. the
+# scripted twin mujoco-pr2-scripted.json beside the arm's, to tell the arm's memory from the rendered world's.
 set -euo pipefail
 bin="$1"; what="${2:-all}"
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -17,7 +21,7 @@ failed=0
 # The shipped suite with `trials` domains, written beside the shipped suites' folder layout (a/b/ under a link).
 suite_with() {  # suite_with TRIALS FILE
   mkdir -p "$work/a/b"; ln -sfn "$here/models" "$work/models"
-  /usr/bin/python3 - "$here/benchmark/suites/mujoco-pr2.json" "$1" "$2" <<'PY'
+  /usr/bin/python3 - "$here/benchmark/suites/${SOAK_SUITE:-mujoco-pr2.json}" "$1" "$2" <<'PY'
 import json, sys
 suite = json.load(open(sys.argv[1]))
 suite["trials"] = int(sys.argv[2])
@@ -45,17 +49,19 @@ if [ "$what" = rss ] || [ "$what" = all ]; then
   while kill -0 "$pid" 2>/dev/null; do
     done_now=$(lines "$work/rss/trials.jsonl")
     if [ "$done_now" -ge "$next" ]; then
-      rss=$(awk '/VmRSS/ {print $2}' "/proc/$pid/status" 2>/dev/null || echo 0)
-      samples="$samples $done_now:$((rss / 1024))"
+      # Resident memory, and of it what is anonymous (the heap, Mesa's buffers) and what is mapped files.
+      read -r rss anon file < <(awk '/VmRSS/ {r=$2} /RssAnon/ {a=$2} /RssFile/ {f=$2} END {print r+0, a+0, f+0}' \
+                                  "/proc/$pid/status" 2>/dev/null || echo "0 0 0")
+      samples="$samples $done_now:$((rss / 1024))($((anon / 1024))+$((file / 1024)))"
       next=$((next + 20))
     fi
     sleep 1
   done
   wait "$pid"
-  echo "rss: trials:MiB of the process (2 workers) after each 20 trials:$samples"
+  echo "rss: trials:MiB (anonymous+file) of the process (2 workers) after each 20 trials:$samples"
 fi
 
-if [ "$what" = kill ] || [ "$what" = threads ] || [ "$what" = all ]; then
+if [ "$what" = kill ] || [ "$what" = threads ] || [ "$what" = loaded ] || [ "$what" = all ]; then
   suite_with 2 "$work/a/b/small.json"  # 16 trials
   "$rummage" bench run "$work/a/b/small.json" -o "$work/one" --threads 1 --no-progress >/dev/null
 fi
@@ -87,6 +93,22 @@ if [ "$what" = threads ] || [ "$what" = all ]; then
   else
     differing=$(diff <(records "$work/one") <(records "$work/two") | grep -c '^<' || true)
     echo "threads: FAILED: $differing of 16 records differ between 1 and 2 threads"; failed=1
+  fi
+fi
+
+if [ "$what" = loaded ] || [ "$what" = all ]; then
+  hogs=()
+  for _ in 1 2; do /usr/bin/python3 -c 'while True: pass' & hogs+=($!); done
+  "$rummage" bench run "$work/a/b/small.json" -o "$work/loaded" --threads 2 --video all --no-progress >/dev/null 2>&1
+  kill "${hogs[@]}" 2>/dev/null || true
+  wait "${hogs[@]}" 2>/dev/null || true
+  guarded=$(grep -c arm_planning_time_guard "$work/loaded/trials.jsonl" || true)
+  if diff <(records "$work/one") <(records "$work/loaded") >/dev/null; then
+    echo "loaded: 16 records on 2 threads, filmed, under two busy processes, equal the unloaded 1-thread run's" \
+         "($guarded records with a time-guard warning)"
+  else
+    differing=$(diff <(records "$work/one") <(records "$work/loaded") | grep -c '^<' || true)
+    echo "loaded: FAILED: $differing of 16 records differ ($guarded with a time-guard warning)"; failed=1
   fi
 fi
 

@@ -75,13 +75,14 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
   static const std::unique_ptr<EglContext> egl = EglContext::Create();
   const int domains = static_cast<int>(state.range(0));
   const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "bench");
-  std::vector<double> removal_ms, motion_ms, solve_ms, simplify_ms;
+  std::vector<double> removal_ms, motion_ms, solve_ms, simplify_ms, solve_checks;
   int planned = 0, attempted = 0, front_planned = 0, front_attempted = 0;
   for (auto _ : state) {
     removal_ms.clear();
     motion_ms.clear();
     solve_ms.clear();
     simplify_ms.clear();
+    solve_checks.clear();
     planned = attempted = front_planned = front_attempted = 0;
     for (int k = 0; k < domains; ++k) {
       state.PauseTiming();
@@ -120,6 +121,7 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
             motion_ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
             solve_ms.push_back(1000.0 * path.planning_seconds);  // of which OMPL's solve
             simplify_ms.push_back(1000.0 * path.simplify_seconds);  // and the simplification
+            solve_checks.push_back(static_cast<double>(path.solve_checks));  // the work the budget counts
           }
           state.PauseTiming();
           for (int o : free) world.Step(Action::Remove(o));
@@ -138,6 +140,10 @@ void BM_ArmPlanRemovals(benchmark::State& state) {
   state.counters["motion_p90_ms"] = Quantile(motion_ms, 0.9);
   state.counters["solve_median_ms"] = Quantile(solve_ms, 0.5);
   state.counters["simplify_median_ms"] = Quantile(simplify_ms, 0.5);
+  // What the work budget (PlannerSettings::work_limit) must leave room for: the solves' validity checks.
+  state.counters["solve_checks_median"] = Quantile(solve_checks, 0.5);
+  state.counters["solve_checks_p90"] = Quantile(solve_checks, 0.9);
+  state.counters["solve_checks_max"] = Quantile(solve_checks, 1.0);
 }
 BENCHMARK(BM_ArmPlanRemovals)->Arg(4)->Arg(12)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

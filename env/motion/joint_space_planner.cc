@@ -99,6 +99,7 @@ class SeededSimplifier final : public og::PathSimplifier {
 };
 
 constexpr int kSimplifyRounds = 5;
+constexpr int kMaxWorkLimit = 10000000;
 
 std::string UnknownPlanner(const std::string& name) {
   std::string known;
@@ -155,6 +156,10 @@ std::optional<std::string> UnknownPlannerProblem(const std::string& planner) {
 
 std::optional<OptionProblem> PlannerSettings::Problem() const {
   if (std::optional<std::string> unknown = UnknownPlannerProblem(planner)) return OptionProblem{"planner", *unknown};
+  if (!(work_limit >= 100 && work_limit <= kMaxWorkLimit)) {
+    return OptionProblem{"work_limit", "work_limit must be an integer in [100, " + std::to_string(kMaxWorkLimit) +
+                                           "] validity checks"};
+  }
   if (!(time_limit > 0.0 && time_limit <= 60.0)) return OptionProblem{"time_limit", "time_limit must be in (0, 60] seconds"};
   if (!(resolution > 0.0 && resolution <= 0.1)) return OptionProblem{"resolution", "resolution must be in (0, 0.1]"};
   if (std::optional<OptionProblem> param = PlannerParamsProblem(*this)) {
@@ -182,6 +187,7 @@ const char* PlanStatusName(PlanStatus status) {
     case PlanStatus::kSolved: return "solved";
     case PlanStatus::kInvalidStart: return "invalid_start";
     case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kWorkLimit: return "work_limit";
     case PlanStatus::kTimeout: return "timeout";
   }
   return "unknown";
@@ -278,9 +284,17 @@ PlanResult JointSpacePlanner::Plan(const Eigen::VectorXd& start, const Eigen::Ve
     }
     planner->setProblemDefinition(problem);
     planner->setup();
+    // The work budget decides where the solve stops; the checks are counted in this thread, by the solve itself,
+    // so it stops at the same point of the same search on any machine. The clock only guards.
+    const long work_end = m.checks + m.settings.work_limit;
+    const ob::PlannerTerminationCondition work([&m, work_end] { return m.checks >= work_end; });
+    const ob::PlannerTerminationCondition guard = ob::timedPlannerTerminationCondition(m.settings.time_limit);
     const auto t0 = std::chrono::steady_clock::now();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(m.settings.time_limit));
+    const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(work, guard));
     const auto t1 = std::chrono::steady_clock::now();
+    result.solve_checks = m.checks - (work_end - m.settings.work_limit);
+    // The guard counts only when it, and not the budget or a solution, ended the solve.
+    result.time_guard_hit = status != ob::PlannerStatus::EXACT_SOLUTION && m.checks < work_end && guard();
     result.planning_seconds = std::chrono::duration<double>(t1 - t0).count();
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
       og::PathGeometric path = *problem->getSolutionPath()->as<og::PathGeometric>();
@@ -301,7 +315,7 @@ PlanResult JointSpacePlanner::Plan(const Eigen::VectorXd& start, const Eigen::Ve
       for (size_t i = 0; i < path.getStateCount(); ++i) result.waypoints.push_back(m.Get(path.getState(i)));
       result.status = PlanStatus::kSolved;
     } else {
-      result.status = PlanStatus::kTimeout;
+      result.status = result.time_guard_hit ? PlanStatus::kTimeout : PlanStatus::kWorkLimit;
     }
   }
   result.validity_checks = m.checks - checks_before;

@@ -90,8 +90,12 @@ const OptionList<MujocoWorldOptions>& MujocoWorldOptions::Fields() {
                 "pr2-arm: the arms that remove; both: the right plans first, the left where the right has no plan")
           .Custom(std::move(planner))
           .Custom(std::move(params))
+          .Int("arm_work_limit", [](auto& o) -> auto& { return o.arm.planner.work_limit; },
+               Bounds::Closed(100, 10000000), "validity checks",
+               "pr2-arm: planning work per arm path (the same on any machine)")
           .Number("arm_time_limit", [](auto& o) -> auto& { return o.arm.planner.time_limit; },
-                  Bounds::OpenClosed(0, 60), "seconds", "pr2-arm: planning time per arm path")
+                  Bounds::OpenClosed(0, 60), "seconds",
+                  "pr2-arm: a wall-clock guard per arm path, far above what arm_work_limit takes")
           .Rule([](const O& o) -> std::optional<OptionProblem> {
             if (o.robot_urdf.empty() == o.robot_extras.empty()) return std::nullopt;
             return OptionProblem{"robot_urdf", "robot_urdf and robot_extras go together"};

@@ -55,7 +55,7 @@ struct MujocoWorldOptions {
   // kPr2Arm: the arms that remove (suite key arm): "r", "l", or "both": the right arm plans first and the left
   // where the right has no plan (e.g. objects near the right wall that the right arm finds no path to).
   std::string arms = "both";
-  // kPr2Arm: each arm's planner (suite keys arm_planner, arm_planner_params, arm_time_limit) and the IK, collision
+  // kPr2Arm: each arm's planner (suite keys arm_planner, arm_planner_params, arm_work_limit, arm_time_limit) and the IK, collision
   // and timing settings of ArmOptions (its urdf is robot_urdf, its side each of ArmSides()).
   ArmOptions arm;
   std::vector<std::string> ArmSides() const;

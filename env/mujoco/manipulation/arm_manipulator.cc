@@ -308,6 +308,7 @@ bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, cons
   // Tucked -> pregrasp, the object an obstacle.
   SetCheckScene({in.world, stand, g.opening, std::nullopt});  // the gripper as this grasp has it
   const PlanResult path = planner_->Plan(home_, at_pregrasp, in.seed);
+  plan->time_guard_hits += path.time_guard_hit;
   plan->stand = stand;
   plan->grasp = g;
   if (!path.ok()) {
@@ -320,6 +321,7 @@ bool ArmManipulator::Paths(const RemovalInputs& in, const StandPose& stand, cons
   const int object_qpos = m->jnt_qposadr[m->body_jntadr[in.body]];
   d->qpos[object_qpos + 2] -= 100.0;  // far below the floor: nothing moving reaches it
   const PlanResult home = planner_->Plan(lifted, home_, in.seed + 1);
+  plan->time_guard_hits += home.time_guard_hit;
   if (!home.ok()) {
     plan->status = RemovalPlanStatus::kNoPath;
     plan->why = std::string("no path from the emptied hand back to the tucked arm (") + PlanStatusName(home.status) + ")";
@@ -393,9 +395,11 @@ RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, co
   RemovalPlan chosen;
   chosen.why = "no arm to plan with";
   double seconds = 0.0;
+  int guard_hits = 0;
   for (size_t a = 0; a < arms.size(); ++a) {
     RemovalPlan plan = arms[a]->PlanRemoval(world, body, box, frame, interior, seed);
     seconds += plan.planning_seconds;
+    guard_hits += plan.time_guard_hits;
     if (plan.ok()) {
       chosen = std::move(plan);
       break;
@@ -409,6 +413,7 @@ RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, co
     }
   }
   if (planning_seconds != nullptr) *planning_seconds = seconds;
+  chosen.time_guard_hits = guard_hits;
   return chosen;
 }
 

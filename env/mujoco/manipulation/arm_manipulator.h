@@ -69,6 +69,9 @@ struct RemovalPlan {
   // Once the object is put down, the arm goes from lift.back() to the tucked arm (OMPL), the base still backed up.
   std::vector<Eigen::VectorXd> to_home;
   double planning_seconds = 0.0;  // wall time, all of it (IK, checks, OMPL)
+  // OMPL solves that the wall-clock guard stopped before their work budget ran out (PlanResult::time_guard_hit):
+  // the plan then depends on the machine's speed, and the trial's record says so.
+  int time_guard_hits = 0;
   bool ok() const { return status == RemovalPlanStatus::kPlanned; }
   // Where the base is `distance` metres into the retreat.
   StandPose Behind(double distance) const { return stand.Moved(retreat_direction, distance); }
@@ -154,7 +157,7 @@ class ArmManipulator {
 
 // Plans with the first of `arms` that can (e.g. the right arm, then the left where the right has no plan). Refused
 // by all: the first arm's refusal, its text naming every arm's reason when there are several; no arms: kNotPlanned. *planning_seconds
-// (optional) gets all the arms' planning time.
+// (optional) gets all the arms' planning time; the plan's time_guard_hits counts every arm's.
 RemovalPlan PlanRemovalWithFirstArm(const std::vector<ArmManipulator*>& arms, const mjData* world, int body,
                                     const Box3& box, const ContainerFrame& frame, const std::array<double, 3>& interior,
                                     uint64_t seed, double* planning_seconds = nullptr);

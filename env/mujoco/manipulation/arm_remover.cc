@@ -84,6 +84,7 @@ void ArmRemover::Reset(uint64_t seed) {
   seed_ = seed;
   plans_.clear();
   arm_planning_pending_ = 0.0;
+  time_guard_pending_ = 0;
   robot_at_ = rig_.PlacementNow();
 }
 
@@ -114,6 +115,7 @@ const ArmRemover::CachedPlan& ArmRemover::CachedPlanFor(int o) const {
   cached.plan = PlanRemovalWithFirstArm(arms, physics_.data(), physics_.ObjectBody(o), physics_.CurrentBox(o), physics_.frame(object.container),
                                         physics_.domain().containers[static_cast<size_t>(object.container)].interior, seed, &planning);
   arm_planning_pending_ += planning;
+  time_guard_pending_ += cached.plan.time_guard_hits;
   cached.executed = Refusal::kNone;
   cached.executed_why.clear();
   cached.scene = physics_.NumRemoved();
@@ -331,9 +333,15 @@ bool ArmRemover::Remove(int o, StepResult* result) {
   const CachedPlan& cached = CachedPlanFor(o);
   const RemovalPlan& plan = cached.plan;
   const double planning = std::exchange(arm_planning_pending_, 0.0);
+  const int guard_hits = std::exchange(time_guard_pending_, 0);
+  // A plan the wall-clock guard cut short depends on the machine's speed: the record carries it as a warning.
+  const auto warn = [guard_hits](StepInfo* info) {
+    if (guard_hits > 0) info->physics_warnings[kArmTimeGuardWarning] += guard_hits;
+  };
   const auto refuse = [&](Refusal kind, const std::string& text) {
     *result = StepResult::Refused(kind, "remove object " + std::to_string(o) + ": " + text);
     result->info.arm_planning_s = planning;
+    warn(&result->info);
     result->info.sim_time = physics_.data()->time;
     return false;
   };
@@ -356,6 +364,7 @@ bool ArmRemover::Remove(int o, StepResult* result) {
   result->cost = driving + (physics_.data()->time - start - settle);
   result->info.motion_s = result->cost;
   result->info.arm_planning_s = planning;
+  warn(&result->info);
   result->info.extras["arm_cost_estimate_s"] = estimate;  // what Cost said before the removal
   robot_at_ = travel_.LookPlacement(physics_.domain().objects[static_cast<size_t>(o)].container);  // it looks again
   return true;

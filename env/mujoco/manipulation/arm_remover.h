@@ -37,6 +37,10 @@
 
 namespace rummage {
 
+// The warning kind (StepInfo::physics_warnings, so the record and the report count it with the world's other
+// warnings) of arm paths that the planner's wall-clock guard stopped before their work budget ran out.
+inline constexpr char kArmTimeGuardWarning[] = "arm_planning_time_guard";
+
 class ArmRemover final : public Remover {
  public:
   // From here on the robot's geoms collide (with everything but the floor plane and the robot itself). Throws
@@ -51,8 +55,8 @@ class ArmRemover final : public Remover {
   // the drive to look again. The plan is made here if needed and kept for Remove until a removal changes the
   // scene; an object the arm cannot take out costs +infinity; a removed one 0.
   double Cost(int o) const override;
-  // Plans (or takes the cached plan) and carries it out; info gets motion_s, arm_planning_s and
-  // extras.arm_cost_estimate_s. Refusals: kNoIk, kNoPath (the plan's), kDropped, kArmCollision (carrying it out).
+  // Plans (or takes the cached plan) and carries it out; info gets motion_s, arm_planning_s,
+  // extras.arm_cost_estimate_s and, for plans the wall-clock guard cut short, physics_warnings[kArmTimeGuardWarning]. Refusals: kNoIk, kNoPath (the plan's), kDropped, kArmCollision (carrying it out).
   bool Remove(int o, StepResult* result) override;
 
   // The plan Remove would carry out for object o (a seen, not removed object), made now if the scene changed.
@@ -99,6 +103,7 @@ class ArmRemover final : public Remover {
   const ArmDrive* active_arm_ = nullptr;     // the one moving, during a removal
   mutable std::map<int, CachedPlan> plans_;  // by object
   mutable double arm_planning_pending_ = 0.0;  // planning seconds not yet reported by a step
+  mutable int time_guard_pending_ = 0;         // RemovalPlan::time_guard_hits not yet reported by a step
   RobotPlacement robot_at_;                    // where the last action left the robot
   std::vector<int> robot_qpos_, robot_dof_;  // every robot joint (all joints but the objects' free ones)
   std::vector<int> robot_actuator_;          // by robot joint: its position servo, or -1

@@ -104,20 +104,71 @@ TEST(JointSpacePlannerTest, InvalidEndsAndUnreachableGoalsEndWithTheirStatus) {
   JointSpacePlanner planner(Planar(), OutsideWall, {}, "test");
   EXPECT_EQ(planner.Plan(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.8, 0), 1).status, PlanStatus::kInvalidStart);
   EXPECT_EQ(planner.Plan(Eigen::Vector2d(0.8, 0.0), Eigen::Vector2d(0.05, 0), 1).status, PlanStatus::kInvalidGoal);
-  // A closed wall: no path exists, so the planner gives up at its time limit.
-  PlannerSettings quick;
-  quick.time_limit = 0.1;
-  JointSpacePlanner walled(Planar(), [](const Eigen::VectorXd& q) { return std::abs(q[0]) >= 0.1; }, quick, "test");
+  // A closed wall: no path exists, so the planner gives up when its work budget is spent.
+  PlannerSettings small;
+  small.work_limit = 3000;
+  const auto closed = [](const Eigen::VectorXd& q) { return std::abs(q[0]) >= 0.1; };
+  JointSpacePlanner walled(Planar(), closed, small, "test");
   const PlanResult none = walled.Plan(Eigen::Vector2d(-0.8, 0), Eigen::Vector2d(0.8, 0), 1);
-  EXPECT_EQ(none.status, PlanStatus::kTimeout);
+  EXPECT_EQ(none.status, PlanStatus::kWorkLimit);
+  EXPECT_STREQ(PlanStatusName(none.status), "work_limit");
   EXPECT_TRUE(none.waypoints.empty());
+  EXPECT_FALSE(none.time_guard_hit);
+  // Its last iteration may finish past the budget by one extension's checks, no more.
+  EXPECT_GE(none.solve_checks, small.work_limit);
+  EXPECT_LT(none.solve_checks, small.work_limit + 1000);
+  // The wall-clock guard stops a solve before its budget only when the budget is far more than the time allows,
+  // and says so.
+  PlannerSettings hurried;
+  hurried.work_limit = 10000000;
+  hurried.time_limit = 0.05;
+  JointSpacePlanner guarded(Planar(), closed, hurried, "test");
+  const PlanResult cut = guarded.Plan(Eigen::Vector2d(-0.8, 0), Eigen::Vector2d(0.8, 0), 1);
+  EXPECT_EQ(cut.status, PlanStatus::kTimeout);
+  EXPECT_TRUE(cut.time_guard_hit);
+  EXPECT_LT(cut.solve_checks, hurried.work_limit);
   EXPECT_THROW(planner.Plan(Eigen::Vector2d(-2, 0), Eigen::Vector2d(0.8, 0), 1), std::invalid_argument);
   EXPECT_TRUE(planner.SegmentValid(Eigen::Vector2d(-0.8, 0.9), Eigen::Vector2d(0.8, 0.9)));
   EXPECT_FALSE(planner.SegmentValid(Eigen::Vector2d(-0.8, 0), Eigen::Vector2d(0.8, 0)));
 }
 
+// What a busy machine does to planning: every validity check takes longer. The work budget, not the clock, ends a
+// solve, so the same seed gives the same outcome (solved or not, and the same path) at any speed. The budget is set
+// where some seeds solve this narrow gap and some do not, so it is what decides.
+TEST(JointSpacePlannerTest, TheWorkBudgetNotTheMachinesSpeedDecidesWhereASolveStops) {
+  // A wall with a narrow gap: invalid where |x| < 0.1 unless y lies in (0.55, 0.6).
+  const auto narrow = [](const Eigen::VectorXd& q) { return std::abs(q[0]) >= 0.1 || (q[1] > 0.55 && q[1] < 0.6); };
+  long spin_until = 0;
+  const auto slowed = [&](const Eigen::VectorXd& q) {
+    for (volatile long k = 0; k < spin_until; k = k + 1) {
+    }
+    return narrow(q);
+  };
+  PlannerSettings settings;
+  settings.work_limit = 400;
+  JointSpacePlanner fast(Planar(), narrow, settings, "test");
+  JointSpacePlanner slow(Planar(), slowed, settings, "test");
+  const Eigen::Vector2d start(-0.8, -0.8), goal(0.8, -0.8);
+  int solved = 0, unsolved = 0;
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    const PlanResult quick = fast.Plan(start, goal, seed);
+    spin_until = static_cast<long>(seed % 3) * 20000;  // about 0, 20 and 40 microseconds more per check
+    const PlanResult loaded = slow.Plan(start, goal, seed);
+    EXPECT_EQ(quick.status, loaded.status) << "seed " << seed;
+    EXPECT_EQ(quick.solve_checks, loaded.solve_checks) << "seed " << seed;
+    ASSERT_EQ(quick.waypoints.size(), loaded.waypoints.size()) << "seed " << seed;
+    for (size_t k = 0; k < quick.waypoints.size(); ++k) EXPECT_EQ(quick.waypoints[k], loaded.waypoints[k]);
+    (quick.ok() ? solved : unsolved) += 1;
+  }
+  EXPECT_GT(solved, 0);
+  EXPECT_GT(unsolved, 0) << "the budget never binds: make it smaller";
+}
+
 TEST(JointSpacePlannerTest, EveryOfferedPlannerSolvesAnOpenProblemInSevenJoints) {
   PlannerSettings settings;
+  // Each planner gets 0.3 s, as before work budgets: whether it can solve at all is the question here, and the
+  // optimizing planners (and FMT's sampling) go on until they are stopped.
+  settings.work_limit = 10000000;
   settings.time_limit = 0.3;
   ArmChain seven;
   for (int i = 0; i < 7; ++i) seven.joints.push_back({"q" + std::to_string(i), -1.0, 1.0, 1.0, false});
@@ -152,6 +203,12 @@ TEST(JointSpacePlannerTest, UnknownPlannersParametersAndValuesAreRefusedByName) 
   EXPECT_TRUE(ok.Plan(Eigen::Vector2d(-0.8, -0.8), Eigen::Vector2d(0.8, -0.8), 1).ok());
   s.time_limit = 0.0;
   testing::ExpectInputError([&] { JointSpacePlanner(Planar(), OutsideWall, s, "suite.json"); }, {"suite.json", "time_limit"});
+  s.time_limit = 1.0;
+  for (int bad : {99, -1, 10000001}) {
+    s.work_limit = bad;
+    testing::ExpectInputError([&] { JointSpacePlanner(Planar(), OutsideWall, s, "suite.json"); },
+                              {"suite.json", "work_limit", "[100, 10000000] validity checks"});
+  }
   testing::ExpectInputError([] { JointSpacePlanner::PlannerParams("nope"); }, {"unknown planner 'nope'"});
 }
 

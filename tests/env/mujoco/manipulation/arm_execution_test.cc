@@ -9,6 +9,7 @@
 
 #include "benchmark/runner/suite.h"
 #include "env/kitchen_domains.h"
+#include "env/mujoco/manipulation/arm_remover.h"
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/mujoco_world_factory.h"
 #include "env/mujoco/scene_mjcf.h"
@@ -138,22 +139,44 @@ TEST_F(ArmExecutionTest, EachFailureKindIsARefusalThatLeavesTheWorldAsItWas) {
     EXPECT_EQ(why.rfind("right arm: ", 0), 0u) << why;
     EXPECT_NE(why.find("; left arm: "), std::string::npos) << why;
   }
-  {  // No time to plan a path.
+  // The first removable object whose plan found no path, or -1.
+  const auto first_pathless = [](MujocoWorld& world) {
+    for (int c = 0; c < world.num_containers(); ++c) {
+      for (int candidate : world.RemovableObjects(c)) {
+        if (world.ArmPlan(candidate).status == RemovalPlanStatus::kNoPath) return candidate;
+      }
+    }
+    return -1;
+  };
+  {  // No planning work left to find a path: refused, the same on any machine, with no warning.
+    MujocoWorldOptions frugal = ArmWorldOptions();
+    frugal.arm.planner.work_limit = 100;
+    MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), frugal);
+    LookEverywhere(world);
+    const int o = first_pathless(world);
+    ASSERT_GE(o, 0) << "no removal ran out of planning work";
+    EXPECT_NE(world.ArmPlan(o).why.find("(work_limit)"), std::string::npos) << world.ArmPlan(o).why;
+    EXPECT_EQ(world.ArmPlan(o).time_guard_hits, 0);
+    const StepResult step = world.Step(Action::Remove(o));
+    EXPECT_EQ(step.info.refusal, Refusal::kNoPath);
+    EXPECT_EQ(step.info.physics_warnings.count(kArmTimeGuardWarning), 0u);
+  }
+  {  // The wall-clock guard cuts planning short: refused, and the step that reports the planning warns that its
+     // outcome depended on the clock.
     MujocoWorldOptions hurried = ArmWorldOptions();
     hurried.arm.planner.time_limit = 1e-7;
     MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), hurried);
     LookEverywhere(world);
-    int o = -1;
-    for (int c = 0; c < world.num_containers() && o < 0; ++c) {
-      for (int candidate : world.RemovableObjects(c)) {
-        if (world.ArmPlan(candidate).status == RemovalPlanStatus::kNoPath) {
-          o = candidate;
-          break;
-        }
-      }
-    }
+    const int o = first_pathless(world);
     ASSERT_GE(o, 0) << "no removal ran out of planning time";
-    expect_refused(world, o, Refusal::kNoPath, "path");
+    EXPECT_GT(world.ArmPlan(o).time_guard_hits, 0);
+    EXPECT_NE(world.ArmPlan(o).why.find("(timeout)"), std::string::npos) << world.ArmPlan(o).why;
+    const std::vector<double> before = Qpos(world);
+    const StepResult step = world.Step(Action::Remove(o));
+    EXPECT_EQ(step.info.refusal, Refusal::kNoPath);
+    EXPECT_EQ(Qpos(world), before);
+    ASSERT_EQ(step.info.physics_warnings.count(kArmTimeGuardWarning), 1u) << step.info.refusal_text;
+    EXPECT_GE(step.info.physics_warnings.at(kArmTimeGuardWarning), world.ArmPlan(o).time_guard_hits);
   }
   {  // The object is gone from where the removal was planned: the grasp closes on nothing.
     MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
@@ -327,6 +350,9 @@ TEST_F(ArmExecutionTest, BadArmSuiteOptionsAreRefusedWithFileAndField) {
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner": "teleport")"),
                             {file, "mujoco.arm_planner", "unknown planner 'teleport'"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_time_limit": 0)"), {file, "mujoco.arm_time_limit"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_work_limit": 99)"), {file, "mujoco.arm_work_limit"});
+  testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_work_limit": 2000.5)"),
+                            {file, "mujoco.arm_work_limit", "expected an integer"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"nope": 1})"),
                             {file, "mujoco.arm_planner_params.nope"});
   testing::ExpectInputError(load(R"(, "removal": "pr2-arm", "arm_planner_params": {"range": "fast"})"),
