@@ -42,9 +42,10 @@ lines() { [ -f "$1" ] && wc -l < "$1" || echo 0; }
 
 if [ "$what" = rss ] || [ "$what" = all ]; then
   suite_with 25 "$work/a/b/rss.json"  # 25 domains x 2 targets x 4 policies = 200 trials
-  "$rummage" bench run "$work/a/b/rss.json" -o "$work/rss" --threads 2 --no-progress >/dev/null &
+  "$rummage" bench run "$work/a/b/rss.json" -o "$work/rss" --threads 2 --no-progress >/dev/null 2>"$work/rss.err" &
   pid=$!
   samples=""
+  heap=""
   next=20
   while kill -0 "$pid" 2>/dev/null; do
     done_now=$(lines "$work/rss/trials.jsonl")
@@ -53,12 +54,22 @@ if [ "$what" = rss ] || [ "$what" = all ]; then
       read -r rss anon file < <(awk '/VmRSS/ {r=$2} /RssAnon/ {a=$2} /RssFile/ {f=$2} END {print r+0, a+0, f+0}' \
                                   "/proc/$pid/status" 2>/dev/null || echo "0 0 0")
       samples="$samples $done_now:$((rss / 1024))($((anon / 1024))+$((file / 1024)))"
+      # What malloc holds for the program, against what it took from the system (glibc's malloc_stats, called
+      # through gdb, prints both to the program's stderr): in-use flat while RSS grows is the allocator keeping
+      # freed memory, not a leak.
+      if command -v gdb >/dev/null; then
+        gdb -p "$pid" -batch -ex 'call (void) malloc_stats()' >/dev/null 2>&1 || true
+        in_use=$(awk '/^Total/ {t=1} t && /in use bytes/ {v=$NF} END {print v+0}' "$work/rss.err")
+        system=$(awk '/^Total/ {t=1} t && /system bytes/ {v=$NF} END {print v+0}' "$work/rss.err")
+        heap="$heap $done_now:$((in_use / 1048576))/$((system / 1048576))"
+      fi
       next=$((next + 20))
     fi
     sleep 1
   done
   wait "$pid"
   echo "rss: trials:MiB (anonymous+file) of the process (2 workers) after each 20 trials:$samples"
+  [ -n "$heap" ] && echo "rss: trials:MiB malloc holds in use / has from the system:$heap"
 fi
 
 if [ "$what" = kill ] || [ "$what" = threads ] || [ "$what" = loaded ] || [ "$what" = all ]; then
