@@ -3,6 +3,7 @@
 // with kInternalErrorExit and says so. A command whose result is a fault (a trial that ended outside the search)
 // exits kFaultExit (cli/command_common.h) with the reason.
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 
 #include <iostream>
 
@@ -14,9 +15,15 @@
 namespace {
 constexpr int kBadInputExit = 2;
 constexpr int kInternalErrorExit = 70;  // EX_SOFTWARE of sysexits.h
+// Blocks from 1 MiB up are mapped and unmapped on their own. glibc's default threshold rises to the size of the
+// largest mapped block freed (up to 32 MiB), after which a MuJoCo world's arena (tens of MiB, one per worker per
+// domain) comes from the per-thread heaps and, once freed, stays there: over 180 trials of a pr2-arm suite on 2
+// threads that kept 155 MiB more than was in use, against 5 MiB with the threshold fixed (scripts/arm_soak.sh rss).
+constexpr int kMmapThresholdBytes = 1 << 20;
 }  // namespace
 
 int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes);  // fixed, so freed worlds go back to the system
   CLI::App app{"Rummage: manipulation-based search for occluded objects (Wong, Kaelbling, Lozano-Perez 2013)"};
   app.set_version_flag("--version", std::string("rummage ") + RUMMAGE_VERSION);
   rummage::cli::RegisterPriorCommand(app);
