@@ -127,7 +127,8 @@ StepResult MujocoWorld::StepUnguarded(const Action& action, WarningCounter& warn
   }
   result.info.sim_time = physics_->data()->time;
   result.info.physics_unstable = warnings.Unstable();
-  result.info.physics_warnings = warnings.Take();
+  // Added to what the remover reported (its planner's time-guard warnings), not in place of it.
+  for (const auto& [kind, n] : warnings.Take()) result.info.physics_warnings[kind] += n;
   return result;
 }
 

@@ -93,6 +93,9 @@ double ArmRemover::LookCost(int c) const { return travel_.Seconds(robot_at_, tra
 void ArmRemover::Looked(int c, StepInfo* info) {
   info->motion_s = LookCost(c);
   robot_at_ = travel_.LookPlacement(c);
+  // Plans made for cost queries since the last step: a look reports their guard warnings too, so none is lost when
+  // the next step is not a removal.
+  if (time_guard_pending_ > 0) info->physics_warnings[kArmTimeGuardWarning] += std::exchange(time_guard_pending_, 0);
 }
 
 double ArmRemover::Cost(int o) const {

@@ -50,7 +50,8 @@ class ArmRemover final : public Remover {
   void Reset(uint64_t seed) override;
   // The base's drive, the torso and the head from where the last action left the robot.
   double LookCost(int c) const override;
-  void Looked(int c, StepInfo* info) override;  // motion_s: the look's cost
+  // motion_s: the look's cost; physics_warnings: kArmTimeGuardWarning of plans made since the last step.
+  void Looked(int c, StepInfo* info) override;
   // The drive to where it stands, the planned arm motions, the retreat, the carry to the side table and back, and
   // the drive to look again. The plan is made here if needed and kept for Remove until a removal changes the
   // scene; an object the arm cannot take out costs +infinity; a removed one 0.

@@ -177,6 +177,15 @@ TEST_F(ArmExecutionTest, EachFailureKindIsARefusalThatLeavesTheWorldAsItWas) {
     EXPECT_EQ(Qpos(world), before);
     ASSERT_EQ(step.info.physics_warnings.count(kArmTimeGuardWarning), 1u) << step.info.refusal_text;
     EXPECT_GE(step.info.physics_warnings.at(kArmTimeGuardWarning), world.ArmPlan(o).time_guard_hits);
+    // Plans made for cost queries and followed by a look: the look reports their warnings, once.
+    world.Reset(0);
+    LookEverywhere(world);
+    const double cost = world.ActionCost(Action::Remove(o));  // plans o again (a new scene after the reset)
+    EXPECT_TRUE(std::isinf(cost));
+    const StepResult look = world.Step(Action::Look(0));
+    ASSERT_EQ(look.info.physics_warnings.count(kArmTimeGuardWarning), 1u);
+    EXPECT_GE(look.info.physics_warnings.at(kArmTimeGuardWarning), 1);
+    EXPECT_EQ(world.Step(Action::Look(0)).info.physics_warnings.count(kArmTimeGuardWarning), 0u);
   }
   {  // The object is gone from where the removal was planned: the grasp closes on nothing.
     MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), ArmWorldOptions());
