@@ -45,3 +45,9 @@ if(RUMMAGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The Python module (after the tests are enabled: its pytest suites are ctest tests too).
+option(RUMMAGE_BUILD_PYTHON "Build the Python module rummage (pybind11)" ON)
+if(RUMMAGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

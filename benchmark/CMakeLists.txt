@@ -22,6 +22,7 @@ add_custom_target(rummage_git_revision
 rummage_library(bench_runner
   runner/suite.cc
   runner/trial.cc
+  runner/trial_env.cc
   runner/trial_record.cc
   runner/trial_outcomes.cc
   runner/trial_selection.cc

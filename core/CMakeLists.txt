@@ -3,7 +3,8 @@ rummage_library(core
   json_io.cc
   atomic_file.cc
   front_view.cc
-  data_paths.cc)
+  data_paths.cc
+  task_id.cc)
 # The source tree, where a rummage run from its build tree finds the shipped suites and models (core/data_paths.h).
 set_source_files_properties(data_paths.cc PROPERTIES COMPILE_DEFINITIONS RUMMAGE_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 target_include_directories(rummage_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -22,8 +22,18 @@ std::string ResolveBesideOrShipped(const std::string& relative, const std::strin
 // The shipped suites' names ("paper-fig4", ...), sorted.
 std::vector<std::string> ShippedSuiteNames();
 
-// The suite a command names: an existing file as it is, or a shipped suite by name ("paper-fig4", or
-// "paper-fig4.json"). Throws InputError(source, "", ...) listing the shipped names for anything else.
+// A shipped suite with its task id (its "id" field, core/task_id.h).
+struct ShippedTask {
+  std::string id;    // "rummage/paper-fig4-v1"
+  std::string path;  // the suite file
+};
+// Every shipped suite that names an id, by id.
+std::vector<ShippedTask> ShippedTasks();
+
+// The suite a command names: an existing file as it is, a shipped suite by name ("paper-fig4", or
+// "paper-fig4.json"), or a shipped suite by task id ("rummage/paper-fig4-v1"). Throws InputError(source, "", ...)
+// for anything else: an id of a version not shipped names the current version; an unknown id, the closest ids;
+// any other name, the shipped names.
 std::string FindSuite(const std::string& name_or_path, const std::string& source);
 
 }  // namespace rummage

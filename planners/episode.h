@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,56 @@ struct EpisodeResult {
 // refusals come between two actions carried out, and each of those counts toward max_removals or kMaxEmptyLooks
 // (or reveals something new, which is finite).
 constexpr int kMaxRefusals = 20, kMaxEmptyLooks = 10;
+
+// One episode taken a decision at a time, for loops that are not a Policy's (Python's env.step, a person). It does
+// what RunEpisode does around the policy: the initial looks, taking each step into the belief and the result, the
+// refusal bookkeeping, and every way an episode ends. RunEpisode is this plus a policy's Reset and Choose.
+//
+// The world must be freshly Reset and the belief new; all references must outlive the episode. observer may be
+// nullptr. The constructor makes the initial looks (one per container); observers see OnEpisodeStart first.
+class Episode {
+ public:
+  // give_truth: hand options.ground_truth to the context (a policy's needs_ground_truth()).
+  Episode(World& world, SearchBelief& belief, const SearchTask& task, Rng& rng, const EpisodeOptions& options,
+          bool give_truth, EpisodeObserver* observer);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  // What a decision is made on (belief, removable objects, costs, the last refusal).
+  SearchContext& context() { return context_; }
+  bool done() const { return done_; }
+  // Carries out the decision (observers see OnDecision, then OnStep); planning_ms, if not negative, is recorded
+  // as the decision's planning time. A give-up first looks again where a noisy detector last missed something in
+  // view (at most kMaxEmptyLooks times), else ends the episode. Returns the world's step (a refused one included),
+  // or nullptr when nothing was stepped (the give-up accepted, or the episode already over).
+  const StepResult* Apply(const Decision& decision, double planning_ms = -1.0);
+  // Ends the episode as kPolicyFailure with what the policy threw.
+  void FailPolicy(const std::string& what);
+  // The result so far; once done(), final (the result observers were shown at OnEpisodeEnd).
+  const EpisodeResult& result() const { return result_; }
+
+ private:
+  void TakeIn(const Action& action, const StepResult& step, int container);
+  void Look(int container);
+  void End(EpisodeStatus status, std::string detail = "");
+  void CheckEnd();
+
+  World& world_;
+  SearchBelief& belief_;
+  const SearchTask& task_;
+  const EpisodeOptions options_;
+  EpisodeObserver silent_;
+  EpisodeObserver& watch_;
+  SearchContext context_;
+  EpisodeResult result_;
+  StepResult last_step_;
+  bool done_ = false, reported_ = false, real_ = false, unstable_ = false;
+  // Per container: whether its latest look missed something in view (a noisy detector); looking again may catch it.
+  std::vector<int> missed_;
+  int empty_looks_ = 0, relooks_ = 0, refused_in_a_row_ = 0;
+  std::set<int> arm_refused_;
+};
 
 // The world must be freshly Reset and the belief new. observer may be nullptr. A policy that throws ends its episode
 // as kPolicyFailure; only bad options (InputError naming "episode options" and the field) and what the world throws

@@ -78,7 +78,9 @@ class Policy {
   virtual Decision Choose(SearchContext& context) = 0;
   virtual bool needs_ground_truth() const { return false; }
   // How the searcher's belief samples the posterior for this policy.
-  virtual PosteriorOptions posterior_options() const {
+  virtual PosteriorOptions posterior_options() const { return DefaultPosteriorOptions(); }
+  // 300 samples after 50 of burn-in, no effective sample size: what a policy's belief uses unless it says otherwise.
+  static PosteriorOptions DefaultPosteriorOptions() {
     PosteriorOptions options;
     options.num_samples = 300;
     options.burn_in = 50;

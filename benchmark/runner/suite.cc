@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/data_paths.h"
+#include "core/task_id.h"
 #include "core/error.h"
 #include "core/json_io.h"
 
@@ -58,20 +59,29 @@ std::string Suite::Hash() const {
 }
 
 
-Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry, const WorldRegistry& worlds) {
+Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry, const WorldRegistry& worlds,
+                const nlohmann::json* policies_override) {
   const std::string path = FindSuite(name_or_path, name_or_path);
   Suite suite;
   suite.path = path;
   suite.json = ReadJsonFile(path);
+  if (policies_override != nullptr && suite.json.is_object()) suite.json["policies"] = *policies_override;
   const JsonField root(suite.json, path);
   // The keys read here; the suite's numbers come from TopLevelFields (read last, their keys known from the start).
-  std::vector<std::string> known = {"name",      "version",    "description", "tags",    "world",  "catalog",
+  std::vector<std::string> known = {"id",        "name",      "version",    "description", "tags",    "world",  "catalog",
                                     "generator", "prior_fit",  "cost_model",  "policies", "targets"};
   for (const WorldInfo& info : worlds.worlds()) known.push_back(info.name);  // each world's own options block
   std::vector<std::string> all = known;
   for (const std::string& key : Suite::TopLevelFields().Keys()) all.push_back(key);
   root.ExpectOnlyKeys(all);
   suite.name = root["name"].AsString();
+  if (root.Has("id")) {
+    suite.id = root["id"].AsString();
+    if (!ParseTaskId(suite.id)) {
+      root["id"].Fail("a task id is a namespace, '/', a name of a-z, 0-9 and '-', and '-v' with a version from 1 "
+                      "(e.g. 'rummage/paper-fig4-v1'), not '" + suite.id.substr(0, 64) + "'");
+    }
+  }
   if (root.Has("tags")) {
     const JsonField tags = root["tags"];
     tags.ExpectArray();

@@ -34,6 +34,8 @@ struct Suite {
   std::string path;
   nlohmann::json json;  // the file as read
   std::string name;
+  // The task id with its version ("rummage/paper-fig4-v1", core/task_id.h); "" for a suite file that names none.
+  std::string id;
   std::vector<std::string> tags;  // e.g. "paper-fig4": the report compares with the paper's numbers
   std::string catalog_path;  // resolved relative to the suite file
   Catalog catalog;
@@ -64,6 +66,9 @@ struct Suite {
 // target that fits in no container.
 // name_or_path: a suite file, or a shipped suite's name ("paper-fig4", core/data_paths.h). The suite's relative paths
 // (catalog, robot) resolve beside it, then among the shipped suites, so a copied suite keeps working.
-Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& policies, const WorldRegistry& worlds);
+// policies (optional): a "policies" array that replaces the file's, validated as the file's would be (the suite's
+// JSON, and so its hash, then holds it; its trials' domains, targets and seeds stay the suite's).
+Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& policies, const WorldRegistry& worlds,
+                const nlohmann::json* policies_override = nullptr);
 
 }  // namespace rummage

@@ -55,6 +55,7 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
   char host[256] = {};
   ::gethostname(host, sizeof(host) - 1);
   return {{"suite", suite.json},
+          {"task_id", suite.id},
           {"suite_path", suite.path},
           {"suite_hash", suite.Hash()},
           {"catalog", suite.catalog.ToJson()},

@@ -6,13 +6,6 @@
 
 namespace rummage {
 
-// A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
-struct TrialWorld {
-  std::unique_ptr<Domain> domain;
-  std::unique_ptr<World> world;
-  uint64_t redraws = 0;  // how many generated domains were passed over because a target was in view
-};
-
 namespace {
 
 std::vector<std::string> TypeNames(const Catalog& catalog) {
@@ -146,6 +139,10 @@ uint64_t SuiteSetup::TrialSeed(const TrialKey& key) const {
              static_cast<uint64_t>(key.target) * 1000003ULL + static_cast<uint64_t>(key.policy));
 }
 
+TrialWorld BuildTrialWorld(const SuiteSetup& setup, const TrialKey& key) {
+  return MakeTrialWorld(setup, key, setup.suite.targets[static_cast<size_t>(key.target)].type, setup.WorldSeed(key));
+}
+
 TrialWorldCache::TrialWorldCache() = default;
 TrialWorldCache::~TrialWorldCache() = default;
 
@@ -168,7 +165,7 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
     cache->world_->world->Reset(setup.WorldSeed(key));  // as built, seeded as a new world would be
   } else {
     if (cache != nullptr) cache->world_.reset();  // one world at a time per thread, not the last group's as well
-    made = std::make_unique<TrialWorld>(MakeTrialWorld(setup, key, target.type, setup.WorldSeed(key)));
+    made = std::make_unique<TrialWorld>(BuildTrialWorld(setup, key));
     if (cache != nullptr) {
       cache->world_ = std::move(made);
       cache->domain_ = key.domain;

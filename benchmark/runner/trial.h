@@ -62,7 +62,16 @@ struct SuiteSetup {
 using TrialObserverFactory =
     std::function<std::unique_ptr<EpisodeObserver>(const TrialKey& key, World& world, const Domain& domain)>;
 
-struct TrialWorld;  // a trial's domain and the world built on it (trial.cc)
+// A trial's domain and the world built on it (the world refers to the domain, so both live on the heap).
+struct TrialWorld {
+  std::unique_ptr<Domain> domain;
+  std::unique_ptr<World> world;
+  uint64_t redraws = 0;  // how many generated domains were passed over because a target was in view
+};
+
+// The domain and world of (key.domain, key.target) as RunTrial builds them, the redraws that hide the target
+// included, Reset to WorldSeed(key). key.policy is not read.
+TrialWorld BuildTrialWorld(const SuiteSetup& setup, const TrialKey& key);
 
 // The world of the last (domain, target) a thread ran, kept so that the group's next trial (another policy) resets
 // it instead of generating the domain and building its world again (for MuJoCo: compiling the scene, making the

@@ -4,4 +4,5 @@ rummage_test_program(rummage_core_tests
   atomic_file_test.cc
   random_test.cc
   enum_names_test.cc
-  data_paths_test.cc)
+  data_paths_test.cc
+  task_id_test.cc)

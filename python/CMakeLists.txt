@@ -1,0 +1,64 @@
+# The Python module `rummage` (python/rummage: pure Python; _rummage: the pybind11 binding of the C++ interfaces).
+# The build tree holds it where an install puts it, below the libraries' folder, so one relative RUNPATH serves
+# both: import it from the build tree with PYTHONPATH=<build>/${RUMMAGE_PYTHON_DIR}.
+#
+# Debian's python3 (/usr/bin/python3) is the one Debian's pybind11 and numpy serve; another python3 earlier on
+# PATH (pyenv, conda) is not used unless Python_EXECUTABLE names it.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+# Where Debian's python3 finds packages under the prefix: /usr/lib/python3/dist-packages for /usr, else
+# <prefix>/lib/python3.X/dist-packages (e.g. /usr/local/lib/python3.11/dist-packages).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(rummage_default_python_dir lib/python3/dist-packages)
+else()
+  set(rummage_default_python_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+endif()
+set(RUMMAGE_PYTHON_DIR ${rummage_default_python_dir} CACHE STRING "Python package folder, relative to the prefix")
+set(rummage_python_build_dir ${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}/rummage)
+
+pybind11_add_module(_rummage MODULE
+  bindings/module.cc
+  bindings/registry_bindings.cc
+  bindings/context_bindings.cc
+  bindings/env_bindings.cc
+  bindings/policy_bindings.cc
+  bindings/bench_bindings.cc)
+target_link_libraries(_rummage PRIVATE rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::planners
+                                       rummage::env rummage::inference fmt::fmt)
+rummage_set_warnings(_rummage)
+target_compile_features(_rummage PRIVATE cxx_std_20)
+file(RELATIVE_PATH rummage_python_to_lib ${CMAKE_INSTALL_PREFIX}/${RUMMAGE_PYTHON_DIR}/rummage
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(_rummage PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${rummage_python_build_dir}
+  INSTALL_RPATH "$ORIGIN/${rummage_python_to_lib}")
+
+# The pure Python files, copied beside the extension at every build.
+file(GLOB rummage_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rummage/*.py)
+foreach(source ${rummage_python_sources})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${rummage_python_build_dir}/${name} COPYONLY)
+endforeach()
+
+install(TARGETS _rummage LIBRARY DESTINATION ${RUMMAGE_PYTHON_DIR}/rummage)
+install(FILES ${rummage_python_sources} DESTINATION ${RUMMAGE_PYTHON_DIR}/rummage)
+
+# The pytest suites (tests/python, Debian's python3-pytest), one ctest per file so ctest -j runs them side by side.
+if(RUMMAGE_BUILD_TESTS)
+  set(rummage_python_test_dir ${PROJECT_SOURCE_DIR}/tests/python)
+  file(GLOB rummage_python_tests CONFIGURE_DEPENDS ${rummage_python_test_dir}/test_*.py)
+  foreach(test_file ${rummage_python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${rummage_python_test_dir})
+    set_tests_properties(python.${test_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/examples:${rummage_python_test_dir};RUMMAGE_BIN=$<TARGET_FILE:rummage>;PYTHONDONTWRITEBYTECODE=1"
+      FIXTURES_REQUIRED no_mujoco_log TIMEOUT 600)
+  endforeach()
+endif()

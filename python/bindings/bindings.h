@@ -1,0 +1,23 @@
+// The pieces of the _rummage extension, one file each: registries and suites, the search context and belief,
+// the environment, Python policies, the suite runner. The binding is thin: every rule lives in the C++ libraries.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include "env/world_registry.h"
+#include "planners/policy_registry.h"
+
+namespace rummage::python {
+
+// The registries this Python process uses: built-in policies, plugins loaded with load_plugin(), policies
+// registered from Python; the shelf and MuJoCo worlds. Suites are loaded against them.
+PolicyRegistry& Policies();
+const WorldRegistry& Worlds();
+
+void BindRegistries(pybind11::module_& m);
+void BindContext(pybind11::module_& m);
+void BindEnv(pybind11::module_& m);
+void BindPolicies(pybind11::module_& m);
+void BindBench(pybind11::module_& m);
+
+}  // namespace rummage::python

@@ -1,0 +1,171 @@
+// The environment: TrialEnv (benchmark/runner/trial_env.h) with numpy observations and Gymnasium's return
+// conventions. rummage/env.py adds the space descriptions; everything else is here or in C++.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "benchmark/runner/trial_env.h"
+#include "python/bindings/bindings.h"
+#include "python/bindings/suites.h"
+
+namespace py = pybind11;
+
+namespace rummage::python {
+namespace {
+
+template <typename T>
+py::array_t<T> Array(const std::vector<T>& values, std::vector<py::ssize_t> shape) {
+  py::array_t<T> out(shape);
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+py::array_t<bool> Bools(const std::vector<uint8_t>& values, std::vector<py::ssize_t> shape) {
+  py::array_t<bool> out(shape);
+  bool* data = out.mutable_data();
+  for (size_t i = 0; i < values.size(); ++i) data[i] = values[i] != 0;
+  return out;
+}
+
+// One Python-owned environment: its suite (shared, so the environment keeps it alive) and the C++ environment.
+class Env {
+ public:
+  Env(const std::string& id, std::optional<int> trial) : suite_(LoadSharedSuite(id)) {
+    env_ = std::make_unique<TrialEnv>(*suite_, Policies(), trial);
+  }
+
+  py::tuple Reset(std::optional<uint64_t> seed, std::optional<py::dict> options) {
+    Open();
+    std::optional<uint64_t> chosen = seed;
+    if (options) {
+      for (const auto& [key, value] : *options) {
+        throw py::value_error("reset(options=...): unknown option '" + py::str(key).cast<std::string>() +
+                              "' (this environment takes none)");
+      }
+    }
+    {
+      py::gil_scoped_release release;
+      env_->Reset(chosen);
+    }
+    return py::make_tuple(Observation(), Info(nullptr));
+  }
+
+  py::tuple Step(py::handle action) {
+    Open();
+    if (!py::isinstance<py::int_>(action) && !py::hasattr(action, "__index__")) {
+      throw py::type_error("step(action): action must be an integer index, not " +
+                           py::str(action.get_type().attr("__name__")).cast<std::string>());
+    }
+    const long long index = py::int_(py::reinterpret_borrow<py::object>(action)).cast<long long>();
+    if (index < 0 || index >= env_->num_actions()) {
+      throw py::value_error("step(action): action " + std::to_string(index) + " is outside the action space [0, " +
+                            std::to_string(env_->num_actions()) + ")");
+    }
+    EnvStepResult step;
+    {
+      py::gil_scoped_release release;
+      step = env_->Step(static_cast<int>(index));
+    }
+    return py::make_tuple(Observation(), step.reward, step.terminated, step.truncated, Info(&step));
+  }
+
+  py::array_t<bool> ActionMask() {
+    Open();
+    return Bools(env_->ActionMask(), {env_->num_actions()});
+  }
+
+  void Close() { env_.reset(); }
+  bool closed() const { return env_ == nullptr; }
+  TrialEnv& env() {
+    Open();
+    return *env_;
+  }
+  const Suite& suite() const { return *suite_; }
+
+ private:
+  void Open() const {
+    if (!env_) throw std::logic_error("the environment is closed");
+  }
+
+  py::dict Observation() {
+    const py::ssize_t c = env_->num_containers(), m = env_->max_objects();
+    const std::array<int, 3> g = env_->grid_shape();
+    EnvObservation o;
+    {
+      py::gil_scoped_release release;
+      o = env_->Observe();
+    }
+    py::dict d;
+    d["p_target"] = Array(o.p_target, {c});
+    d["object_seen"] = Bools(o.object_seen, {m});
+    d["object_removed"] = Bools(o.object_removed, {m});
+    d["object_type"] = Array(o.object_type, {m});
+    d["object_container"] = Array(o.object_container, {m});
+    d["object_box"] = Array(o.object_box, {m, 6});
+    d["unobserved"] = Bools(o.unobserved, {c, g[0], g[1], g[2]});
+    return d;
+  }
+
+  py::dict Info(const EnvStepResult* step) {
+    py::dict d;
+    const EvalTrial& trial = env_->trial();
+    const EpisodeResult& result = env_->result();
+    d["action_mask"] = Bools(env_->ActionMask(), {env_->num_actions()});
+    d["trial"] = trial.index;
+    d["domain"] = trial.domain;
+    d["target"] = trial.target_name;
+    d["target_type"] = env_->context().target_type;
+    d["status"] = env_->done() ? std::string(EpisodeStatusName(result.status)) : std::string("running");
+    d["removals"] = static_cast<int>(result.removals.size());
+    d["looks"] = result.looks;
+    d["cost"] = result.cost;
+    d["refusals"] = result.refusals;
+    if (step != nullptr) {
+      if (step->refused) {
+        d["refusal"] = std::string(RefusalName(step->refusal));
+        d["refusal_text"] = step->refusal_text;
+      }
+      d["motion_s"] = step->info.motion_s;
+      d["sim_time"] = step->info.sim_time;
+      d["disturbance_m"] = step->info.disturbance_m;
+      d["arm_planning_s"] = step->info.arm_planning_s;
+      d["physics_warnings"] = step->info.physics_warnings;
+    }
+    if (env_->done() && !result.detail.empty()) d["detail"] = result.detail;
+    return d;
+  }
+
+  std::shared_ptr<const Suite> suite_;
+  std::unique_ptr<TrialEnv> env_;
+};
+
+}  // namespace
+
+void BindEnv(py::module_& m) {
+  py::class_<Env>(m, "TrialEnv", "One trial of a suite driven step by step (use rummage.make).")
+      .def(py::init<const std::string&, std::optional<int>>(), py::arg("id"), py::arg("trial") = py::none())
+      .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
+      .def("step", &Env::Step, py::arg("action"))
+      .def("action_mask", &Env::ActionMask)
+      .def("close", &Env::Close)
+      .def_property_readonly("closed", &Env::closed)
+      .def_property_readonly("num_actions", [](Env& e) { return e.env().num_actions(); })
+      .def_property_readonly("max_objects", [](Env& e) { return e.env().max_objects(); })
+      .def_property_readonly("num_containers", [](Env& e) { return e.env().num_containers(); })
+      .def_property_readonly("num_types", [](Env& e) { return e.env().num_types(); })
+      .def_property_readonly("grid_shape", [](Env& e) { return e.env().grid_shape(); })
+      .def_property_readonly("num_trials", [](Env& e) { return e.env().eval_set().size(); })
+      .def_property_readonly("task_id", [](const Env& e) { return e.suite().id; })
+      .def_property_readonly("suite_hash", [](const Env& e) { return e.suite().Hash(); })
+      .def_property_readonly("world_name", [](const Env& e) { return e.suite().world->name(); })
+      .def_property_readonly(
+          "context", [](Env& e) -> SearchContext& { return e.env().context(); }, py::return_value_policy::reference_internal,
+          "The current episode's search context (for C++ or Python policies driving the environment); valid until "
+          "the next reset or close.")
+      .def(
+          "action_index", [](Env& e, const Action& a) { return e.env().ActionIndex(a); }, py::arg("action"),
+          "The index of an Action in the action space (-1 if it has none).");
+}
+
+}  // namespace rummage::python

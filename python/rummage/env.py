@@ -1,0 +1,92 @@
+"""rummage.make and the environment, with Gymnasium's reset/step conventions (the work is in C++: TrialEnv)."""
+import numpy as np
+
+from . import _rummage
+from .spaces import Box, Dict, Discrete
+
+
+class Env:
+    """One suite's trials, stepped by an agent.
+
+    Actions are indices: [0, max_objects) take object a out, [max_objects, max_objects + containers) look into
+    container a - max_objects. info["action_mask"] says which the world would accept now. Reward is minus the
+    step's cost; terminated: the episode ended (info["status"] says how: "found" normally); truncated: the removal
+    budget ran out. A refused action is a step with reward 0 and info["refusal"].
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, id, trial=None, render_mode=None):
+        if render_mode is not None:
+            raise ValueError(f"render_mode={render_mode!r}: this release renders no frames from Python "
+                             "(videos: rummage bench run --video)")
+        if trial is not None and (not isinstance(trial, (int, np.integer)) or isinstance(trial, bool)):
+            raise TypeError(f"trial must be an int or None, not {type(trial).__name__}")
+        if not isinstance(id, str):
+            raise TypeError(f"id must be a task id or suite path (str), not {type(id).__name__}")
+        self._env = _rummage.TrialEnv(id, None if trial is None else int(trial))
+        self.render_mode = None
+        self.task_id = self._env.task_id
+        c, m, g = self._env.num_containers, self._env.max_objects, tuple(self._env.grid_shape)
+        inf = float("inf")
+        self.action_space = Discrete(self._env.num_actions)
+        self.observation_space = Dict({
+            "p_target": Box(0.0, 1.0, (c,), np.float64),
+            "object_seen": Box(0, 1, (m,), np.bool_),
+            "object_removed": Box(0, 1, (m,), np.bool_),
+            "object_type": Box(-1, self._env.num_types - 1, (m,), np.int32),
+            "object_container": Box(-1, c - 1, (m,), np.int32),
+            "object_box": Box(-inf, inf, (m, 6), np.float64),
+            "unobserved": Box(0, 1, (c,) + g, np.bool_),
+        })
+
+    def reset(self, *, seed=None, options=None):
+        """(obs, info). seed: with a fixed trial, varies only what is random inside it; without, picks trial
+        seed % num_trials (reset() without a seed goes to the next trial in order)."""
+        if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0):
+            raise ValueError(f"reset(seed=...): seed must be a non-negative int or None, not {seed!r}")
+        if options is not None and not isinstance(options, dict):
+            raise TypeError(f"reset(options=...): options must be a dict or None, not {type(options).__name__}")
+        return self._env.reset(None if seed is None else int(seed), options)
+
+    def step(self, action):
+        """(obs, reward, terminated, truncated, info)."""
+        if isinstance(action, (bool, np.bool_)):
+            raise TypeError("step(action): action must be an integer index, not bool")
+        if isinstance(action, np.ndarray) and action.shape == ():
+            action = action.item()
+        return self._env.step(action)
+
+    def action_mask(self):
+        return self._env.action_mask()
+
+    def action_index(self, action):
+        """The index of a rummage.Action (a policy's decision) in the action space."""
+        return self._env.action_index(action)
+
+    @property
+    def context(self):
+        """The episode's SearchContext, for policies (rummage.make_policy) that drive the environment."""
+        return self._env.context
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def render(self):
+        raise RuntimeError("render(): this release renders no frames from Python (videos: rummage bench run --video)")
+
+    def close(self):
+        self._env.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def make(id, trial=None, render_mode=None):
+    """An environment for the suite with this task id (rummage.registry()) or file: one trial (trial=index of
+    rummage.eval_set(id)) or all of them in turn."""
+    return Env(id, trial=trial, render_mode=render_mode)

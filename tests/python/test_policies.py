@@ -1,0 +1,122 @@
+"""Python policies in suites: registration, typed parameters, exceptions, and the sim-geom port against C++."""
+import json
+
+import pytest
+
+import rummage
+from conftest import SHELF
+from fullest_first import FullestFirst
+from sim_geom import SimGeom
+
+
+def records(out):
+    with open(out / "trials.jsonl") as f:
+        return [json.loads(line) for line in f]
+
+
+def comparable(record):
+    """A record without what names the policy or measures time."""
+    record = dict(record)
+    for key in ("policy", "policy_label", "timing"):
+        record.pop(key, None)
+    return record
+
+
+def test_the_sim_geom_port_records_equal_the_cpp_policy(tmp_path):
+    n = 24
+    rummage.bench.run(SHELF, tmp_path / "cpp", policies=["sim-geom"], stop_after=n, progress=False)
+    rummage.bench.run(SHELF, tmp_path / "py", policies=[SimGeom], stop_after=n, progress=False, threads=2)
+    cpp, py = records(tmp_path / "cpp"), records(tmp_path / "py")
+    assert len(cpp) == len(py) == n
+    cpp.sort(key=lambda r: r["trial"])
+    py.sort(key=lambda r: r["trial"])
+    assert {r["policy"] for r in py} == {"py-sim-geom"}
+    for a, b in zip(cpp, py):
+        assert comparable(a) == comparable(b), a["trial"]
+    assert sum(r["status"] == "found" for r in py) == n
+
+
+class Exploding(rummage.Policy):
+    name = "exploding"
+    params = [rummage.Param("after", "int", 2, 0, 100, "decisions before it raises")]
+
+    def __init__(self, after):
+        self.after, self.calls = after, 0
+
+    def choose(self, ctx):
+        self.calls += 1
+        if self.calls > self.after:
+            raise ZeroDivisionError(f"boom after {self.after}")
+        for c in range(ctx.num_containers):
+            if ctx.removable_objects(c):
+                return rummage.Decision.remove(ctx.removable_objects(c)[0])
+        return rummage.Decision.give_up("nothing")
+
+
+class WrongReturn(rummage.Policy):
+    name = "wrong-return"
+
+    def choose(self, ctx):
+        return 42
+
+
+def test_a_python_exception_ends_its_trial_as_policy_failure_not_the_run(tmp_path):
+    summary = rummage.bench.run(SHELF, tmp_path, policies=[{"name": Exploding, "params": {"after": 0}}, WrongReturn,
+                                                           "sim-geom"], stop_after=6, progress=False, threads=2)
+    assert summary["ran"] == 6
+    by_policy = {}
+    for r in records(tmp_path):
+        by_policy.setdefault(r["policy"], []).append(r)
+    assert all(r["status"] == "policy_failure" for r in by_policy["exploding"])
+    assert all("ZeroDivisionError: boom after 0" in r["status_detail"] for r in by_policy["exploding"])
+    assert all("choose() returned int, not a rummage.Decision" in r["status_detail"] for r in by_policy["wrong-return"])
+    assert all(r["status"] == "found" for r in by_policy["sim-geom"])
+
+
+def test_parameters_are_typed_and_ranged_like_cpp_ones(tmp_path):
+    rummage.register_policy(Exploding)
+    listed = {p["name"]: p for p in rummage.policies()}
+    assert listed["exploding"]["params"][0]["type"] == "int" and listed["exploding"]["origin"].startswith("python:")
+    with pytest.raises(rummage.InputError, match=r"policies\[0\]\.params\.after"):
+        rummage.bench.run(SHELF, tmp_path, policies=[{"name": "exploding", "params": {"after": 101}}], stop_after=1)
+    with pytest.raises(rummage.InputError, match=r"policies\[0\]\.params\.aftr"):
+        rummage.bench.run(SHELF, tmp_path, policies=[{"name": "exploding", "params": {"aftr": 1}}], stop_after=1)
+    with pytest.raises(rummage.InputError, match="unknown policy 'nope'"):
+        rummage.bench.run(SHELF, tmp_path, policies=["nope"], stop_after=1)
+    assert not (tmp_path / "trials.jsonl").exists()
+
+
+def test_a_taken_name_is_refused():
+    class Clash(rummage.Policy):
+        name = "sim-geom"
+
+        def choose(self, ctx):
+            return rummage.Decision.give_up("x")
+
+    with pytest.raises(rummage.InputError, match="duplicate policy name"):
+        rummage.register_policy(Clash)
+    with pytest.raises(TypeError):
+        rummage.register_policy(object)
+
+
+def test_the_small_example_policy_finds_targets(tmp_path):
+    rummage.bench.run(SHELF, tmp_path, policies=[FullestFirst], stop_after=6, progress=False)
+    assert all(r["status"] == "found" for r in records(tmp_path))
+
+
+def test_a_cpp_policy_drives_the_environment_as_runepisode_does(tmp_path):
+    rummage.bench.run(SHELF, tmp_path, policies=["sim-geom"], stop_after=4, progress=False)
+    for record in sorted(records(tmp_path), key=lambda r: r["trial"]):
+        env = rummage.make(SHELF, trial=record["trial"])  # one policy: trial index = (domain, target) index
+        env.reset()
+        policy = rummage.make_policy("sim-geom")
+        policy.reset(env.context)
+        removed, terminated, truncated = [], False, False
+        while not (terminated or truncated):
+            d = policy.choose(env.context)
+            assert d.action.kind == rummage.Action.Kind.REMOVE
+            removed.append(env.context.belief.find(d.action.object).container)
+            _, _, terminated, truncated, info = env.step(env.action_index(d.action))
+        assert info["status"] == record["status"]
+        assert removed == [r["container"] for r in record["removals"]]
+        env.close()
