@@ -23,6 +23,7 @@ rummage_library(bench_runner
   runner/suite.cc
   runner/trial.cc
   runner/trial_env.cc
+  runner/vector_env.cc
   runner/trial_record.cc
   runner/trial_outcomes.cc
   runner/trial_selection.cc

@@ -26,6 +26,7 @@ pybind11_add_module(_rummage MODULE
   bindings/registry_bindings.cc
   bindings/context_bindings.cc
   bindings/env_bindings.cc
+  bindings/vector_env_bindings.cc
   bindings/policy_bindings.cc
   bindings/bench_bindings.cc)
 target_link_libraries(_rummage PRIVATE rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::planners
@@ -61,4 +62,12 @@ if(RUMMAGE_BUILD_TESTS)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/examples:${rummage_python_test_dir};RUMMAGE_BIN=$<TARGET_FILE:rummage>;PYTHONDONTWRITEBYTECODE=1"
       FIXTURES_REQUIRED no_mujoco_log TIMEOUT 600)
   endforeach()
+endif()
+
+# The module from an installed tree (cmake --install into a scratch prefix), as the installed-plugin test does.
+if(RUMMAGE_BUILD_TESTS)
+  add_test(NAME python.installed_module
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/python/installed_module_test.sh ${PROJECT_BINARY_DIR}
+                   ${Python_EXECUTABLE} ${RUMMAGE_PYTHON_DIR})
+  set_tests_properties(python.installed_module PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED no_mujoco_log)
 endif()

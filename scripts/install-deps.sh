@@ -22,6 +22,8 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   # plots
   python3 python3-matplotlib python3-numpy
+  # the Python module (pybind11) and its pytest suites
+  python3-dev pybind11-dev python3-pybind11 python3-pytest
   # throughput tracked against baselines (scripts/bench-track.sh): Google Benchmark's compare.py and its U test
   libbenchmark-tools python3-scipy
 )

@@ -60,6 +60,15 @@ TrialEnv::TrialEnv(const Suite& suite, const PolicyRegistry& registry, std::opti
 
 TrialEnv::~TrialEnv() = default;
 
+void TrialEnv::ResetTo(int trial) {
+  if (fixed_trial_) throw std::logic_error("ResetTo on an environment with a fixed trial");
+  if (trial < 0 || trial >= static_cast<int>(eval_set_.size())) {
+    throw std::invalid_argument("trial " + std::to_string(trial) + " is outside the evaluation set [0, " +
+                                std::to_string(eval_set_.size()) + ")");
+  }
+  Start(trial, std::nullopt);
+}
+
 void TrialEnv::Reset(std::optional<uint64_t> seed) {
   int index = 0;
   if (fixed_trial_) {
@@ -69,6 +78,10 @@ void TrialEnv::Reset(std::optional<uint64_t> seed) {
   } else {
     index = next_;
   }
+  Start(index, seed);
+}
+
+void TrialEnv::Start(int index, std::optional<uint64_t> seed) {
   next_ = (index + 1) % static_cast<int>(eval_set_.size());
   const EvalTrial& trial = eval_set_[static_cast<size_t>(index)];
   episode_.reset();  // before the world and belief it refers to

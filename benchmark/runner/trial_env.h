@@ -73,6 +73,9 @@ class TrialEnv {
 
   // Starts an episode (the initial looks made). seed: see the constructor.
   void Reset(std::optional<uint64_t> seed = std::nullopt);
+  // Starts an episode of this index of the evaluation set (an environment without a fixed trial), as the suite's
+  // runner starts it.
+  void ResetTo(int trial);
   // Throws std::invalid_argument for an action outside [0, num_actions()), std::logic_error before Reset or after
   // the episode ended.
   EnvStepResult Step(int action);
@@ -83,6 +86,7 @@ class TrialEnv {
   bool started() const { return episode_ != nullptr; }
   bool done() const { return episode_ != nullptr && episode_->done(); }
   const EvalTrial& trial() const;  // of the current episode
+  std::optional<int> fixed_trial() const { return fixed_trial_; }
   const EpisodeResult& result() const;
   SearchContext& context();
   World& world();
@@ -93,6 +97,7 @@ class TrialEnv {
 
  private:
   void Require(bool started_only) const;
+  void Start(int index, std::optional<uint64_t> seed);
   const Suite& suite_;
   SuiteSetup setup_;
   PosteriorOptions posterior_;
@@ -100,7 +105,7 @@ class TrialEnv {
   std::vector<EvalTrial> eval_set_;
   int max_objects_ = 0;
   std::array<int, 3> grid_{};
-  int current_ = -1, next_ = 0;
+  int current_ = -1, next_ = 0;  // indices of the evaluation set
   std::unique_ptr<TrialWorld> world_;
   std::unique_ptr<SearchTask> task_;
   std::unique_ptr<SearchBelief> belief_;

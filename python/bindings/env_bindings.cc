@@ -15,18 +15,77 @@ namespace rummage::python {
 namespace {
 
 template <typename T>
-py::array_t<T> Array(const std::vector<T>& values, std::vector<py::ssize_t> shape) {
+std::vector<py::ssize_t> Shape(bool batched, size_t n, std::vector<py::ssize_t> shape) {
+  if (batched) shape.insert(shape.begin(), static_cast<py::ssize_t>(n));
+  return shape;
+}
+
+template <typename T, typename U>
+py::array_t<T> Stack(const std::vector<const EnvObservation*>& obs, std::vector<U> EnvObservation::*field,
+                     std::vector<py::ssize_t> shape) {
   py::array_t<T> out(shape);
-  std::copy(values.begin(), values.end(), out.mutable_data());
+  T* data = out.mutable_data();
+  for (const EnvObservation* o : obs) {
+    for (const U& v : o->*field) *data++ = static_cast<T>(v);
+  }
   return out;
 }
 
-py::array_t<bool> Bools(const std::vector<uint8_t>& values, std::vector<py::ssize_t> shape) {
-  py::array_t<bool> out(shape);
+}  // namespace
+
+py::dict ObservationArrays(const TrialEnv& env, const std::vector<const EnvObservation*>& obs, bool batched) {
+  const py::ssize_t c = env.num_containers(), m = env.max_objects();
+  const std::array<int, 3> g = env.grid_shape();
+  const size_t n = obs.size();
+  py::dict d;
+  d["p_target"] = Stack<double>(obs, &EnvObservation::p_target, Shape<double>(batched, n, {c}));
+  d["object_seen"] = Stack<bool>(obs, &EnvObservation::object_seen, Shape<bool>(batched, n, {m}));
+  d["object_removed"] = Stack<bool>(obs, &EnvObservation::object_removed, Shape<bool>(batched, n, {m}));
+  d["object_type"] = Stack<int32_t>(obs, &EnvObservation::object_type, Shape<int32_t>(batched, n, {m}));
+  d["object_container"] = Stack<int32_t>(obs, &EnvObservation::object_container, Shape<int32_t>(batched, n, {m}));
+  d["object_box"] = Stack<double>(obs, &EnvObservation::object_box, Shape<double>(batched, n, {m, 6}));
+  d["unobserved"] = Stack<bool>(obs, &EnvObservation::unobserved, Shape<bool>(batched, n, {c, g[0], g[1], g[2]}));
+  return d;
+}
+
+py::array_t<bool> MaskArray(const std::vector<uint8_t>& mask) {
+  py::array_t<bool> out(static_cast<py::ssize_t>(mask.size()));
   bool* data = out.mutable_data();
-  for (size_t i = 0; i < values.size(); ++i) data[i] = values[i] != 0;
+  for (size_t i = 0; i < mask.size(); ++i) data[i] = mask[i] != 0;
   return out;
 }
+
+py::dict InfoDict(TrialEnv& env, const EnvStepResult* step) {
+  py::dict d;
+  const EvalTrial& trial = env.trial();
+  const EpisodeResult& result = env.result();
+  d["action_mask"] = MaskArray(env.ActionMask());
+  d["trial"] = trial.index;
+  d["domain"] = trial.domain;
+  d["target"] = trial.target_name;
+  d["target_type"] = env.context().target_type;
+  d["status"] = env.done() ? std::string(EpisodeStatusName(result.status)) : std::string("running");
+  d["removals"] = static_cast<int>(result.removals.size());
+  d["looks"] = result.looks;
+  d["cost"] = result.cost;
+  d["refusals"] = result.refusals;
+  if (step != nullptr) {
+    if (step->refused) {
+      d["refusal"] = std::string(RefusalName(step->refusal));
+      d["refusal_text"] = step->refusal_text;
+    }
+    d["motion_s"] = step->info.motion_s;
+    d["sim_time"] = step->info.sim_time;
+    d["disturbance_m"] = step->info.disturbance_m;
+    d["arm_planning_s"] = step->info.arm_planning_s;
+    d["physics_warnings"] = step->info.physics_warnings;
+  }
+  if (env.done() && !result.detail.empty()) d["detail"] = result.detail;
+  return d;
+}
+
+
+namespace {
 
 // One Python-owned environment: its suite (shared, so the environment keeps it alive) and the C++ environment.
 class Env {
@@ -48,7 +107,7 @@ class Env {
       py::gil_scoped_release release;
       env_->Reset(chosen);
     }
-    return py::make_tuple(Observation(), Info(nullptr));
+    return py::make_tuple(Observation(), InfoDict(*env_, nullptr));
   }
 
   py::tuple Step(py::handle action) {
@@ -67,12 +126,12 @@ class Env {
       py::gil_scoped_release release;
       step = env_->Step(static_cast<int>(index));
     }
-    return py::make_tuple(Observation(), step.reward, step.terminated, step.truncated, Info(&step));
+    return py::make_tuple(Observation(), step.reward, step.terminated, step.truncated, InfoDict(*env_, &step));
   }
 
   py::array_t<bool> ActionMask() {
     Open();
-    return Bools(env_->ActionMask(), {env_->num_actions()});
+    return MaskArray(env_->ActionMask());
   }
 
   void Close() { env_.reset(); }
@@ -89,51 +148,12 @@ class Env {
   }
 
   py::dict Observation() {
-    const py::ssize_t c = env_->num_containers(), m = env_->max_objects();
-    const std::array<int, 3> g = env_->grid_shape();
     EnvObservation o;
     {
       py::gil_scoped_release release;
       o = env_->Observe();
     }
-    py::dict d;
-    d["p_target"] = Array(o.p_target, {c});
-    d["object_seen"] = Bools(o.object_seen, {m});
-    d["object_removed"] = Bools(o.object_removed, {m});
-    d["object_type"] = Array(o.object_type, {m});
-    d["object_container"] = Array(o.object_container, {m});
-    d["object_box"] = Array(o.object_box, {m, 6});
-    d["unobserved"] = Bools(o.unobserved, {c, g[0], g[1], g[2]});
-    return d;
-  }
-
-  py::dict Info(const EnvStepResult* step) {
-    py::dict d;
-    const EvalTrial& trial = env_->trial();
-    const EpisodeResult& result = env_->result();
-    d["action_mask"] = Bools(env_->ActionMask(), {env_->num_actions()});
-    d["trial"] = trial.index;
-    d["domain"] = trial.domain;
-    d["target"] = trial.target_name;
-    d["target_type"] = env_->context().target_type;
-    d["status"] = env_->done() ? std::string(EpisodeStatusName(result.status)) : std::string("running");
-    d["removals"] = static_cast<int>(result.removals.size());
-    d["looks"] = result.looks;
-    d["cost"] = result.cost;
-    d["refusals"] = result.refusals;
-    if (step != nullptr) {
-      if (step->refused) {
-        d["refusal"] = std::string(RefusalName(step->refusal));
-        d["refusal_text"] = step->refusal_text;
-      }
-      d["motion_s"] = step->info.motion_s;
-      d["sim_time"] = step->info.sim_time;
-      d["disturbance_m"] = step->info.disturbance_m;
-      d["arm_planning_s"] = step->info.arm_planning_s;
-      d["physics_warnings"] = step->info.physics_warnings;
-    }
-    if (env_->done() && !result.detail.empty()) d["detail"] = result.detail;
-    return d;
+    return ObservationArrays(*env_, {&o}, false);
   }
 
   std::shared_ptr<const Suite> suite_;

@@ -13,6 +13,7 @@ PYBIND11_MODULE(_rummage, m) {
   rummage::python::BindRegistries(m);
   rummage::python::BindContext(m);
   rummage::python::BindEnv(m);
+  rummage::python::BindVectorEnv(m);
   rummage::python::BindPolicies(m);
   rummage::python::BindBench(m);
 }
