@@ -60,7 +60,9 @@ if(RUMMAGE_BUILD_TESTS)
              WORKING_DIRECTORY ${rummage_python_test_dir})
     set_tests_properties(python.${test_name} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/examples:${rummage_python_test_dir};RUMMAGE_BIN=$<TARGET_FILE:rummage>;PYTHONDONTWRITEBYTECODE=1"
-      FIXTURES_REQUIRED no_mujoco_log TIMEOUT 600)
+      FIXTURES_REQUIRED no_mujoco_log TIMEOUT 600
+      # pytest's "no tests ran" (a file skipped whole, e.g. Gymnasium's where it is not installed): ctest says skipped.
+      SKIP_RETURN_CODE 5)
   endforeach()
 endif()
 

@@ -52,7 +52,10 @@ TrialEnv::TrialEnv(const Suite& suite, const PolicyRegistry& registry, std::opti
   max_objects_ = MaxObjects(setup_.generator.containers(), suite.catalog);
   for (const ContainerGeometry& c : setup_.generator.containers()) {
     const std::array<int, 3> cells = c.Cells();
-    for (int k = 0; k < 3; ++k) grid_[static_cast<size_t>(k)] = std::max(grid_[static_cast<size_t>(k)], cells[k]);
+    for (int k = 0; k < 3; ++k) {
+      grid_[static_cast<size_t>(k)] = std::max(grid_[static_cast<size_t>(k)], cells[k]);
+      extent_ = std::max(extent_, c.interior[static_cast<size_t>(k)]);
+    }
   }
   options_.max_removals = suite.max_removals;
   options_.planning_budget_s = suite.planning_budget_s;

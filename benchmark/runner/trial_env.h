@@ -68,6 +68,7 @@ class TrialEnv {
   int num_actions() const { return max_objects_ + num_containers(); }
   int num_types() const { return static_cast<int>(suite_.catalog.types().size()); }
   std::array<int, 3> grid_shape() const { return grid_; }  // the largest container's cells per axis
+  double max_extent() const { return extent_; }  // the largest interior dimension of any container, metres
   const std::vector<EvalTrial>& eval_set() const { return eval_set_; }
   const Suite& suite() const { return suite_; }
 
@@ -105,6 +106,7 @@ class TrialEnv {
   std::vector<EvalTrial> eval_set_;
   int max_objects_ = 0;
   std::array<int, 3> grid_{};
+  double extent_ = 0.0;
   int current_ = -1, next_ = 0;  // indices of the evaluation set
   std::unique_ptr<TrialWorld> world_;
   std::unique_ptr<SearchTask> task_;

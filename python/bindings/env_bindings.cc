@@ -174,6 +174,7 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("max_objects", [](Env& e) { return e.env().max_objects(); })
       .def_property_readonly("num_containers", [](Env& e) { return e.env().num_containers(); })
       .def_property_readonly("num_types", [](Env& e) { return e.env().num_types(); })
+      .def_property_readonly("max_extent", [](Env& e) { return e.env().max_extent(); })
       .def_property_readonly("grid_shape", [](Env& e) { return e.env().grid_shape(); })
       .def_property_readonly("num_trials", [](Env& e) { return e.env().eval_set().size(); })
       .def_property_readonly("task_id", [](const Env& e) { return e.suite().id; })

@@ -118,6 +118,7 @@ void BindVectorEnv(py::module_& m) {
       .def_property_readonly("max_objects", [](VectorEnv& v) { return v.envs().env(0).max_objects(); })
       .def_property_readonly("num_containers", [](VectorEnv& v) { return v.envs().env(0).num_containers(); })
       .def_property_readonly("num_types", [](VectorEnv& v) { return v.envs().env(0).num_types(); })
+      .def_property_readonly("max_extent", [](VectorEnv& v) { return v.envs().env(0).max_extent(); })
       .def_property_readonly("grid_shape", [](VectorEnv& v) { return v.envs().env(0).grid_shape(); })
       .def_property_readonly("task_id", [](VectorEnv& v) { return v.envs().env(0).suite().id; });
 }

@@ -2,7 +2,7 @@
 import numpy as np
 
 from . import _rummage
-from .spaces import Box, Dict, Discrete
+from .spaces import Discrete, observation_space
 
 
 class Env:
@@ -27,18 +27,10 @@ class Env:
         self._env = _rummage.TrialEnv(id, None if trial is None else int(trial))
         self.render_mode = None
         self.task_id = self._env.task_id
-        c, m, g = self._env.num_containers, self._env.max_objects, tuple(self._env.grid_shape)
-        inf = float("inf")
-        self.action_space = Discrete(self._env.num_actions)
-        self.observation_space = Dict({
-            "p_target": Box(0.0, 1.0, (c,), np.float64),
-            "object_seen": Box(0, 1, (m,), np.bool_),
-            "object_removed": Box(0, 1, (m,), np.bool_),
-            "object_type": Box(-1, self._env.num_types - 1, (m,), np.int32),
-            "object_container": Box(-1, c - 1, (m,), np.int32),
-            "object_box": Box(-inf, inf, (m, 6), np.float64),
-            "unobserved": Box(0, 1, (c,) + g, np.bool_),
-        })
+        e = self._env
+        self.action_space = Discrete(e.num_actions)
+        self.observation_space = observation_space(e.num_containers, e.max_objects, e.grid_shape, e.num_types,
+                                                   e.max_extent)
 
     def reset(self, *, seed=None, options=None):
         """(obs, info). seed: with a fixed trial, varies only what is random inside it; without, picks trial

@@ -37,3 +37,18 @@ class Dict:
     def contains(self, x):
         return (isinstance(x, dict) and set(x) == set(self.spaces)
                 and all(space.contains(x[key]) for key, space in self.spaces.items()))
+
+
+def observation_space(containers, max_objects, grid, types, extent):
+    """The observation of an environment with these sizes (see rummage.Env): what the searcher knows, exactly."""
+    m, c = max_objects, containers
+    return Dict({
+        "p_target": Box(0.0, 1.0, (c,), np.float64),
+        "object_seen": Box(0, 1, (m,), np.bool_),
+        "object_removed": Box(0, 1, (m,), np.bool_),
+        "object_type": Box(-1, types - 1, (m,), np.int32),
+        "object_container": Box(-1, c - 1, (m,), np.int32),
+        # Boxes in the container's frame: within its interior, give or take what a settled pose adds (metres).
+        "object_box": Box(-extent, 2.0 * extent, (m, 6), np.float64),
+        "unobserved": Box(0, 1, (c,) + tuple(grid), np.bool_),
+    })

@@ -7,7 +7,7 @@ trial i (or seed + i) and moves n trials on after each episode."""
 import numpy as np
 
 from . import _rummage
-from .spaces import Box, Dict, Discrete
+from .spaces import Box, Dict, Discrete, observation_space
 
 
 def stack_infos(infos):
@@ -42,18 +42,10 @@ class VectorEnv:
         self._envs = _rummage.VectorTrialEnv(id, int(n))
         self.num_envs = int(n)
         self.task_id = self._envs.task_id
-        c, m, g = self._envs.num_containers, self._envs.max_objects, tuple(self._envs.grid_shape)
-        inf = float("inf")
-        self.single_action_space = Discrete(self._envs.num_actions)
-        self.single_observation_space = Dict({
-            "p_target": Box(0.0, 1.0, (c,), np.float64),
-            "object_seen": Box(0, 1, (m,), np.bool_),
-            "object_removed": Box(0, 1, (m,), np.bool_),
-            "object_type": Box(-1, self._envs.num_types - 1, (m,), np.int32),
-            "object_container": Box(-1, c - 1, (m,), np.int32),
-            "object_box": Box(-inf, inf, (m, 6), np.float64),
-            "unobserved": Box(0, 1, (c,) + g, np.bool_),
-        })
+        e = self._envs
+        self.single_action_space = Discrete(e.num_actions)
+        self.single_observation_space = observation_space(e.num_containers, e.max_objects, e.grid_shape, e.num_types,
+                                                          e.max_extent)
         self.observation_space = Dict({k: Box(s.low, s.high, (self.num_envs,) + s.shape, s.dtype)
                                        for k, s in self.single_observation_space.spaces.items()})
         self.action_space = Box(0, self._envs.num_actions - 1, (self.num_envs,), np.int64)
