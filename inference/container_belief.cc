@@ -35,12 +35,14 @@ void ContainerBelief::AddObserved(int type, double count) {
 void ContainerBelief::MarkFree(const Box3& box) {
   space_.MarkFree(box);
   packing_.reset();
+  grid_.reset();
   estimate_.reset();
 }
 
 void ContainerBelief::MarkOccupied(const Box3& box) {
   space_.MarkOccupied(box);
   packing_.reset();
+  grid_.reset();
   estimate_.reset();
 }
 
@@ -49,6 +51,7 @@ void ContainerBelief::MarkBoxes(const std::vector<Box3>& free, const std::vector
   if (free.empty() && occupied.empty()) return;
   space_.MarkBoxes(free, occupied, cells);
   packing_.reset();
+  grid_.reset();
   estimate_.reset();
 }
 
@@ -56,6 +59,7 @@ void ContainerBelief::InsertPointCloud(const std::vector<Eigen::Vector3d>& point
                                        double max_range) {
   space_.InsertPointCloud(points, origin, max_range);
   packing_.reset();
+  grid_.reset();
   estimate_.reset();
 }
 
@@ -68,8 +72,13 @@ const PosteriorSamples& ContainerBelief::Posterior(Rng& rng) {
 }
 
 const PackingSpace& ContainerBelief::Packing() {
-  if (!packing_) packing_ = std::make_unique<PackingSpace>(space_.ToGrid(), template_sizes_);
+  if (!packing_) packing_ = std::make_unique<PackingSpace>(Grid(), template_sizes_);
   return *packing_;
+}
+
+const OccupancyGrid& ContainerBelief::Grid() {
+  if (!grid_) grid_ = space_.ToGrid();
+  return *grid_;
 }
 
 const ContentsEstimate& ContainerBelief::Estimate(Rng& rng, bool keep_configurations) {

@@ -46,6 +46,8 @@ class ContainerBelief {
   // reference is valid only until then.
   const ContentsEstimate& Estimate(Rng& rng, bool keep_configurations = false);
   const PackingSpace& Packing();
+  // The map as a dense grid (what Packing is built from), cached until the next observation changes the map.
+  const OccupancyGrid& Grid();
 
  private:
   const CompositionPrior& prior_;
@@ -56,6 +58,7 @@ class ContainerBelief {
   std::optional<Eigen::VectorXd> last_mode_;
   std::optional<PosteriorSamples> posterior_;
   std::unique_ptr<PackingSpace> packing_;
+  std::optional<OccupancyGrid> grid_;
   std::optional<ContentsEstimate> estimate_;
   bool estimate_has_configurations_ = false;
 };

@@ -106,6 +106,21 @@ void TrialEnv::Start(int index, std::optional<uint64_t> seed) {
   task_ = std::make_unique<SearchTask>(suite_.targets[static_cast<size_t>(trial.target)].type, world_->domain.get());
   belief_ = std::make_unique<SearchBelief>(setup_.prior, suite_.catalog, world_->domain->containers, posterior_);
   episode_ = std::make_unique<Episode>(*world_->world, *belief_, *task_, *rng_, options_, false, nullptr);
+  dirty_.assign(static_cast<size_t>(num_containers()), true);
+  kept_ = EnvObservation();
+}
+
+void TrialEnv::MarkDirty(const Action& action, const StepResult& step) {
+  const auto mark = [&](int c) {
+    if (c >= 0 && c < num_containers()) dirty_[static_cast<size_t>(c)] = true;
+  };
+  if (action.kind == Action::Kind::kLook) mark(action.container);
+  if (action.kind == Action::Kind::kRemove) {
+    if (const SeenObject* seen = belief_->Find(action.object)) mark(seen->container);
+  }
+  for (const ObjectSighting& o : step.observation.objects) mark(o.container);
+  for (const FreeSpaceSighting& f : step.observation.free_space) mark(f.container);
+  for (const PointCloudSighting& p : step.observation.clouds) mark(p.container);
 }
 
 void TrialEnv::Require(bool started_only) const {
@@ -136,6 +151,11 @@ EnvStepResult TrialEnv::Step(int action) {
   Require(false);
   const double cost_before = episode_->result().cost;
   const StepResult* step = episode_->Apply(Decision::Act(chosen));
+  if (step != nullptr) {
+    MarkDirty(chosen, *step);
+  } else {
+    dirty_.assign(dirty_.size(), true);  // nothing stepped that says what changed: convert everything again
+  }
   EnvStepResult out;
   out.reward = -(episode_->result().cost - cost_before);
   if (step != nullptr) {
@@ -193,20 +213,26 @@ EnvObservation TrialEnv::Observe() {
     }
   }
   const size_t gx = static_cast<size_t>(grid_[0]), gy = static_cast<size_t>(grid_[1]), gz = static_cast<size_t>(grid_[2]);
-  obs.unobserved.assign(containers * gx * gy * gz, 0);
+  const size_t per_container = gx * gy * gz;
+  if (kept_.unobserved.size() != containers * per_container) kept_.unobserved.assign(containers * per_container, 0);
   for (size_t c = 0; c < containers; ++c) {
-    const OccupancyGrid grid = belief_->container(static_cast<int>(c)).space().ToGrid();
+    if (!dirty_[c]) continue;
+    dirty_[c] = false;
+    uint8_t* cells_out = kept_.unobserved.data() + c * per_container;
+    std::fill(cells_out, cells_out + per_container, 0);
+    const OccupancyGrid& grid = belief_->container(static_cast<int>(c)).Grid();  // the one the estimate packed
     const std::array<int, 3>& cells = grid.cells();
     for (int i = 0; i < cells[0]; ++i) {
       for (int j = 0; j < cells[1]; ++j) {
         for (int k = 0; k < cells[2]; ++k) {
           if (grid.at(i, j, k) == CellState::kUnknown) {
-            obs.unobserved[((c * gx + static_cast<size_t>(i)) * gy + static_cast<size_t>(j)) * gz + static_cast<size_t>(k)] = 1;
+            cells_out[(static_cast<size_t>(i) * gy + static_cast<size_t>(j)) * gz + static_cast<size_t>(k)] = 1;
           }
         }
       }
     }
   }
+  obs.unobserved = kept_.unobserved;
   return obs;
 }
 

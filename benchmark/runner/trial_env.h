@@ -114,6 +114,11 @@ class TrialEnv {
   std::unique_ptr<Rng> rng_;
   EpisodeOptions options_;
   std::unique_ptr<Episode> episode_;
+  // The last observation's arrays, kept between steps: a step changes the grid of the containers its observation
+  // names (and the removed object's) and nothing else, so only those are converted again (dirty_).
+  EnvObservation kept_;
+  std::vector<bool> dirty_;
+  void MarkDirty(const Action& action, const StepResult& step);
 };
 
 }  // namespace rummage

@@ -99,7 +99,7 @@ TEST(TrialRecordTest, TheDocsAndThePlotScriptStateTheSchemaNumberOnce) {
   const std::string formats = testing::ReadSourceFile("docs/formats.md");
   const std::string heading = "## Trial records (schema " + std::to_string(TrialRecord::kSchemaVersion) + ")";
   EXPECT_NE(formats.find(heading), std::string::npos) << heading;
-  for (const std::string& stale : {"schema_version` 3", "record_schema_version` (3", "always 4", "always 3"}) {
+  for (const char* stale : {"schema_version` 3", "record_schema_version` (3", "always 4", "always 3"}) {
     EXPECT_EQ(formats.find(stale), std::string::npos) << stale;
   }
   const std::string readme = testing::ReadSourceFile("README.md");
