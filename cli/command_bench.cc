@@ -1,4 +1,4 @@
-// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--video TRIALS]   and   rummage bench report DIR
+// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--video TRIALS]   and   rummage bench report DIR [OTHER]
 #include <fmt/format.h>
 
 #include <sys/wait.h>
@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "benchmark/runner/report.h"
+#include "benchmark/runner/results_comparison.h"
 #include "benchmark/runner/shards.h"
 #include "benchmark/runner/slurm.h"
 #include "core/atomic_file.h"
@@ -217,15 +218,32 @@ void RegisterBenchCommand(CLI::App& app) {
   CLI::App* report = bench->add_subcommand("report", "Tables and plots from a results directory");
   struct ReportArgs {
     ReportOptions options;
+    std::string other;
     bool json = false, no_plots = false;
   };
   auto report_args = std::make_shared<ReportArgs>();
   report->add_option("results", report_args->options.dir, "Results directory of `bench run`")->required();
+  report->add_option("other", report_args->other,
+                     "A second results directory: report it too and compare the two, if they ran the same trials "
+                     "(exit 3 when they did not)");
   report->add_flag("--no-plots", report_args->no_plots, "Write the table only");
   report->add_flag("--json", report_args->json, "Print the summary as JSON");
   report->callback([report_args] {
     report_args->options.plots = !report_args->no_plots;
     const nlohmann::json summary = WriteReport(report_args->options);
+    if (!report_args->other.empty()) {
+      ReportOptions other = report_args->options;
+      other.dir = report_args->other;
+      const ResultsComparison comparison =
+          CompareResults(report_args->options.dir, summary, other.dir, WriteReport(other));
+      if (report_args->json) {
+        WriteJson(comparison.json, "-");
+      } else if (comparison.comparable) {
+        std::cout << comparison.Markdown();
+      }
+      if (!comparison.comparable) throw CommandFault(comparison.reason);
+      return;
+    }
     if (report_args->json) {
       WriteJson(summary, "-");
       return;

@@ -16,6 +16,7 @@
 #include "benchmark/runner/bootstrap.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/task_id.h"
 #include "core/json_io.h"
 #include "benchmark/runner/results_store.h"
 #include "benchmark/runner/trial_outcomes.h"
@@ -101,6 +102,7 @@ struct Entry {
 struct LoadedResults {
   std::string context_path, trials_path;
   std::string suite_name, suite_hash;
+  std::string task_id, trials_hash, world_hash;  // "" in results written before they were recorded
   std::vector<Entry> targets, policies;
   std::vector<std::string> tags;
   nlohmann::json suite_json;  // the suite as the run read it
@@ -119,6 +121,9 @@ LoadedResults LoadResults(const std::string& dir) {
   const JsonField suite = context_root["suite"];
   r.suite_name = suite["name"].AsString();
   r.suite_hash = context_root["suite_hash"].AsString();
+  for (auto [key, field] : {std::pair{"task_id", &r.task_id}, {"trials_hash", &r.trials_hash}, {"world_hash", &r.world_hash}}) {
+    if (context_root.Has(key)) *field = context_root[key].AsString();
+  }
   const size_t trials_total = static_cast<size_t>(context_root["trials_total"].AsNonNegativeInt());
   const auto entries = [](const JsonField& list, const char* name_key) {
     list.ExpectArray();
@@ -335,7 +340,10 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                            {"margin_ci95", {pair.c.margin.low, pair.c.margin.high}},
                            {"verdict", pair.verdict}});
   }
-  return {{"suite", r.suite_name}, {"suite_hash", r.suite_hash}, {"trials", r.trials},
+  const std::optional<TaskId> task = ParseTaskId(r.task_id);
+  return {{"suite", r.suite_name}, {"suite_hash", r.suite_hash},
+          {"task_id", r.task_id}, {"task_version", task ? nlohmann::json(task->version) : nlohmann::json(nullptr)},
+          {"trials_hash", r.trials_hash}, {"world_hash", r.world_hash}, {"trials", r.trials},
           {"cost_is_items", r.cost_is_items}, {"rows", rows_json}, {"comparisons", comparisons}};
 }
 

@@ -59,6 +59,14 @@ std::string Suite::Hash() const {
 }
 
 
+std::string Suite::TrialsHash() const {
+  nlohmann::json fixed = json;
+  for (const char* key : {"policies", "id", "name", "version", "description", "tags"}) fixed.erase(key);
+  return fmt::format("{:016x}", Fnv1a(catalog.ToJson().dump(), Fnv1a(fixed.dump())));
+}
+
+std::string Suite::WorldHash() const { return fmt::format("{:016x}", Fnv1a(world->DependencyText())); }
+
 Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry, const WorldRegistry& worlds,
                 const nlohmann::json* policies_override) {
   const std::string path = FindSuite(name_or_path, name_or_path);

@@ -58,6 +58,12 @@ struct Suite {
   // Identifies what the results depend on: the suite text, the catalog contents and the world's further files
   // (object assets, robot) (FNV-1a, hex).
   std::string Hash() const;
+  // What fixes the trials (their domains, targets, seeds, world options, budgets, cost model): the suite text less
+  // its policies and descriptive fields (id, name, version, description, tags), and the catalog. Two results with
+  // the same trials hash and world hash ran the same trials, whatever policies they compared.
+  std::string TrialsHash() const;
+  // The world's further files (object assets, robot).
+  std::string WorldHash() const;
   size_t num_trials() const { return static_cast<size_t>(trials) * targets.size() * policies.size(); }
 };
 

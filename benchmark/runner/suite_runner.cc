@@ -58,6 +58,8 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
           {"task_id", suite.id},
           {"suite_path", suite.path},
           {"suite_hash", suite.Hash()},
+          {"trials_hash", suite.TrialsHash()},
+          {"world_hash", suite.WorldHash()},
           {"catalog", suite.catalog.ToJson()},
           {"containers", [&] {
              nlohmann::json names = nlohmann::json::array();

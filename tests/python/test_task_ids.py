@@ -58,3 +58,25 @@ def test_the_cli_takes_an_id_wherever_it_takes_a_suite(rummage_bin, tmp_path):
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "did you mean rummage/paper-fig4-v1" in bad.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_results_name_their_task_and_hashes_and_report_says_when_they_compare(rummage_bin, tmp_path):
+    a, b, c = tmp_path / "a", tmp_path / "b", tmp_path / "c"
+    rummage.bench.run(SHELF, a, policies=["sim-geom", "systematic"], stop_after=4, progress=False)
+    rummage.bench.run(SHELF, b, policies=[{"name": "sim-geom", "label": "Sim+Geom"}], stop_after=2, progress=False)
+    summary = rummage.bench.report(a, plots=False)
+    assert summary["task_id"] == SHELF and summary["task_version"] == 1
+    assert len(summary["trials_hash"]) == 16 and len(summary["world_hash"]) == 16
+    assert rummage.bench.report(b, plots=False)["trials_hash"] == summary["trials_hash"]  # policies do not count
+    same = subprocess.run([rummage_bin, "bench", "report", str(a), str(b), "--no-plots", "--json"],
+                          capture_output=True, text=True)
+    assert same.returncode == 0, same.stderr
+    comparison = json.loads(same.stdout)
+    assert comparison["comparable"]
+    assert {(r["target"], r["policy_label"]) for r in comparison["rows"]} == {("cup", "sim-geom"), ("pot", "sim-geom")}
+    # Another suite (the 1000-domain one) runs other trials: the report says so and exits 3.
+    rummage.bench.run("rummage/paper-fig4-v1", c, policies=["sim-geom"], stop_after=1, progress=False)
+    other = subprocess.run([rummage_bin, "bench", "report", str(a), str(c), "--no-plots"], capture_output=True, text=True)
+    assert other.returncode == 3
+    assert "not comparable" in other.stderr and "ran different trials" in other.stderr
+    assert SHELF in other.stderr and "rummage/paper-fig4-v1" in other.stderr
