@@ -21,6 +21,7 @@ set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 option(RUMMAGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUMMAGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(RUMMAGE_BUILD_PYTHON "Build the Python module rummage (pybind11) and Python policies in the CLI" ON)
 option(RUMMAGE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang with -fsanitize=fuzzer-no-link; the asan preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -37,6 +38,13 @@ add_subdirectory(inference)
 add_subdirectory(env)
 add_subdirectory(planners)
 add_subdirectory(benchmark)
+if(RUMMAGE_BUILD_TESTS)
+  enable_testing()  # here already: the Python module's pytest suites are ctest tests too
+endif()
+# The Python module, and the Python policies the rummage program can load (--python-policy).
+if(RUMMAGE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(cli)
 
 include(cmake/install.cmake)
@@ -44,10 +52,4 @@ include(cmake/install.cmake)
 if(RUMMAGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-
-# The Python module (after the tests are enabled: its pytest suites are ctest tests too).
-option(RUMMAGE_BUILD_PYTHON "Build the Python module rummage (pybind11)" ON)
-if(RUMMAGE_BUILD_PYTHON)
-  add_subdirectory(python)
 endif()

@@ -11,8 +11,15 @@ add_executable(rummage
   command_scene.cc
   command_episode.cc
   video_args.cc
-  sampler_args.cc)
+  sampler_args.cc
+  python_policies.cc)
 target_link_libraries(rummage PRIVATE rummage::inference rummage::reports rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::video rummage::media rummage::pr2_demo CLI11::CLI11 fmt::fmt Threads::Threads)
 target_compile_features(rummage PRIVATE cxx_std_20)
 rummage_set_warnings(rummage)
+if(TARGET rummage_python_policy)
+  target_link_libraries(rummage PRIVATE rummage_python_policy pybind11::embed)
+  target_compile_definitions(rummage PRIVATE RUMMAGE_WITH_PYTHON
+    RUMMAGE_PYTHON_DIR="${RUMMAGE_PYTHON_DIR}"
+    RUMMAGE_PYTHON_BUILD_DIR="${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}")
+endif()
 install(TARGETS rummage RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

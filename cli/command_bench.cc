@@ -1,4 +1,4 @@
-// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--video TRIALS]   and   rummage bench report DIR [OTHER]
+// rummage bench run SUITE -o DIR [--threads N] [--plugin LIB]... [--python-policy M:C]... [--video TRIALS]   and   rummage bench report DIR [OTHER]
 #include <fmt/format.h>
 
 #include <sys/wait.h>
@@ -26,6 +26,7 @@
 #include "env/mujoco/mujoco_world.h"
 #include "env/mujoco/mujoco_world_factory.h"
 #include "env/shelf_sim/shelf_world.h"
+#include "cli/python_policies.h"
 #include "planners/plugin.h"
 
 namespace rummage::cli {
@@ -52,7 +53,7 @@ void RegisterBenchCommand(CLI::App& app) {
   struct RunArgs {
     std::string suite;
     RunOptions options;
-    std::vector<std::string> plugins;
+    std::vector<std::string> plugins, python_policies, policies;
     std::string video, shard;
     VideoArgs video_args;
     bool json = false, no_progress = false;
@@ -62,6 +63,12 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_option("-o,--output", run_args->options.output_dir, "Results directory (resumed if it exists)")->required();
   run->add_option("--threads", run_args->options.threads, "Worker threads (0 = all cores)")->capture_default_str();
   run->add_option("--plugin", run_args->plugins, "Policy plugin shared library (repeatable)");
+  run->add_option("--python-policy", run_args->python_policies,
+                  "A Python policy, module:Class (a rummage.Policy subclass; the module is looked for in the current "
+                  "folder and on PYTHONPATH), run in place of the suite's policies (repeatable)");
+  run->add_option("--policy", run_args->policies,
+                  "Run this registered policy (default parameters) in place of the suite's (repeatable; before any "
+                  "--python-policy)");
   run->add_option("--stop-after", run_args->options.stop_after, "Stop after this many new trials (0 = all)");
   run->add_flag("--no-progress", run_args->no_progress, "No progress bar");
   run->add_flag("--require-gpu", run_args->options.require_gpu,
@@ -73,8 +80,20 @@ void RegisterBenchCommand(CLI::App& app) {
   run->add_option("--shard", run_args->shard,
                   "Run only shard K of N (K/N, from 0) into DIR/shard-K-of-N; `bench merge DIR` joins the shards");
   run->callback([run_args, video] {
-    const PolicyRegistry registry = MakeRegistry(run_args->plugins);
-    const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry());  // validated before any write
+    PolicyRegistry registry = MakeRegistry(run_args->plugins);
+    const size_t before = registry.policies().size();
+    LoadPythonPolicies(run_args->python_policies, registry);
+    // --policy and --python-policy name the policies the suite's trials run with, as bench.run(policies=...) does.
+    std::optional<nlohmann::json> policies;
+    if (!run_args->policies.empty() || !run_args->python_policies.empty()) {
+      policies = nlohmann::json::array();
+      for (const std::string& name : run_args->policies) policies->push_back({{"name", name}});
+      for (size_t i = before; i < registry.policies().size(); ++i) {
+        policies->push_back({{"name", registry.policies()[i].name}});
+      }
+    }
+    const Suite suite = LoadSuite(run_args->suite, registry, MakeWorldRegistry(),
+                                  policies ? &*policies : nullptr);  // validated before any write
     run_args->options.progress = !run_args->no_progress;
     if (const std::optional<OptionProblem> problem = run_args->options.Problem()) {
       throw InputError(problem->key == "threads" ? "--threads" : "--output", "", problem->message);

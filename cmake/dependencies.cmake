@@ -53,3 +53,15 @@ find_package(console_bridge REQUIRED)
 # FFmpeg 5.1 has no CMake package: pkg-config (third_party_notes/ffmpeg.md). PNG images and MP4 videos.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+
+# The Python module and Python policies in the rummage program (python/, cli/python_policies.cc).
+if(RUMMAGE_BUILD_PYTHON)
+  # Debian's python3 (/usr/bin/python3) is the one Debian's pybind11 and numpy serve; another python3 earlier on
+  # PATH (pyenv, conda) is not used unless Python_EXECUTABLE names it.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()

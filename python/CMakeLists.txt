@@ -2,14 +2,7 @@
 # The build tree holds it where an install puts it, below the libraries' folder, so one relative RUNPATH serves
 # both: import it from the build tree with PYTHONPATH=<build>/${RUMMAGE_PYTHON_DIR}.
 #
-# Debian's python3 (/usr/bin/python3) is the one Debian's pybind11 and numpy serve; another python3 earlier on
-# PATH (pyenv, conda) is not used unless Python_EXECUTABLE names it.
-if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python_EXECUTABLE /usr/bin/python3)
-endif()
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.10 CONFIG REQUIRED)
+# Python and pybind11 are found in cmake/dependencies.cmake (the rummage program links pybind11::embed too).
 
 # Where Debian's python3 finds packages under the prefix: /usr/lib/python3/dist-packages for /usr, else
 # <prefix>/lib/python3.X/dist-packages (e.g. /usr/local/lib/python3.11/dist-packages).
@@ -21,6 +14,13 @@ endif()
 set(RUMMAGE_PYTHON_DIR ${rummage_default_python_dir} CACHE STRING "Python package folder, relative to the prefix")
 set(rummage_python_build_dir ${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}/rummage)
 
+# A Python class as a registered policy: in the extension and in the rummage program (cli/python_policies.cc).
+add_library(rummage_python_policy OBJECT bindings/python_policy.cc)
+target_link_libraries(rummage_python_policy PUBLIC rummage::planners pybind11::headers Python::Module)
+target_compile_features(rummage_python_policy PUBLIC cxx_std_20)
+set_target_properties(rummage_python_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rummage_set_warnings(rummage_python_policy)
+
 pybind11_add_module(_rummage MODULE
   bindings/module.cc
   bindings/registry_bindings.cc
@@ -29,7 +29,7 @@ pybind11_add_module(_rummage MODULE
   bindings/vector_env_bindings.cc
   bindings/policy_bindings.cc
   bindings/bench_bindings.cc)
-target_link_libraries(_rummage PRIVATE rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::planners
+target_link_libraries(_rummage PRIVATE rummage_python_policy rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::planners
                                        rummage::env rummage::inference fmt::fmt)
 rummage_set_warnings(_rummage)
 target_compile_features(_rummage PRIVATE cxx_std_20)

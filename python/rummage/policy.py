@@ -43,24 +43,30 @@ def registered_name(cls):
     return cls.name or cls.__name__
 
 
-def register_policy(cls):
-    """Registers a Policy subclass under cls.name (usable as a decorator). A name taken by another policy is
-    refused (rummage.InputError); registering the same class again does nothing."""
+def describe(cls):
+    """(name, description, params, posterior_samples) of a Policy subclass, checked; what registration needs."""
     if not (isinstance(cls, type) and issubclass(cls, Policy)):
-        raise TypeError(f"register_policy needs a subclass of rummage.Policy, not {cls!r}")
+        raise TypeError(f"a policy must be a subclass of rummage.Policy, not {cls!r}")
     name = registered_name(cls)
     if not isinstance(name, str) or not name:
         raise ValueError(f"{cls.__qualname__}.name must be a non-empty str")
-    if name in _registered and _registered[name] is cls:
-        return cls
     for p in cls.params:
         if not isinstance(p, Param):
             raise TypeError(f"{cls.__qualname__}.params must hold rummage.Param, not {p!r}")
     samples = cls.posterior_samples
     if not isinstance(samples, int) or isinstance(samples, bool):
         raise TypeError(f"{cls.__qualname__}.posterior_samples must be an int, not {samples!r}")
-    _rummage._register_python_policy(cls, name, cls.description or (cls.__doc__ or "").strip().split("\n")[0],
-                                     list(cls.params), samples)
+    description = cls.description or (cls.__doc__ or "").strip().split("\n")[0]
+    return name, description, list(cls.params), samples
+
+
+def register_policy(cls):
+    """Registers a Policy subclass under cls.name (usable as a decorator). A name taken by another policy is
+    refused (rummage.InputError); registering the same class again does nothing."""
+    name, description, params, samples = describe(cls)
+    if _registered.get(name) is cls:
+        return cls
+    _rummage._register_python_policy(cls, name, description, params, samples)
     _registered[name] = cls
     return cls
 

@@ -120,3 +120,65 @@ def test_a_cpp_policy_drives_the_environment_as_runepisode_does(tmp_path):
         assert info["status"] == record["status"]
         assert removed == [r["container"] for r in record["removals"]]
         env.close()
+
+
+POLICY_MODULE = '''
+import rummage
+
+class FirstRemovable(rummage.Policy):
+    name = "first-removable"
+    params = [rummage.Param("explode_on", "int", -1, -1, 1000, "the trial domain whose first decision raises")]
+
+    def __init__(self, explode_on):
+        self.explode_on = explode_on
+
+    def choose(self, ctx):
+        if self.explode_on >= 0:
+            raise KeyError("exploded")
+        for c in range(ctx.num_containers):
+            if ctx.removable_objects(c):
+                return rummage.Decision.remove(ctx.removable_objects(c)[0])
+        return rummage.Decision.give_up("nothing")
+
+class Broken(rummage.Policy):
+    name = "broken"
+    def choose(self, ctx):
+        raise RuntimeError("broken policy")
+'''
+
+
+def test_the_cli_runs_python_policies_on_threads(rummage_bin, tmp_path):
+    import subprocess
+
+    (tmp_path / "my_policies.py").write_text(POLICY_MODULE)
+    done = subprocess.run([rummage_bin, "bench", "run", SHELF, "-o", "out", "--python-policy", "my_policies:FirstRemovable",
+                           "--python-policy", "my_policies:Broken", "--policy", "sim-geom", "--stop-after", "12",
+                           "--threads", "2", "--no-progress"], cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    by_policy = {}
+    for r in records(tmp_path / "out"):
+        by_policy.setdefault(r["policy"], []).append(r)
+    assert set(by_policy) == {"sim-geom", "first-removable", "broken"}
+    assert all(r["status"] == "found" for r in by_policy["sim-geom"])
+    assert all(r["status"] in ("found", "budget") for r in by_policy["first-removable"])
+    assert all(r["status"] == "policy_failure" and "RuntimeError: broken policy" in r["status_detail"]
+               for r in by_policy["broken"])
+    context = json.load(open(tmp_path / "out" / "context.json"))
+    assert [p["name"] for p in context["suite"]["policies"]] == ["sim-geom", "first-removable", "broken"]
+
+
+@pytest.mark.parametrize("spec,fragment", [
+    ("my_policies", "expected module:Class"),
+    ("my_policies:Missing", "AttributeError"),
+    ("no_such_module:X", "ModuleNotFoundError"),
+    ("json:JSONDecoder", "must be a subclass of rummage.Policy"),
+])
+def test_bad_python_policies_are_refused_on_one_line(rummage_bin, tmp_path, spec, fragment):
+    import subprocess
+
+    (tmp_path / "my_policies.py").write_text(POLICY_MODULE)
+    done = subprocess.run([rummage_bin, "bench", "run", SHELF, "-o", "out", "--python-policy", spec],
+                          cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 2
+    assert done.stderr.count("\n") == 1 and "--python-policy" in done.stderr and fragment in done.stderr
+    assert not (tmp_path / "out").exists()
