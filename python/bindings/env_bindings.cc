@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "benchmark/runner/trial_env.h"
+#include "env/mujoco/mujoco_world.h"
 #include "python/bindings/bindings.h"
 #include "python/bindings/suites.h"
 
@@ -90,8 +91,31 @@ namespace {
 // One Python-owned environment: its suite (shared, so the environment keeps it alive) and the C++ environment.
 class Env {
  public:
-  Env(const std::string& id, std::optional<int> trial) : suite_(LoadSharedSuite(id)) {
+  Env(const std::string& id, std::optional<int> trial, bool images) : suite_(LoadSharedSuite(id)), images_(images) {
+    if (images && suite_->world->name() != "mujoco") {
+      throw py::value_error("images=True: the " + suite_->world->name() +
+                            " world renders no images (a MuJoCo task does, e.g. rummage/mujoco-paper-v1)");
+    }
     env_ = std::make_unique<TrialEnv>(*suite_, Policies(), trial);
+  }
+
+  // (height, width) of a MuJoCo world's camera, None for a world that does not render.
+  std::optional<std::pair<int, int>> ImageShape() const {
+    if (suite_->world->name() != "mujoco") return std::nullopt;
+    const nlohmann::json described = suite_->world->Describe();
+    return std::make_pair(described.at("height").get<int>(), described.at("width").get<int>());
+  }
+
+  // A colour picture of the last look (its camera and pose, the whole scene), (height, width, 3) uint8.
+  py::array_t<uint8_t> Render() {
+    Open();
+    MujocoWorld& world = Mujoco("render()");
+    Frame picture;
+    {
+      py::gil_scoped_release release;
+      picture = world.RenderPicture();
+    }
+    return Rgb(picture);
   }
 
   py::tuple Reset(std::optional<uint64_t> seed, std::optional<py::dict> options) {
@@ -147,16 +171,53 @@ class Env {
     if (!env_) throw std::logic_error("the environment is closed");
   }
 
+  MujocoWorld& Mujoco(const std::string& what) {
+    auto* world = dynamic_cast<MujocoWorld*>(&env_->world());
+    if (world == nullptr) {
+      throw std::logic_error(what + ": the " + suite_->world->name() +
+                             " world renders nothing (a MuJoCo task does, e.g. rummage/mujoco-paper-v1)");
+    }
+    return *world;
+  }
+
+  static py::array_t<uint8_t> Rgb(const Frame& frame) {
+    py::array_t<uint8_t> out({frame.height, frame.width, 3});
+    std::copy(frame.rgb.begin(), frame.rgb.end(), out.mutable_data());
+    return out;
+  }
+
+  // The last look's depth (metres along the optical axis) and segmentation (MuJoCo geom ids, -1 background), and
+  // a colour picture from the same camera.
+  void AddImages(py::dict& d) {
+    MujocoWorld& world = Mujoco("images");
+    const Frame& look = world.last_frame();
+    py::array_t<float> depth({look.height, look.width});
+    std::copy(look.depth.begin(), look.depth.end(), depth.mutable_data());
+    py::array_t<int32_t> segmentation({look.height, look.width});
+    std::copy(look.segmentation.begin(), look.segmentation.end(), segmentation.mutable_data());
+    Frame picture;
+    {
+      py::gil_scoped_release release;
+      picture = world.RenderPicture();
+    }
+    d["rgb"] = Rgb(picture);
+    d["depth"] = depth;
+    d["segmentation"] = segmentation;
+  }
+
   py::dict Observation() {
     EnvObservation o;
     {
       py::gil_scoped_release release;
       o = env_->Observe();
     }
-    return ObservationArrays(*env_, {&o}, false);
+    py::dict d = ObservationArrays(*env_, {&o}, false);
+    if (images_) AddImages(d);
+    return d;
   }
 
   std::shared_ptr<const Suite> suite_;
+  bool images_ = false;
   std::unique_ptr<TrialEnv> env_;
 };
 
@@ -164,7 +225,10 @@ class Env {
 
 void BindEnv(py::module_& m) {
   py::class_<Env>(m, "TrialEnv", "One trial of a suite driven step by step (use rummage.make).")
-      .def(py::init<const std::string&, std::optional<int>>(), py::arg("id"), py::arg("trial") = py::none())
+      .def(py::init<const std::string&, std::optional<int>, bool>(), py::arg("id"), py::arg("trial") = py::none(),
+           py::arg("images") = false)
+      .def("render", &Env::Render)
+      .def_property_readonly("image_shape", &Env::ImageShape)
       .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
       .def("step", &Env::Step, py::arg("action"))
       .def("action_mask", &Env::ActionMask)

@@ -14,23 +14,30 @@ class Env:
     budget ran out. A refused action is a step with reward 0 and info["refusal"].
     """
 
-    metadata = {"render_modes": []}
+    # render() draws one picture per step (a look or a removal); 2 a second shows each step for half a second.
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 2}
 
-    def __init__(self, id, trial=None, render_mode=None):
-        if render_mode is not None:
-            raise ValueError(f"render_mode={render_mode!r}: this release renders no frames from Python "
-                             "(videos: rummage bench run --video)")
+    def __init__(self, id, trial=None, render_mode=None, images=False):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode={render_mode!r}: the only render mode is 'rgb_array' (MuJoCo worlds)")
+        if not isinstance(images, bool):
+            raise TypeError(f"images must be a bool, not {type(images).__name__}")
         if trial is not None and (not isinstance(trial, (int, np.integer)) or isinstance(trial, bool)):
             raise TypeError(f"trial must be an int or None, not {type(trial).__name__}")
         if not isinstance(id, str):
             raise TypeError(f"id must be a task id or suite path (str), not {type(id).__name__}")
-        self._env = _rummage.TrialEnv(id, None if trial is None else int(trial))
-        self.render_mode = None
+        self._env = _rummage.TrialEnv(id, None if trial is None else int(trial), images)
+        shape = self._env.image_shape
+        if render_mode is not None and shape is None:
+            raise ValueError(f"render_mode='rgb_array': the {self._env.world_name} world renders nothing "
+                             "(a MuJoCo task does, e.g. rummage/mujoco-paper-v1)")
+        self.metadata = {"render_modes": [] if shape is None else ["rgb_array"], "render_fps": 2}
+        self.render_mode = render_mode
         self.task_id = self._env.task_id
         e = self._env
         self.action_space = Discrete(e.num_actions)
         self.observation_space = observation_space(e.num_containers, e.max_objects, e.grid_shape, e.num_types,
-                                                   e.max_extent)
+                                                   e.max_extent, shape if images else None)
 
     def reset(self, *, seed=None, options=None):
         """(obs, info). seed: with a fixed trial, varies only what is random inside it; without, picks trial
@@ -66,7 +73,10 @@ class Env:
         return self
 
     def render(self):
-        raise RuntimeError("render(): this release renders no frames from Python (videos: rummage bench run --video)")
+        """A colour picture of the last look, (height, width, 3) uint8 (render_mode "rgb_array"; MuJoCo worlds)."""
+        if self.render_mode is None:
+            return None  # Gymnasium's convention: no render mode, nothing rendered
+        return self._env.render()
 
     def close(self):
         self._env.close()
@@ -78,7 +88,8 @@ class Env:
         self.close()
 
 
-def make(id, trial=None, render_mode=None):
+def make(id, trial=None, render_mode=None, images=False):
     """An environment for the suite with this task id (rummage.registry()) or file: one trial (trial=index of
-    rummage.eval_set(id)) or all of them in turn."""
-    return Env(id, trial=trial, render_mode=render_mode)
+    rummage.eval_set(id)) or all of them in turn. images=True (MuJoCo worlds) adds the last look's "rgb", "depth"
+    and "segmentation" to every observation; render_mode="rgb_array" makes render() return a picture."""
+    return Env(id, trial=trial, render_mode=render_mode, images=images)

@@ -26,10 +26,12 @@ def to_gymnasium(space):
 class RummageEnv(gymnasium.Env):
     """A Rummage task as a Gymnasium environment (see rummage.Env for actions, rewards and observations)."""
 
-    metadata = {"render_modes": []}
+    # render() draws one picture per step (a look or a removal); 2 a second shows each step for half a second.
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 2}  # MuJoCo tasks; an instance of a shelf task says []
 
-    def __init__(self, task_id, trial=None, render_mode=None):
-        self._env = rummage.make(task_id, trial=trial, render_mode=render_mode)
+    def __init__(self, task_id, trial=None, render_mode=None, images=False):
+        self._env = rummage.make(task_id, trial=trial, render_mode=render_mode, images=images)
+        self.metadata = dict(self._env.metadata)
         self.render_mode = render_mode
         self.action_space = to_gymnasium(self._env.action_space)
         self.observation_space = to_gymnasium(self._env.observation_space)
@@ -40,6 +42,9 @@ class RummageEnv(gymnasium.Env):
 
     def step(self, action):
         return self._env.step(action)
+
+    def render(self):
+        return self._env.render()
 
     def action_masks(self):
         """Which actions the world would accept now (the masked-action convention)."""

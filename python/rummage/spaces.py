@@ -39,9 +39,16 @@ class Dict:
                 and all(space.contains(x[key]) for key, space in self.spaces.items()))
 
 
-def observation_space(containers, max_objects, grid, types, extent):
-    """The observation of an environment with these sizes (see rummage.Env): what the searcher knows, exactly."""
+def observation_space(containers, max_objects, grid, types, extent, image_shape=None):
+    """The observation of an environment with these sizes (see rummage.Env): what the searcher knows, exactly;
+    with image_shape (height, width), the last look's images too."""
     m, c = max_objects, containers
+    images = {}
+    if image_shape is not None:
+        h, w = image_shape
+        images = {"rgb": Box(0, 255, (h, w, 3), np.uint8),
+                  "depth": Box(0.0, 1.0e4, (h, w), np.float32),  # metres along the optical axis (far plane: nothing)
+                  "segmentation": Box(-1, 2**31 - 1, (h, w), np.int32)}  # MuJoCo geom id, -1 background
     return Dict({
         "p_target": Box(0.0, 1.0, (c,), np.float64),
         "object_seen": Box(0, 1, (m,), np.bool_),
@@ -51,4 +58,5 @@ def observation_space(containers, max_objects, grid, types, extent):
         # Boxes in the container's frame: within its interior, give or take what a settled pose adds (metres).
         "object_box": Box(-extent, 2.0 * extent, (m, 6), np.float64),
         "unobserved": Box(0, 1, (c,) + tuple(grid), np.bool_),
+        **images,
     })

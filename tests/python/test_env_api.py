@@ -142,7 +142,13 @@ def test_bad_make_arguments():
         rummage.make(SHELF, render_mode="human")
 
 
-def test_render_in_the_shelf_world_is_a_clear_error(env):
+def test_the_shelf_world_renders_nothing_and_says_so(env):
     env.reset()
-    with pytest.raises(RuntimeError, match="render"):
-        env.render()
+    assert env.render() is None  # no render mode: nothing rendered (Gymnasium's convention)
+    assert env.metadata["render_modes"] == []
+    with pytest.raises(ValueError, match="the shelf world renders nothing"):
+        rummage.make(SHELF, render_mode="rgb_array")
+    with pytest.raises(ValueError, match="images=True: the shelf world renders no images"):
+        rummage.make(SHELF, images=True)
+    with pytest.raises(RuntimeError, match="the shelf world renders nothing"):
+        env._env.render()

@@ -17,11 +17,13 @@ def test_every_task_id_is_registered():
         assert task_id in gymnasium.registry
 
 
-@pytest.mark.parametrize("task", [SHELF, MUJOCO], ids=["shelf", "mujoco"])
-def test_the_environment_checker_passes_without_warnings(task):
+@pytest.mark.parametrize("task,kwargs", [(SHELF, {}), (MUJOCO, {}),
+                                         (MUJOCO, {"render_mode": "rgb_array", "images": True})],
+                         ids=["shelf", "mujoco", "mujoco-images"])
+def test_the_environment_checker_passes_without_warnings(task, kwargs):
     from gymnasium.utils.env_checker import check_env
 
-    env = gymnasium.make(task, trial=0)
+    env = gymnasium.make(task, trial=0, **kwargs)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         check_env(env.unwrapped)
