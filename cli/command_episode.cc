@@ -76,23 +76,8 @@ void Report(const EpisodeArgs& args, const EpisodeRecorder& recorder, const Epis
 void RunSuiteTrial(const EpisodeArgs& args, const RecorderOptions& options) {
   const PolicyRegistry registry = MakeRegistry(args.plugins);
   const Suite suite = LoadSuite(args.suite, registry, MakeWorldRegistry());
-  if (args.trial < 0 || static_cast<size_t>(args.trial) >= suite.num_trials()) {
-    throw InputError("--trial", "", fmt::format("the suite has trials 0-{}", suite.num_trials() - 1));
-  }
-  const SuiteSetup setup(suite, registry);
-  const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);
-  // The recorder is kept here so that its file and strip can be read after the trial; only the world and domain it
-  // films end with the trial, and nothing reads them after.
-  std::unique_ptr<EpisodeRecorder> recorder;
-  const TrialObserverFactory observe = [&](const TrialKey&, World& world, const Domain& domain) {
-    EnsureThreadEglContext();
-    recorder = std::make_unique<EpisodeRecorder>(
-        SceneToFilm(world, domain, objects.get(), options.video.width, options.video.height), suite.catalog, options,
-        args.output);
-    return std::unique_ptr<EpisodeObserver>(new ObserverList({recorder.get()}));
-  };
-  const TrialRecord record = RunTrial(setup, TrialKey::FromIndex(suite, static_cast<size_t>(args.trial)), observe);
-  Report(args, *recorder, record.episode);
+  const FilmedTrial filmed = FilmTrial(suite, registry, args.trial, options, args.output);
+  Report(args, *filmed.recorder, filmed.record.episode);
 }
 
 // A domain file searched by a named policy with its defaults, in the shelf world or the MuJoCo world.

@@ -29,7 +29,7 @@ pybind11_add_module(_rummage MODULE
   bindings/vector_env_bindings.cc
   bindings/policy_bindings.cc
   bindings/bench_bindings.cc)
-target_link_libraries(_rummage PRIVATE rummage_python_policy rummage::bench_runner rummage::shelf_sim rummage::mujoco rummage::planners
+target_link_libraries(_rummage PRIVATE rummage_python_policy rummage::bench_runner rummage::video rummage::shelf_sim rummage::mujoco rummage::planners
                                        rummage::env rummage::inference fmt::fmt)
 rummage_set_warnings(_rummage)
 target_compile_features(_rummage PRIVATE cxx_std_20)

@@ -87,7 +87,8 @@ void TrialEnv::Reset(std::optional<uint64_t> seed) {
 void TrialEnv::Start(int index, std::optional<uint64_t> seed) {
   next_ = (index + 1) % static_cast<int>(eval_set_.size());
   const EvalTrial& trial = eval_set_[static_cast<size_t>(index)];
-  episode_.reset();  // before the world and belief it refers to
+  episode_.reset();   // before the world and belief it refers to
+  observer_.reset();  // and the last episode's watcher, before the world it filmed
   if (!world_ || current_ < 0 || eval_set_[static_cast<size_t>(current_)].domain != trial.domain ||
       eval_set_[static_cast<size_t>(current_)].target != trial.target) {
     world_.reset();  // one world at a time
@@ -105,7 +106,11 @@ void TrialEnv::Start(int index, std::optional<uint64_t> seed) {
   rng_ = std::make_unique<Rng>(vary ? MixSeeds(trial.seed, *seed) : trial.seed);
   task_ = std::make_unique<SearchTask>(suite_.targets[static_cast<size_t>(trial.target)].type, world_->domain.get());
   belief_ = std::make_unique<SearchBelief>(setup_.prior, suite_.catalog, world_->domain->containers, posterior_);
-  episode_ = std::make_unique<Episode>(*world_->world, *belief_, *task_, *rng_, options_, false, nullptr);
+  if (observer_maker_) {
+    observer_ = observer_maker_(*world_->world, *world_->domain);
+    observer_maker_ = nullptr;  // one episode
+  }
+  episode_ = std::make_unique<Episode>(*world_->world, *belief_, *task_, *rng_, options_, false, observer_.get());
   dirty_.assign(static_cast<size_t>(num_containers()), true);
   kept_ = EnvObservation();
 }

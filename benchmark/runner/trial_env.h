@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -80,6 +81,11 @@ class TrialEnv {
   // Throws std::invalid_argument for an action outside [0, num_actions()), std::logic_error before Reset or after
   // the episode ended.
   EnvStepResult Step(int action);
+  // Watches the next episode (a video recorder, benchmark/video/trial_videos.h FilmEpisode): make is called with
+  // its world and domain when it starts, and the observer lives until the episode after it starts, or the
+  // environment goes.
+  using ObserverMaker = std::function<std::unique_ptr<EpisodeObserver>(World& world, const Domain& domain)>;
+  void ObserveNextEpisode(ObserverMaker make) { observer_maker_ = std::move(make); }
   // Which actions the world would accept now: removals of context().RemovableObjects(c), looks at every container.
   std::vector<uint8_t> ActionMask() const;
   EnvObservation Observe();
@@ -113,6 +119,8 @@ class TrialEnv {
   std::unique_ptr<SearchBelief> belief_;
   std::unique_ptr<Rng> rng_;
   EpisodeOptions options_;
+  ObserverMaker observer_maker_;
+  std::unique_ptr<EpisodeObserver> observer_;  // declared before episode_: the episode goes first
   std::unique_ptr<Episode> episode_;
   // The last observation's arrays, kept between steps: a step changes the grid of the containers its observation
   // names (and the removed object's) and nothing else, so only those are converted again (dirty_).

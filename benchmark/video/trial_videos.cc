@@ -44,4 +44,60 @@ TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& s
   };
 }
 
+namespace {
+
+// A recorder with the object library its replayed scene refers to.
+class FilmingObserver final : public EpisodeObserver {
+ public:
+  FilmingObserver(std::shared_ptr<const ObjectLibrary> objects, std::unique_ptr<EpisodeRecorder> recorder)
+      : objects_(std::move(objects)), recorder_(std::move(recorder)) {}
+  ~FilmingObserver() override { recorder_.reset(); }  // before the library its scene refers to
+  void OnEpisodeStart(const SearchContext& context) override { recorder_->OnEpisodeStart(context); }
+  void OnDecision(const SearchContext& context, const Decision& decision) override {
+    recorder_->OnDecision(context, decision);
+  }
+  void OnStep(const Action& action, const StepResult& result) override { recorder_->OnStep(action, result); }
+  void OnPhysicsFrame(const PhysicsFrame& frame) override { recorder_->OnPhysicsFrame(frame); }
+  void OnEpisodeEnd(const EpisodeResult& result) override { recorder_->OnEpisodeEnd(result); }
+
+ private:
+  std::shared_ptr<const ObjectLibrary> objects_;
+  std::unique_ptr<EpisodeRecorder> recorder_;
+};
+
+}  // namespace
+
+std::unique_ptr<EpisodeObserver> FilmEpisode(const Suite& suite, World& world, const Domain& domain,
+                                             const RecorderOptions& options, const std::string& path) {
+  ThrowIfProblem(options.Problem(), "video options");
+  std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);
+  EnsureThreadEglContext();
+  auto recorder = std::make_unique<EpisodeRecorder>(
+      SceneToFilm(world, domain, objects.get(), options.video.width, options.video.height), suite.catalog, options,
+      path);
+  return std::make_unique<FilmingObserver>(std::move(objects), std::move(recorder));
+}
+
+FilmedTrial FilmTrial(const Suite& suite, const PolicyRegistry& registry, long long trial, const RecorderOptions& options,
+                      const std::string& path) {
+  if (trial < 0 || static_cast<size_t>(trial) >= suite.num_trials()) {
+    throw InputError("--trial", "", "the suite has trials 0-" + std::to_string(suite.num_trials() - 1));
+  }
+  ThrowIfProblem(options.Problem(), "video options");
+  const SuiteSetup setup(suite, registry);
+  const std::shared_ptr<const ObjectLibrary> objects = ReplayObjects(suite);
+  FilmedTrial filmed;
+  // The recorder outlives the trial so that its file and strip can be read after; only the world and domain it
+  // films end with the trial, and nothing reads them after.
+  const TrialObserverFactory observe = [&](const TrialKey&, World& world, const Domain& domain) {
+    EnsureThreadEglContext();
+    filmed.recorder = std::make_unique<EpisodeRecorder>(
+        SceneToFilm(world, domain, objects.get(), options.video.width, options.video.height), suite.catalog, options,
+        path);
+    return std::unique_ptr<EpisodeObserver>(new ObserverList({filmed.recorder.get()}));
+  };
+  filmed.record = RunTrial(setup, TrialKey::FromIndex(suite, static_cast<size_t>(trial)), observe);
+  return filmed;
+}
+
 }  // namespace rummage

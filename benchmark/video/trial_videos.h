@@ -27,4 +27,19 @@ std::shared_ptr<const ObjectLibrary> ReplayObjects(const Suite& suite);
 TrialObserverFactory MakeTrialVideos(const Suite& suite, const TrialSelection& selection,
                                      const RecorderOptions& options, const std::string& dir);
 
+// One suite trial (its index in trials.jsonl) run exactly as `bench run` runs it, filmed to path: `rummage episode
+// SUITE --trial N` and rummage.record. Throws InputError("--trial", ...) for an index outside the suite.
+struct FilmedTrial {
+  TrialRecord record;
+  std::unique_ptr<EpisodeRecorder> recorder;  // finished: its file, frame count and strip can be read
+};
+FilmedTrial FilmTrial(const Suite& suite, const PolicyRegistry& registry, long long trial, const RecorderOptions& options,
+                      const std::string& path);
+
+// For the world and domain of an episode about to start, an observer filming it to path with the recorder above
+// (the shelf world replayed in its domain's MuJoCo scene; the object library kept as long as the observer): for
+// environments driven from outside (benchmark/runner/trial_env.h). The video is finished when the episode ends.
+std::unique_ptr<EpisodeObserver> FilmEpisode(const Suite& suite, World& world, const Domain& domain,
+                                             const RecorderOptions& options, const std::string& path);
+
 }  // namespace rummage

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "benchmark/runner/trial_env.h"
+#include "benchmark/video/trial_videos.h"
 #include "env/mujoco/mujoco_world.h"
 #include "python/bindings/bindings.h"
 #include "python/bindings/suites.h"
@@ -158,6 +159,16 @@ class Env {
     return MaskArray(env_->ActionMask());
   }
 
+  // Films the next episode (from its reset to its end) to path, with the recorder `rummage episode` uses.
+  void Record(const std::string& path, const RecorderOptions& options) {
+    Open();
+    ThrowIfProblem(options.Problem(), "record");
+    const Suite& suite = *suite_;
+    env_->ObserveNextEpisode([&suite, options, path](World& world, const Domain& domain) {
+      return FilmEpisode(suite, world, domain, options, path);
+    });
+  }
+
   void Close() { env_.reset(); }
   bool closed() const { return env_ == nullptr; }
   TrialEnv& env() {
@@ -224,10 +235,47 @@ class Env {
 }  // namespace
 
 void BindEnv(py::module_& m) {
+  py::class_<RecorderOptions>(m, "RecorderOptions", "How a video is made (the options of rummage episode).")
+      .def(py::init([](int width, int height, int fps, int crf, const std::string& codec, double look_hold_s,
+                       double end_hold_s) {
+             RecorderOptions o;
+             o.video.width = width;
+             o.video.height = height;
+             o.video.fps = fps;
+             o.video.crf = crf;
+             o.video.codec = codec;
+             o.look_hold_s = look_hold_s;
+             o.end_hold_s = end_hold_s;
+             ThrowIfProblem(o.Problem(), "record");
+             return o;
+           }),
+           py::arg("width") = 640, py::arg("height") = 480, py::arg("fps") = 30, py::arg("crf") = 23,
+           py::arg("codec") = "auto", py::arg("look_hold_s") = 0.5, py::arg("end_hold_s") = 1.0);
+  m.def(
+      "_record_trial",
+      [](const std::string& id, long long trial, const std::string& path, const RecorderOptions& options) {
+        const std::shared_ptr<const Suite> suite = LoadSharedSuite(id);
+        FilmedTrial filmed;
+        {
+          py::gil_scoped_release release;
+          filmed = FilmTrial(*suite, Policies(), trial, options, path);
+        }
+        py::dict d;
+        d["path"] = filmed.recorder->writer().path();
+        d["frames"] = filmed.recorder->writer().frames();
+        d["codec"] = filmed.recorder->writer().codec();
+        d["status"] = std::string(EpisodeStatusName(filmed.record.episode.status));
+        d["removals"] = static_cast<int>(filmed.record.episode.removals.size());
+        d["policy"] = filmed.record.policy;
+        return d;
+      },
+      py::arg("id"), py::arg("trial"), py::arg("path"), py::arg("options"));
+
   py::class_<Env>(m, "TrialEnv", "One trial of a suite driven step by step (use rummage.make).")
       .def(py::init<const std::string&, std::optional<int>, bool>(), py::arg("id"), py::arg("trial") = py::none(),
            py::arg("images") = false)
       .def("render", &Env::Render)
+      .def("record", &Env::Record, py::arg("path"), py::arg("options"))
       .def_property_readonly("image_shape", &Env::ImageShape)
       .def("reset", &Env::Reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
       .def("step", &Env::Step, py::arg("action"))

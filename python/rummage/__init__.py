@@ -15,6 +15,7 @@ from ._rummage import (  # noqa: F401
     CppPolicy,
     Decision,
     InputError,
+    RecorderOptions,
     Rng,
     SearchBelief,
     SearchContext,
@@ -30,6 +31,7 @@ from ._rummage import (  # noqa: F401
 )
 from .env import Env, make  # noqa: F401
 from .vector import VectorEnv  # noqa: F401
+from .video import record  # noqa: F401
 from .policy import Param, Policy, register_policy  # noqa: F401
 from .spaces import Box, Dict, Discrete  # noqa: F401
 from . import bench  # noqa: F401
