@@ -23,7 +23,8 @@ LAYERS = [
     ["env"],                                      # the World interface, domains, cost models, world registry
     ["env/shelf_sim", "env/mujoco", "planners"],  # the worlds' backends and the search policies
     ["benchmark"],                                # suites, runner, reports, videos, demos, micro-benchmarks
-    ["cli", "python"],                            # the rummage program; the Python module
+    ["python"],                                   # the Python module (and the Python policies the program loads)
+    ["cli"],                                      # the rummage program
     ["tests"],                                    # may include anything
 ]
 LEVEL = {module: level for level, modules in enumerate(LAYERS) for module in modules}
