@@ -4,7 +4,9 @@
   episodes  an episode loop in Python over rummage.make with a C++ policy, against C++ RunEpisode on the same
             trials (goal: >= 0.8x);
   vector    steps per second of rummage.VectorEnv against n (goal: 2 worlds >= 1.6x 1 world, MuJoCo worlds);
-  import    seconds to import rummage in a fresh python3 (goal: <= 0.5 s).
+  import    seconds to import rummage in a fresh python3 (goal: <= 0.5 s);
+  gil       the C++ sim-geom's milliseconds per decision in a 2-thread suite run alone, and beside a Python policy
+            that holds the GIL for 5 ms at every decision (C++ policies must not wait for Python ones).
 
 Usage: PYTHONPATH=<build>/lib/python3.11/dist-packages benchmark/python/env_throughput.py [episodes|vector|import]...
        [--trials N] [--rounds R] [--task ID] [--vector-task ID] [--steps S] [--json FILE]
@@ -12,9 +14,11 @@ Rounds alternate the two sides, so a busy machine slows both alike; the ratio is
 """
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -93,10 +97,52 @@ def bench_import(args):
     return {"seconds_median": median, "seconds": times}
 
 
+class GilHog(rummage.Policy):
+    """Takes out the first removable object after 5 ms of pure Python (holding the GIL)."""
+
+    name = "gil-hog"
+
+    def choose(self, ctx):
+        end = time.perf_counter() + 0.005
+        while time.perf_counter() < end:
+            pass
+        for c in range(ctx.num_containers):
+            if ctx.removable_objects(c):
+                return rummage.Decision.remove(ctx.removable_objects(c)[0])
+        return rummage.Decision.give_up("nothing left")
+
+
+def sim_geom_ms(out):
+    ms = []
+    with open(os.path.join(out, "trials.jsonl")) as f:
+        for line in f:
+            record = json.loads(line)
+            if record["policy"] == "sim-geom":
+                ms.extend(record["timing"]["planning_ms"])
+    return statistics.median(ms), len(ms)
+
+
+def bench_gil(args):
+    alone, beside = [], []
+    for r in range(args.rounds):
+        with tempfile.TemporaryDirectory() as tmp:
+            # Two policies either way, so both runs interleave the same domains on both threads.
+            rummage.bench.run(args.task, os.path.join(tmp, "a"), policies=["sim-geom", "sim"],
+                              stop_after=4 * args.trials, threads=2, progress=False)
+            rummage.bench.run(args.task, os.path.join(tmp, "b"), policies=["sim-geom", GilHog],
+                              stop_after=4 * args.trials, threads=2, progress=False)
+            alone.append(sim_geom_ms(os.path.join(tmp, "a"))[0])
+            beside.append(sim_geom_ms(os.path.join(tmp, "b"))[0])
+    a, b = statistics.median(alone), statistics.median(beside)
+    print(f"gil: sim-geom median {a:.3f} ms / decision beside sim, {b:.3f} ms beside a GIL-holding Python policy "
+          f"(ratio {b / a:.2f}; 1.0: not slowed)")
+    return {"alone_ms": a, "beside_python_ms": b, "ratio": b / a}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("parts", nargs="*", default=["episodes", "vector", "import"],
-                        choices=["episodes", "vector", "import"])
+                        choices=["episodes", "vector", "import", "gil"])
     parser.add_argument("--task", default="rummage/paper-fig4-ci-v1")
     parser.add_argument("--policy", default="sim-geom")
     parser.add_argument("--trials", type=int, default=40)
