@@ -1,15 +1,12 @@
 // What a policy decides on: the search context, the belief with its per-container estimates, actions and
-// decisions, the trial's generator. References handed to a policy are valid during the call only.
+// decisions, the trial's generator. Python holds them as handles (handles.h): a stale one raises RuntimeError.
 #include <pybind11/stl.h>
 
 #include "planners/policy.h"
 #include "python/bindings/bindings.h"
+#include "python/bindings/handles.h"
 
 namespace py = pybind11;
-
-// A vector of unique_ptr looks copyable to type traits: tell pybind11 the belief is not (it is always referenced).
-template <>
-struct pybind11::detail::is_copy_constructible<rummage::SearchBelief> : std::false_type {};
 
 namespace rummage::python {
 namespace {
@@ -24,16 +21,16 @@ void CheckContainer(const SearchBelief& belief, int c) {
 }  // namespace
 
 void BindContext(py::module_& m) {
-  py::class_<Rng>(m, "Rng", "The trial's seeded generator (core/random.h); use it so that a seed fixes a trial.")
-      .def(py::init<uint64_t>(), py::arg("seed"))
+  py::class_<RngHandle>(m, "Rng", "The trial's seeded generator (core/random.h); use it so that a seed fixes a trial.")
+      .def(py::init([](uint64_t seed) { return RngHandle{std::make_shared<Rng>(seed), {}}; }), py::arg("seed"))
       .def(
           "below",
-          [](Rng& rng, uint64_t n) {
+          [](const RngHandle& rng, uint64_t n) {
             if (n == 0) throw py::value_error("below(n) needs n >= 1");
-            return rng.Below(n);
+            return rng.get().Below(n);
           },
           py::arg("n"), "A uniform integer in [0, n).")
-      .def("uniform", &Rng::Uniform, "A uniform float in [0, 1).");
+      .def("uniform", [](const RngHandle& rng) { return rng.get().Uniform(); }, "A uniform float in [0, 1).");
 
   py::class_<Action> action(m, "Action", "Look into a container or take an object out.");
   py::enum_<Action::Kind>(action, "Kind").value("LOOK", Action::Kind::kLook).value("REMOVE", Action::Kind::kRemove);
@@ -83,65 +80,70 @@ void BindContext(py::module_& m) {
       .def_readonly("expected_hidden", &ContentsEstimate::expected_hidden)
       .def_readonly("num_samples", &ContentsEstimate::num_samples);
 
-  py::class_<ContainerBelief>(m, "ContainerBelief")
+  py::class_<ContainerBeliefHandle>(m, "ContainerBelief")
       .def_property_readonly("counts",
-                             [](const ContainerBelief& b) {
-                               return std::vector<double>(b.counts().data(), b.counts().data() + b.counts().size());
+                             [](const ContainerBeliefHandle& h) {
+                               const Eigen::VectorXd& counts = h.get().counts();
+                               return std::vector<double>(counts.data(), counts.data() + counts.size());
                              })
       .def(
-          "estimate", [](ContainerBelief& b, Rng& rng) { return b.Estimate(rng); }, py::arg("rng"),
-          "Algorithm 1 on the current posterior and map (cached until an observation changes them).")
+          "estimate", [](const ContainerBeliefHandle& h, const RngHandle& rng) { return h.get().Estimate(rng.get()); },
+          py::arg("rng"), "Algorithm 1 on the current posterior and map (cached until an observation changes them).")
       .def(
           "posterior_mean",
-          [](ContainerBelief& b, Rng& rng) {
-            const Eigen::VectorXd mean = b.Posterior(rng).Mean();
+          [](const ContainerBeliefHandle& h, const RngHandle& rng) {
+            const Eigen::VectorXd mean = h.get().Posterior(rng.get()).Mean();
             return std::vector<double>(mean.data(), mean.data() + mean.size());
           },
           py::arg("rng"), "Posterior mean composition theta per type.");
 
-  py::class_<SearchBelief>(m, "SearchBelief", "What has been seen, and the model's estimates per container.")
-      .def_property_readonly("num_containers", &SearchBelief::num_containers)
-      .def_property_readonly("seen", [](const SearchBelief& b) { return b.seen(); }, "Every seen object (a copy).")
+  py::class_<BeliefHandle>(m, "SearchBelief", "What has been seen, and the model's estimates per container.")
+      .def_property_readonly("num_containers", [](const BeliefHandle& h) { return h.get().num_containers(); })
+      .def_property_readonly("seen", [](const BeliefHandle& h) { return h.get().seen(); }, "Every seen object (a copy).")
       .def(
-          "find", [](const SearchBelief& b, int id) { return b.Find(id); }, py::arg("object"),
-          py::return_value_policy::reference_internal, "The seen object with this id, or None.")
+          "find",
+          [](const BeliefHandle& h, int id) -> std::optional<SeenObject> {
+            const SeenObject* seen = h.get().Find(id);
+            if (seen == nullptr) return std::nullopt;
+            return *seen;
+          },
+          py::arg("object"), "The seen object with this id (a copy), or None.")
       .def(
           "present_in",
-          [](const SearchBelief& b, int c) {
-            CheckContainer(b, c);
+          [](const BeliefHandle& h, int c) {
+            CheckContainer(h.get(), c);
             std::vector<SeenObject> out;
-            for (const SeenObject* s : b.PresentIn(c)) out.push_back(*s);
+            for (const SeenObject* s : h.get().PresentIn(c)) out.push_back(*s);
             return out;
           },
           py::arg("container"))
       .def(
           "container",
-          [](SearchBelief& b, int c) -> ContainerBelief& {
-            CheckContainer(b, c);
-            return b.container(c);
+          [](const BeliefHandle& h, int c) {
+            CheckContainer(h.get(), c);
+            return ContainerBeliefHandle{&h.get().container(c), h.token};
           },
-          py::arg("container"), py::return_value_policy::reference_internal);
+          py::arg("container"));
 
-  py::class_<SearchContext>(m, "SearchContext", "What a decision is made on; valid during the call only.")
-      .def_property_readonly("target_type", [](const SearchContext& c) { return c.target_type; })
-      .def_property_readonly("num_containers", [](const SearchContext& c) { return c.world.num_containers(); })
-      .def_property_readonly(
-          "belief", [](SearchContext& c) -> SearchBelief& { return c.belief; }, py::return_value_policy::reference_internal)
-      .def_property_readonly(
-          "rng", [](SearchContext& c) -> Rng& { return c.rng; }, py::return_value_policy::reference_internal)
-      .def_property_readonly("planning_budget_s", [](const SearchContext& c) { return c.planning_budget_s; })
-      .def_property_readonly("last_refusal", [](const SearchContext& c) { return std::string(RefusalName(c.last_refusal)); })
-      .def_property_readonly("last_error", [](const SearchContext& c) { return c.last_error; })
-      .def_property_readonly("refused_objects", [](const SearchContext& c) { return c.refused_objects; })
+  py::class_<ContextHandle>(m, "SearchContext", "What a decision is made on; valid during the call (or episode) only.")
+      .def_property_readonly("target_type", [](const ContextHandle& h) { return h.get().target_type; })
+      .def_property_readonly("num_containers", [](const ContextHandle& h) { return h.get().world.num_containers(); })
+      .def_property_readonly("belief", [](const ContextHandle& h) { return BeliefHandle{&h.get().belief, h.token}; })
+      .def_property_readonly("rng", [](const ContextHandle& h) { return RngHandle{nullptr, {&h.get().rng, h.token}}; })
+      .def_property_readonly("planning_budget_s", [](const ContextHandle& h) { return h.get().planning_budget_s; })
+      .def_property_readonly("last_refusal",
+                             [](const ContextHandle& h) { return std::string(RefusalName(h.get().last_refusal)); })
+      .def_property_readonly("last_error", [](const ContextHandle& h) { return h.get().last_error; })
+      .def_property_readonly("refused_objects", [](const ContextHandle& h) { return h.get().refused_objects; })
       .def(
           "removable_objects",
-          [](const SearchContext& c, int container) {
-            CheckContainer(c.belief, container);
-            return c.RemovableObjects(container);
+          [](const ContextHandle& h, int container) {
+            CheckContainer(h.get().belief, container);
+            return h.get().RemovableObjects(container);
           },
           py::arg("container"), "What may be taken out of the container now, ascending ids.")
       .def(
-          "action_cost", [](const SearchContext& c, const Action& a) { return c.world.ActionCost(a); },
+          "action_cost", [](const ContextHandle& h, const Action& a) { return h.get().world.ActionCost(a); },
           py::arg("action"), "What the world would charge (infinity for what cannot be asked).");
 }
 

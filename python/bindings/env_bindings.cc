@@ -9,6 +9,7 @@
 #include "benchmark/video/trial_videos.h"
 #include "env/mujoco/mujoco_world.h"
 #include "python/bindings/bindings.h"
+#include "python/bindings/handles.h"
 #include "python/bindings/suites.h"
 
 namespace py = pybind11;
@@ -100,6 +101,10 @@ class Env {
     env_ = std::make_unique<TrialEnv>(*suite_, Policies(), trial);
   }
 
+  ~Env() { episode_token_.Expire(); }  // handles of its context outlive it in Python
+  Env(const Env&) = delete;
+  Env& operator=(const Env&) = delete;
+
   // (height, width) of a MuJoCo world's camera, None for a world that does not render.
   std::optional<std::pair<int, int>> ImageShape() const {
     if (suite_->world->name() != "mujoco") return std::nullopt;
@@ -128,6 +133,8 @@ class Env {
                               "' (this environment takes none)");
       }
     }
+    episode_token_.Expire();  // what was read from the last episode
+    episode_token_ = Token();
     {
       py::gil_scoped_release release;
       env_->Reset(chosen);
@@ -169,7 +176,16 @@ class Env {
     });
   }
 
-  void Close() { env_.reset(); }
+  void Close() {
+    episode_token_.Expire();
+    env_.reset();
+  }
+
+  // The episode's context, as a handle that goes stale at the next reset or close.
+  ContextHandle Context() {
+    Open();
+    return ContextHandle{&env_->context(), episode_token_};
+  }
   bool closed() const { return env_ == nullptr; }
   TrialEnv& env() {
     Open();
@@ -230,6 +246,7 @@ class Env {
   std::shared_ptr<const Suite> suite_;
   bool images_ = false;
   std::unique_ptr<TrialEnv> env_;
+  Token episode_token_;
 };
 
 }  // namespace
@@ -293,7 +310,7 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("suite_hash", [](const Env& e) { return e.suite().Hash(); })
       .def_property_readonly("world_name", [](const Env& e) { return e.suite().world->name(); })
       .def_property_readonly(
-          "context", [](Env& e) -> SearchContext& { return e.env().context(); }, py::return_value_policy::reference_internal,
+          "context", [](Env& e) { return e.Context(); },
           "The current episode's search context (for C++ or Python policies driving the environment); valid until "
           "the next reset or close.")
       .def(

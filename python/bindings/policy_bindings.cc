@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "python/bindings/bindings.h"
+#include "python/bindings/handles.h"
 #include "python/bindings/python_policy.h"
 
 namespace py = pybind11;
@@ -16,12 +17,16 @@ namespace {
 class MadePolicy {
  public:
   MadePolicy(std::string name, std::unique_ptr<Policy> policy) : name_(std::move(name)), policy_(std::move(policy)) {}
-  void Reset(SearchContext& context) {
+  void Reset(const ContextHandle& handle) {
+    SearchContext& context = handle.get();
     CheckTruth(context);
+    py::gil_scoped_release release;
     policy_->Reset(context);
   }
-  Decision Choose(SearchContext& context) {
+  Decision Choose(const ContextHandle& handle) {
+    SearchContext& context = handle.get();
     CheckTruth(context);
+    py::gil_scoped_release release;
     return policy_->Choose(context);
   }
   int samples() const { return policy_->posterior_options().num_samples; }
@@ -51,8 +56,8 @@ void BindPolicies(py::module_& m) {
       py::arg("cls"), py::arg("name"), py::arg("description"), py::arg("params"), py::arg("posterior_samples"));
 
   py::class_<MadePolicy>(m, "CppPolicy", "A registered policy made from Python (rummage.make_policy).")
-      .def("reset", &MadePolicy::Reset, py::arg("context"), py::call_guard<py::gil_scoped_release>())
-      .def("choose", &MadePolicy::Choose, py::arg("context"), py::call_guard<py::gil_scoped_release>())
+      .def("reset", &MadePolicy::Reset, py::arg("context"))
+      .def("choose", &MadePolicy::Choose, py::arg("context"))
       .def_property_readonly("posterior_samples", &MadePolicy::samples);
 
   m.def(

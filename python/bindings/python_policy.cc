@@ -1,6 +1,8 @@
 // A Python class as a registered policy (python_policy.h).
 #include "python/bindings/python_policy.h"
 
+#include "python/bindings/handles.h"
+
 #include <memory>
 #include <stdexcept>
 
@@ -35,8 +37,9 @@ class PythonPolicy final : public Policy {
 
   void Reset(SearchContext& context) override {
     py::gil_scoped_acquire gil;
+    const CallToken call;  // the context handed over goes stale when the call returns
     try {
-      instance_.attr("reset")(py::cast(&context, py::return_value_policy::reference));
+      instance_.attr("reset")(ContextHandle{&context, call.token()});
     } catch (const py::error_already_set& e) {
       throw std::runtime_error(Describe(e));  // made here, with the GIL: the record gets the text
     }
@@ -44,9 +47,10 @@ class PythonPolicy final : public Policy {
 
   Decision Choose(SearchContext& context) override {
     py::gil_scoped_acquire gil;
+    const CallToken call;
     py::object decision;
     try {
-      decision = instance_.attr("choose")(py::cast(&context, py::return_value_policy::reference));
+      decision = instance_.attr("choose")(ContextHandle{&context, call.token()});
     } catch (const py::error_already_set& e) {
       throw std::runtime_error(Describe(e));
     }

@@ -152,3 +152,44 @@ def test_the_shelf_world_renders_nothing_and_says_so(env):
         rummage.make(SHELF, images=True)
     with pytest.raises(RuntimeError, match="the shelf world renders nothing"):
         env._env.render()
+
+
+def test_a_stale_context_raises_instead_of_reading_freed_memory():
+    env = rummage.make(SHELF, trial=0)
+    env.reset()
+    ctx = env.context
+    belief, rng = ctx.belief, ctx.rng
+    container = belief.container(0)
+    assert ctx.removable_objects(0) == ctx.removable_objects(0)
+    env.reset()  # a new episode: what was read from the last one is stale
+    for use in (lambda: ctx.removable_objects(0), lambda: belief.seen, lambda: container.estimate(rng),
+                lambda: rng.below(3), lambda: rummage.make_policy("sim-geom").choose(ctx)):
+        with pytest.raises(RuntimeError, match="episode that is over or was reset"):
+            use()
+    fresh = env.context
+    env.close()
+    with pytest.raises(RuntimeError, match="episode that is over"):
+        fresh.belief
+    del env
+    with pytest.raises(RuntimeError):
+        fresh.target_type
+
+
+def test_a_context_kept_by_a_python_policy_goes_stale_after_its_call(tmp_path):
+    kept = []
+
+    class Keeper(rummage.Policy):
+        name = "keeper"
+
+        def choose(self, ctx):
+            kept.append(ctx)
+            for c in range(ctx.num_containers):
+                if ctx.removable_objects(c):
+                    return rummage.Decision.remove(ctx.removable_objects(c)[0])
+            return rummage.Decision.give_up("nothing")
+
+    rummage.bench.run(SHELF, tmp_path, policies=[Keeper], stop_after=1, progress=False)
+    assert kept
+    with pytest.raises(RuntimeError, match="policy call that returned"):
+        kept[0].removable_objects(0)
+    assert isinstance(rummage.Rng(3).below(10), int)  # a generator Python made is its own
