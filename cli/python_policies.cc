@@ -5,6 +5,7 @@
 #ifdef RUMMAGE_WITH_PYTHON
 #include <pybind11/embed.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "python/bindings/python_policy.h"
@@ -25,14 +26,23 @@ std::string Text(const py::error_already_set& e) {
   }
 }
 
-// Where the rummage package is: beside an installed rummage (<prefix>/bin/../<python dir>), else the build tree's.
-std::vector<std::string> PackageFolders() {
-  std::vector<std::string> folders;
+// Where the rummage package is: the build tree's for a rummage run from its build tree, else the installed one
+// beside the program (<prefix>/bin/../<python dir>), never both (a stale build tree's module would not match the
+// installed libraries).
+std::string PackageFolder() {
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) folders.push_back((exe.parent_path() / ".." / RUMMAGE_PYTHON_DIR).lexically_normal().string());
-  folders.push_back(RUMMAGE_PYTHON_BUILD_DIR);
-  return folders;
+  if (!error && std::filesystem::equivalent(exe.parent_path(), RUMMAGE_BUILD_BIN_DIR, error)) {
+    return RUMMAGE_PYTHON_BUILD_DIR;
+  }
+  return (exe.parent_path() / ".." / RUMMAGE_PYTHON_DIR).lexically_normal().string();
+}
+
+// What Python policies printed is flushed when the program exits (the interpreter is never finalized).
+void FlushPythonOutput() {
+  const PyGILState_STATE state = PyGILState_Ensure();
+  PyRun_SimpleString("import sys\nsys.stdout.flush()\nsys.stderr.flush()\n");
+  PyGILState_Release(state);
 }
 
 }  // namespace
@@ -41,8 +51,11 @@ void LoadPythonPolicies(const std::vector<std::string>& specs, PolicyRegistry& r
   if (specs.empty()) return;
   static bool started = false;
   if (!started) {
-    py::initialize_interpreter();  // never finalized: Python policies may be made until the program ends
-    PyEval_SaveThread();           // no thread holds the GIL between calls: trials take it when they need it
+    // No Python signal handlers: Ctrl-C stays the program's (bench run stops and keeps what it finished). Never
+    // finalized: Python policies may be made until the program ends.
+    py::initialize_interpreter(/*init_signal_handlers=*/false);
+    PyEval_SaveThread();  // no thread holds the GIL between calls: trials take it when they need it
+    std::atexit(FlushPythonOutput);
     started = true;
   }
   const py::gil_scoped_acquire gil;
@@ -52,8 +65,8 @@ void LoadPythonPolicies(const std::vector<std::string>& specs, PolicyRegistry& r
   py::module_ rummage;
   try {
     py::list path = py::module_::import("sys").attr("path");
-    for (const std::string& folder : PackageFolders()) path.insert(0, folder);
-    path.insert(0, "");  // modules in the current folder, as `python3 -m` finds them
+    path.insert(0, PackageFolder());
+    path.insert(0, "");  // the user's modules in the current folder first, as `python3 -m` finds them
     rummage = py::module_::import("rummage");
   } catch (const py::error_already_set& e) {
     fail(specs.front(), "cannot import the rummage module: " + Text(e));
@@ -70,6 +83,10 @@ void LoadPythonPolicies(const std::vector<std::string>& specs, PolicyRegistry& r
                                    described[2].cast<py::list>(), described[3].cast<int>());
     } catch (const py::error_already_set& e) {
       fail(spec, Text(e));
+    } catch (const InputError&) {
+      throw;  // a taken name, already worded
+    } catch (const std::exception& e) {  // a bad parameter declaration (py::value_error, py::cast_error)
+      fail(spec, e.what());
     }
   }
 }

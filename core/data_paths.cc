@@ -49,17 +49,17 @@ std::optional<std::string> DataRoot() {
   if (const char* forced = std::getenv("RUMMAGE_DATA_DIR"); forced != nullptr && *forced != '\0') {
     return fs::path(forced).lexically_normal().string();
   }
-  // Installed: <prefix>/bin/rummage (or <prefix>/lib/...) beside <prefix>/share/rummage; for another program
-  // (python3), the installed library this code is in.
-  if (const std::optional<fs::path> here = ExecutableFolder()) {
-    const fs::path share = (*here / ".." / "share" / "rummage").lexically_normal();
-    if (HoldsData(share)) return share.string();
-  }
+  // Installed: the library this code is in, <prefix>/lib beside <prefix>/share/rummage (right for python3 too,
+  // whose executable says nothing about where rummage is); then the program's folder, <prefix>/bin.
   if (const std::optional<fs::path> here = LibraryFolder()) {
     for (const char* up : {"..", "../.."}) {  // <prefix>/lib, or a multiarch <prefix>/lib/x86_64-linux-gnu
       const fs::path share = (*here / up / "share" / "rummage").lexically_normal();
       if (HoldsData(share)) return share.string();
     }
+  }
+  if (const std::optional<fs::path> here = ExecutableFolder()) {
+    const fs::path share = (*here / ".." / "share" / "rummage").lexically_normal();
+    if (HoldsData(share)) return share.string();
   }
   // Run from the build tree: the source tree it was built from.
   const fs::path source(RUMMAGE_SOURCE_TREE);
@@ -112,19 +112,23 @@ namespace {
 // name_or_path looks like a task id (a namespace, '/', a name, no file of that name): the shipped suite with it.
 std::string FindTask(const std::string& text, const std::string& source) {
   const std::vector<ShippedTask> tasks = ShippedTasks();
-  const std::optional<TaskId> wanted = ParseTaskId(text);
-  std::vector<std::string> ids;
   for (const ShippedTask& task : tasks) {
     if (task.id == text) return task.path;
+  }
+  const std::optional<TaskId> wanted = ParseTaskId(text);
+  std::optional<TaskId> newest;  // the highest shipped version of the name asked for
+  std::vector<std::string> ids;
+  for (const ShippedTask& task : tasks) {
     ids.push_back(task.id);
     const std::optional<TaskId> id = ParseTaskId(task.id);
-    if (wanted && id && id->name == wanted->name) {
-      throw InputError(source, "", "task '" + text + "' is not available: " +
-                                       (wanted->version < id->version
-                                            ? "what the suite measures changed since, and its current version is '"
-                                            : "the newest version is '") +
-                                       task.id + "'");
-    }
+    if (wanted && id && id->name == wanted->name && (!newest || id->version > newest->version)) newest = id;
+  }
+  if (newest) {
+    throw InputError(source, "", "task '" + text + "' is not available: " +
+                                     (wanted->version < newest->version
+                                          ? "what the suite measures changed since, and its current version is '"
+                                          : "the newest version is '") +
+                                     newest->ToString() + "'");
   }
   std::string closest;
   for (const std::string& id : ClosestIds(text, ids)) closest += (closest.empty() ? "" : ", ") + id;

@@ -112,7 +112,9 @@ class Episode {
   const StepResult* Apply(const Decision& decision, double planning_ms = -1.0);
   // Ends the episode as kPolicyFailure with what the policy threw.
   void FailPolicy(const std::string& what);
-  // The result so far; once done(), final (the result observers were shown at OnEpisodeEnd).
+  // The result so far (arm_refused_objects is counted at the end); once done(), final (the result observers were
+  // shown at OnEpisodeEnd). When the first looks end the episode, OnEpisodeEnd comes from the constructor, before
+  // RunEpisode calls the policy's Reset.
   const EpisodeResult& result() const { return result_; }
 
  private:

@@ -174,7 +174,17 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   }
   const TrialWorld& trial_world = made ? *made : *cache->world_;
   const Domain& domain = *trial_world.domain;
-  const std::unique_ptr<Policy> policy = setup.registry.Create(policy_spec.name, policy_spec.values);
+  std::unique_ptr<Policy> policy;
+  try {
+    policy = setup.registry.Create(policy_spec.name, policy_spec.values);
+  } catch (const InputError& e) {
+    // The suite made this policy once when it was loaded; one that fails now (a Python constructor that raises on
+    // some trials) fails its trial, as a policy that throws from Choose does, not the run.
+    record.episode.status = EpisodeStatus::kPolicyFailure;
+    record.episode.detail = std::string("the policy could not be made: ") + e.what();
+    record.domain_redraws = trial_world.redraws;
+    return record;
+  }
   SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
   Rng rng(record.seed);
   EpisodeOptions options;

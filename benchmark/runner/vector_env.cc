@@ -88,11 +88,26 @@ void VectorTrialEnv::ForEach(const std::function<void(size_t)>& job) {
   }
 }
 
+namespace {
+
+// Starts trial `first` or, if its first looks already end it (a noisy detector's false report, a diverged
+// simulation), the next trial `stride` on that does not, so that a vector step always finds a running episode.
+void ResetToRunning(TrialEnv& env, int first, int stride) {
+  const int size = static_cast<int>(env.eval_set().size());
+  for (int k = 0; k < size; ++k) {
+    env.ResetTo(static_cast<int>((static_cast<long long>(first) + static_cast<long long>(k) * stride) % size));
+    if (!env.done()) return;
+  }
+  throw std::logic_error("every trial of the evaluation set ends at its first looks");
+}
+
+}  // namespace
+
 void VectorTrialEnv::Reset(std::optional<uint64_t> seed) {
   ForEach([&](size_t i) {
     TrialEnv& env = *envs_[i];
     const uint64_t size = env.eval_set().size();
-    env.ResetTo(static_cast<int>(((seed ? *seed : 0) + i) % size));
+    ResetToRunning(env, static_cast<int>(((seed ? *seed : 0) + i) % size), static_cast<int>(envs_.size()));
   });
 }
 
@@ -101,7 +116,12 @@ VectorTrialEnv::Stepped VectorTrialEnv::Step(const std::vector<int>& actions) {
     throw std::invalid_argument("step needs one action per environment: " + std::to_string(envs_.size()) + ", not " +
                                 std::to_string(actions.size()));
   }
-  for (size_t i = 0; i < envs_.size(); ++i) envs_[i]->ActionAt(actions[i]);  // throws for one outside the space
+  for (size_t i = 0; i < envs_.size(); ++i) {
+    envs_[i]->ActionAt(actions[i]);  // throws for one outside the space
+    if (!envs_[i]->started() || envs_[i]->done()) {
+      throw std::logic_error("environment " + std::to_string(i) + " has no running episode: reset first");
+    }
+  }
   Stepped out;
   out.results.resize(envs_.size());
   out.final.resize(envs_.size());
@@ -112,8 +132,8 @@ VectorTrialEnv::Stepped VectorTrialEnv::Step(const std::vector<int>& actions) {
     if (env.done()) {
       out.final[i] = env.Observe();
       out.final_results[i] = env.result();
-      const int size = static_cast<int>(env.eval_set().size());
-      env.ResetTo((env.trial().index + static_cast<int>(envs_.size())) % size);
+      const int n = static_cast<int>(envs_.size());
+      ResetToRunning(env, (env.trial().index + n) % static_cast<int>(env.eval_set().size()), n);
     }
   });
   return out;

@@ -6,7 +6,8 @@
 // world renders through the OpenGL context of the thread that made it (env/mujoco/egl_context.h).
 //
 // Environment i starts at trial i of the evaluation set (or seed + i) and, after each episode, moves n trials on,
-// so n environments cover the set without running a trial twice.
+// so n environments cover the set without running a trial twice. A trial whose first looks already end it (a noisy
+// detector's false report) is passed over, n trials on, so every step meets a running episode.
 #pragma once
 
 #include <functional>

@@ -90,15 +90,37 @@ py::dict InfoDict(TrialEnv& env, const EnvStepResult* step) {
 
 namespace {
 
+// Marks an environment in use while a call of it runs with the GIL released: another Python thread's call of the
+// same environment (a close during a step) raises instead of racing it. Set and cleared with the GIL held.
+class InUse {
+ public:
+  explicit InUse(bool& busy) : busy_(busy) {
+    if (busy_) throw std::logic_error("the environment is in use by another thread's call");
+    busy_ = true;
+  }
+  ~InUse() { busy_ = false; }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  bool& busy_;
+};
+
 // One Python-owned environment: its suite (shared, so the environment keeps it alive) and the C++ environment.
 class Env {
  public:
-  Env(const std::string& id, std::optional<int> trial, bool images) : suite_(LoadSharedSuite(id)), images_(images) {
+  Env(const std::string& id, std::optional<int> trial, bool images, int posterior_samples)
+      : suite_(LoadSharedSuite(id)), images_(images) {
+    if (posterior_samples < 10 || posterior_samples > 100000) {
+      throw py::value_error("posterior_samples must be in [10, 100000], not " + std::to_string(posterior_samples));
+    }
     if (images && suite_->world->name() != "mujoco") {
       throw py::value_error("images=True: the " + suite_->world->name() +
                             " world renders no images (a MuJoCo task does, e.g. rummage/mujoco-paper-v1)");
     }
-    env_ = std::make_unique<TrialEnv>(*suite_, Policies(), trial);
+    PosteriorOptions posterior = Policy::DefaultPosteriorOptions();
+    posterior.num_samples = posterior_samples;
+    env_ = std::make_unique<TrialEnv>(*suite_, Policies(), trial, posterior);
   }
 
   ~Env() { episode_token_.Expire(); }  // handles of its context outlive it in Python
@@ -115,6 +137,7 @@ class Env {
   // A colour picture of the last look (its camera and pose, the whole scene), (height, width, 3) uint8.
   py::array_t<uint8_t> Render() {
     Open();
+    const InUse in_use(busy_);
     MujocoWorld& world = Mujoco("render()");
     Frame picture;
     {
@@ -126,6 +149,7 @@ class Env {
 
   py::tuple Reset(std::optional<uint64_t> seed, std::optional<py::dict> options) {
     Open();
+    const InUse in_use(busy_);
     std::optional<uint64_t> chosen = seed;
     if (options) {
       for (const auto& [key, value] : *options) {
@@ -144,6 +168,7 @@ class Env {
 
   py::tuple Step(py::handle action) {
     Open();
+    const InUse in_use(busy_);
     if (!py::isinstance<py::int_>(action) && !py::hasattr(action, "__index__")) {
       throw py::type_error("step(action): action must be an integer index, not " +
                            py::str(action.get_type().attr("__name__")).cast<std::string>());
@@ -177,6 +202,7 @@ class Env {
   }
 
   void Close() {
+    const InUse in_use(busy_);
     episode_token_.Expire();
     env_.reset();
   }
@@ -247,6 +273,7 @@ class Env {
   bool images_ = false;
   std::unique_ptr<TrialEnv> env_;
   Token episode_token_;
+  bool busy_ = false;
 };
 
 }  // namespace
@@ -289,8 +316,8 @@ void BindEnv(py::module_& m) {
       py::arg("id"), py::arg("trial"), py::arg("path"), py::arg("options"));
 
   py::class_<Env>(m, "TrialEnv", "One trial of a suite driven step by step (use rummage.make).")
-      .def(py::init<const std::string&, std::optional<int>, bool>(), py::arg("id"), py::arg("trial") = py::none(),
-           py::arg("images") = false)
+      .def(py::init<const std::string&, std::optional<int>, bool, int>(), py::arg("id"), py::arg("trial") = py::none(),
+           py::arg("images") = false, py::arg("posterior_samples") = 300)
       .def("render", &Env::Render)
       .def("record", &Env::Record, py::arg("path"), py::arg("options"))
       .def_property_readonly("image_shape", &Env::ImageShape)

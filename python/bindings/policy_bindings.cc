@@ -20,13 +20,11 @@ class MadePolicy {
   void Reset(const ContextHandle& handle) {
     SearchContext& context = handle.get();
     CheckTruth(context);
-    py::gil_scoped_release release;
-    policy_->Reset(context);
+    policy_->Reset(context);  // with the GIL held: no other Python thread may close the environment meanwhile
   }
   Decision Choose(const ContextHandle& handle) {
     SearchContext& context = handle.get();
     CheckTruth(context);
-    py::gil_scoped_release release;
     return policy_->Choose(context);
   }
   int samples() const { return policy_->posterior_options().num_samples; }

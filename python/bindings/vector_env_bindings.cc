@@ -31,6 +31,12 @@ class VectorEnv {
 
   py::tuple Reset(std::optional<uint64_t> seed) {
     Open();
+    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
+    busy_ = true;
+    struct Clear {
+      bool& b;
+      ~Clear() { b = false; }
+    } clear{busy_};
     std::vector<EnvObservation> obs;
     {
       py::gil_scoped_release release;
@@ -44,6 +50,12 @@ class VectorEnv {
 
   py::tuple Step(const std::vector<long long>& actions) {
     Open();
+    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
+    busy_ = true;
+    struct Clear {
+      bool& b;
+      ~Clear() { b = false; }
+    } clear{busy_};
     std::vector<int> chosen;
     for (long long a : actions) {
       if (a < 0 || a >= envs_->env(0).num_actions()) {
@@ -81,6 +93,7 @@ class VectorEnv {
   }
 
   void Close() {
+    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
     py::gil_scoped_release release;
     envs_.reset();
   }
@@ -102,6 +115,7 @@ class VectorEnv {
 
   std::shared_ptr<const Suite> suite_;
   std::unique_ptr<VectorTrialEnv> envs_;
+  bool busy_ = false;  // a call runs with the GIL released (set and cleared with it held)
 };
 
 }  // namespace

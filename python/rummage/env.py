@@ -17,7 +17,7 @@ class Env:
     # render() draws one picture per step (a look or a removal); 2 a second shows each step for half a second.
     metadata = {"render_modes": ["rgb_array"], "render_fps": 2}
 
-    def __init__(self, id, trial=None, render_mode=None, images=False):
+    def __init__(self, id, trial=None, render_mode=None, images=False, posterior_samples=300):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode={render_mode!r}: the only render mode is 'rgb_array' (MuJoCo worlds)")
         if not isinstance(images, bool):
@@ -26,7 +26,9 @@ class Env:
             raise TypeError(f"trial must be an int or None, not {type(trial).__name__}")
         if not isinstance(id, str):
             raise TypeError(f"id must be a task id or suite path (str), not {type(id).__name__}")
-        self._env = _rummage.TrialEnv(id, None if trial is None else int(trial), images)
+        if not isinstance(posterior_samples, int) or isinstance(posterior_samples, bool):
+            raise TypeError(f"posterior_samples must be an int, not {type(posterior_samples).__name__}")
+        self._env = _rummage.TrialEnv(id, None if trial is None else int(trial), images, posterior_samples)
         shape = self._env.image_shape
         if render_mode is not None and shape is None:
             raise ValueError(f"render_mode='rgb_array': the {self._env.world_name} world renders nothing "
@@ -88,8 +90,16 @@ class Env:
         self.close()
 
 
-def make(id, trial=None, render_mode=None, images=False):
+def make(id, trial=None, render_mode=None, images=False, posterior_samples=300):
     """An environment for the suite with this task id (rummage.registry()) or file: one trial (trial=index of
     rummage.eval_set(id)) or all of them in turn. images=True (MuJoCo worlds) adds the last look's "rgb", "depth"
-    and "segmentation" to every observation; render_mode="rgb_array" makes render() return a picture."""
-    return Env(id, trial=trial, render_mode=render_mode, images=images)
+    and "segmentation" to every observation; render_mode="rgb_array" makes render() return a picture.
+
+    The observation's p_target is Algorithm 1's estimate of each container, drawn with the episode's generator (the
+    one env.context.rng gives policies) as Sim+Geom draws it when it chooses, with posterior_samples samples: a C++
+    policy driving the environment reads those estimates and makes the decisions it makes in a suite when it uses
+    the same samples (sim-geom and the other built-ins take "samples", 300 by default); one that asks for other
+    draws (info-gain's packed configurations) draws them after, and its episodes can differ from the suite's.
+    After reset, info["status"] is "running" unless the first looks already ended the episode (a noisy detector's
+    false report, a diverged simulation): then step raises, and reset again."""
+    return Env(id, trial=trial, render_mode=render_mode, images=images, posterior_samples=posterior_samples)

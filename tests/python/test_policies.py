@@ -182,3 +182,43 @@ def test_bad_python_policies_are_refused_on_one_line(rummage_bin, tmp_path, spec
     assert done.returncode == 2
     assert done.stderr.count("\n") == 1 and "--python-policy" in done.stderr and fragment in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("param,fragment", [
+    (rummage.Param("k", "int", 5), "min must be a number"),
+    (rummage.Param("k", "int", 5, 0, 3), "the default 5 is outside"),
+    (rummage.Param("k", "int", 1, 0.5, 3), "must be whole"),
+    (rummage.Param("k", "text", 1, 0, 3), "type must be 'int', 'float' or 'bool'"),
+    (rummage.Param("k", "bool", 2), "a bool's default"),
+])
+def test_bad_parameter_declarations_are_refused_naming_the_parameter(param, fragment):
+    class Declared(rummage.Policy):
+        name = "declared-" + fragment[:5].replace(" ", "-")
+        params = [param]
+
+        def choose(self, ctx):
+            return rummage.Decision.give_up("x")
+
+    with pytest.raises(ValueError, match=fragment):
+        rummage.register_policy(Declared)
+
+
+class Unmakeable(rummage.Policy):
+    name = "unmakeable"
+    made = 0
+
+    def __init__(self):
+        Unmakeable.made += 1
+        if Unmakeable.made > 1:  # the suite's check at load succeeds, the trials' do not
+            raise OSError("no more")
+
+    def choose(self, ctx):
+        return rummage.Decision.give_up("x")
+
+
+def test_a_policy_that_cannot_be_made_in_a_trial_fails_that_trial_not_the_run(tmp_path):
+    summary = rummage.bench.run(SHELF, tmp_path, policies=[Unmakeable, "sim-geom"], stop_after=4, progress=False)
+    assert summary["ran"] == 4
+    statuses = {(r["policy"], r["status"]) for r in records(tmp_path)}
+    assert statuses == {("unmakeable", "policy_failure"), ("sim-geom", "found")}
+    assert all("OSError: no more" in r["status_detail"] for r in records(tmp_path) if r["policy"] == "unmakeable")
