@@ -90,22 +90,6 @@ py::dict InfoDict(TrialEnv& env, const EnvStepResult* step) {
 
 namespace {
 
-// Marks an environment in use while a call of it runs with the GIL released: another Python thread's call of the
-// same environment (a close during a step) raises instead of racing it. Set and cleared with the GIL held.
-class InUse {
- public:
-  explicit InUse(bool& busy) : busy_(busy) {
-    if (busy_) throw std::logic_error("the environment is in use by another thread's call");
-    busy_ = true;
-  }
-  ~InUse() { busy_ = false; }
-  InUse(const InUse&) = delete;
-  InUse& operator=(const InUse&) = delete;
-
- private:
-  bool& busy_;
-};
-
 // One Python-owned environment: its suite (shared, so the environment keeps it alive) and the C++ environment.
 class Env {
  public:

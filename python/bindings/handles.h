@@ -1,7 +1,8 @@
 // What Python holds of the search's state: references into a running episode (its context, belief, per-container
 // beliefs, generator), each with a token that says whether the episode it points into is still there. An
 // environment's reset or close and the end of a policy's call make the token stale, and every use of a stale
-// reference raises RuntimeError instead of reading freed memory.
+// reference raises RuntimeError instead of reading freed memory. And the guard that keeps two Python threads from
+// using one environment at once while the GIL is released.
 #pragma once
 
 #include <memory>
@@ -58,6 +59,22 @@ class CallToken {
 
  private:
   Token token_;
+};
+
+// Marks an environment in use while a call of it runs with the GIL released: another Python thread's call of the
+// same environment (a close during a step) raises instead of racing it. Set and cleared with the GIL held.
+class InUse {
+ public:
+  explicit InUse(bool& busy) : busy_(busy) {
+    if (busy_) throw std::logic_error("the environment is in use by another thread's call");
+    busy_ = true;
+  }
+  ~InUse() { busy_ = false; }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  bool& busy_;
 };
 
 }  // namespace rummage::python

@@ -4,6 +4,7 @@
 
 #include "benchmark/runner/vector_env.h"
 #include "python/bindings/bindings.h"
+#include "python/bindings/handles.h"
 #include "python/bindings/suites.h"
 
 namespace py = pybind11;
@@ -31,12 +32,7 @@ class VectorEnv {
 
   py::tuple Reset(std::optional<uint64_t> seed) {
     Open();
-    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
-    busy_ = true;
-    struct Clear {
-      bool& b;
-      ~Clear() { b = false; }
-    } clear{busy_};
+    const InUse in_use(busy_);
     std::vector<EnvObservation> obs;
     {
       py::gil_scoped_release release;
@@ -50,12 +46,7 @@ class VectorEnv {
 
   py::tuple Step(const std::vector<long long>& actions) {
     Open();
-    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
-    busy_ = true;
-    struct Clear {
-      bool& b;
-      ~Clear() { b = false; }
-    } clear{busy_};
+    const InUse in_use(busy_);
     std::vector<int> chosen;
     for (long long a : actions) {
       if (a < 0 || a >= envs_->env(0).num_actions()) {
@@ -93,7 +84,7 @@ class VectorEnv {
   }
 
   void Close() {
-    if (busy_) throw std::logic_error("the vector environment is in use by another thread's call");
+    const InUse in_use(busy_);
     py::gil_scoped_release release;
     envs_.reset();
   }
