@@ -5,6 +5,15 @@ from . import _rummage
 from .spaces import Discrete, observation_space
 
 
+def checked_seed(seed):
+    """reset()'s seed as the C++ side takes it: None, or a non-negative int (ValueError otherwise)."""
+    if seed is None:
+        return None
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
+        raise ValueError(f"reset(seed=...): seed must be a non-negative int or None, not {seed!r}")
+    return int(seed)
+
+
 class Env:
     """One suite's trials, stepped by an agent.
 
@@ -44,11 +53,10 @@ class Env:
     def reset(self, *, seed=None, options=None):
         """(obs, info). seed: with a fixed trial, varies only what is random inside it; without, picks trial
         seed % num_trials (reset() without a seed goes to the next trial in order)."""
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0):
-            raise ValueError(f"reset(seed=...): seed must be a non-negative int or None, not {seed!r}")
+        seed = checked_seed(seed)
         if options is not None and not isinstance(options, dict):
             raise TypeError(f"reset(options=...): options must be a dict or None, not {type(options).__name__}")
-        return self._env.reset(None if seed is None else int(seed), options)
+        return self._env.reset(seed, options)
 
     def step(self, action):
         """(obs, reward, terminated, truncated, info)."""

@@ -7,6 +7,7 @@ trial i (or seed + i) and moves n trials on after each episode."""
 import numpy as np
 
 from . import _rummage
+from .env import checked_seed
 from .spaces import Box, Dict, Discrete, observation_space
 
 
@@ -51,11 +52,10 @@ class VectorEnv:
         self.action_space = Box(0, self._envs.num_actions - 1, (self.num_envs,), np.int64)
 
     def reset(self, *, seed=None, options=None):
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0):
-            raise ValueError(f"reset(seed=...): seed must be a non-negative int or None, not {seed!r}")
+        seed = checked_seed(seed)
         if options:
             raise ValueError(f"reset(options=...): unknown options {sorted(options)} (a VectorEnv takes none)")
-        obs, infos = self._envs.reset(None if seed is None else int(seed))
+        obs, infos = self._envs.reset(seed)
         return obs, stack_infos(infos)
 
     def step(self, actions):

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import rummage
-from conftest import SHELF
+from conftest import SHELF, run_with_policy
 
 
 @pytest.fixture
@@ -119,12 +119,7 @@ def test_stepping_a_finished_episode_asks_for_reset(env):
     env.reset()
     with pytest.raises(ValueError, match="'oracle' needs the ground truth"):
         rummage.make_policy("oracle").reset(env.context)
-    policy = rummage.make_policy("sim-geom")
-    policy.reset(env.context)
-    terminated = truncated = False
-    while not (terminated or truncated):
-        d = policy.choose(env.context)
-        _, _, terminated, truncated, info = env.step(env.action_index(d.action))
+    terminated, info = run_with_policy(env)
     assert info["status"] == "found" and terminated
     assert not info["action_mask"].any()
     with pytest.raises(RuntimeError, match="episode is over"):

@@ -4,7 +4,7 @@ import json
 import pytest
 
 import rummage
-from conftest import SHELF
+from conftest import SHELF, run_with_policy
 from fullest_first import FullestFirst
 from sim_geom import SimGeom
 
@@ -109,14 +109,11 @@ def test_a_cpp_policy_drives_the_environment_as_runepisode_does(tmp_path):
     for record in sorted(records(tmp_path), key=lambda r: r["trial"]):
         env = rummage.make(SHELF, trial=record["trial"])  # one policy: trial index = (domain, target) index
         env.reset()
-        policy = rummage.make_policy("sim-geom")
-        policy.reset(env.context)
-        removed, terminated, truncated = [], False, False
-        while not (terminated or truncated):
-            d = policy.choose(env.context)
-            assert d.action.kind == rummage.Action.Kind.REMOVE
-            removed.append(env.context.belief.find(d.action.object).container)
-            _, _, terminated, truncated, info = env.step(env.action_index(d.action))
+        removed = []
+        _, info = run_with_policy(env, on_decision=lambda d: removed.append(
+            env.context.belief.find(d.action.object).container if d.action.kind == rummage.Action.Kind.REMOVE
+            else None))
+        assert None not in removed  # sim-geom only takes objects out
         assert info["status"] == record["status"]
         assert removed == [r["container"] for r in record["removals"]]
         env.close()

@@ -6,7 +6,7 @@ import subprocess
 import pytest
 
 import rummage
-from conftest import MUJOCO, SHELF
+from conftest import MUJOCO, SHELF, run_with_policy
 
 
 def is_mp4(path):
@@ -21,13 +21,8 @@ def test_record_films_the_next_episode_of_an_environment(task, tmp_path):
     env = rummage.make(task, trial=0)
     path = tmp_path / "episode.mp4"
     rummage.record(env, path, width=320, height=240, fps=10)
-    obs, info = env.reset()
-    policy = rummage.make_policy("sim-geom")
-    policy.reset(env.context)
-    done = False
-    while not done:
-        _, _, terminated, truncated, info = env.step(env.action_index(policy.choose(env.context).action))
-        done = terminated or truncated
+    env.reset()
+    run_with_policy(env)
     assert is_mp4(path)
     env.reset()  # the next episode is not filmed
     env.close()
