@@ -49,6 +49,22 @@ endforeach()
 install(TARGETS _rummage LIBRARY DESTINATION ${RUMMAGE_PYTHON_DIR}/rummage)
 install(FILES ${rummage_python_sources} DESTINATION ${RUMMAGE_PYTHON_DIR}/rummage)
 
+# Under AddressSanitizer (the asan preset) the module needs the sanitizer runtime loaded before anything else, and
+# Debian's python3 is not instrumented: the tests preload clang's shared runtime, which has the UBSan handlers and
+# the coverage hooks of -fsanitize=fuzzer-no-link too. (The preset's programs link the runtime statically.)
+set(rummage_python_test_env
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/examples:${PROJECT_SOURCE_DIR}/tests/python"
+    "RUMMAGE_BIN=$<TARGET_FILE:rummage>" PYTHONDONTWRITEBYTECODE=1)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so
+                  OUTPUT_VARIABLE rummage_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT EXISTS "${rummage_asan_runtime}")
+    message(FATAL_ERROR "The Python tests under AddressSanitizer need ${CMAKE_CXX_COMPILER}'s shared runtime "
+                        "(libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so); it printed '${rummage_asan_runtime}'")
+  endif()
+  list(APPEND rummage_python_test_env "LD_PRELOAD=${rummage_asan_runtime}")
+endif()
+
 # The pytest suites (tests/python, Debian's python3-pytest), one ctest per file so ctest -j runs them side by side.
 if(RUMMAGE_BUILD_TESTS)
   set(rummage_python_test_dir ${PROJECT_SOURCE_DIR}/tests/python)
@@ -59,7 +75,7 @@ if(RUMMAGE_BUILD_TESTS)
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
              WORKING_DIRECTORY ${rummage_python_test_dir})
     set_tests_properties(python.${test_name} PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RUMMAGE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/examples:${rummage_python_test_dir};RUMMAGE_BIN=$<TARGET_FILE:rummage>;PYTHONDONTWRITEBYTECODE=1"
+      ENVIRONMENT "${rummage_python_test_env}"
       FIXTURES_REQUIRED no_mujoco_log TIMEOUT 600
       # pytest's "no tests ran" (a file skipped whole, e.g. Gymnasium's where it is not installed): ctest says skipped.
       SKIP_RETURN_CODE 5)

@@ -4,6 +4,20 @@ import os
 
 import pytest
 
+# Under the asan preset, ctest preloads clang's shared AddressSanitizer runtime into python3 (python/CMakeLists.txt).
+# The rummage program links its own copy and refuses to start beside a second, so the preload is taken out of the
+# environment the tests' programs inherit, and given back only to child interpreters (python_child_env).
+SANITIZER_PRELOAD = os.environ.pop("LD_PRELOAD", None)
+
+
+def python_child_env():
+    """The environment for a child python3 that imports rummage: this one's, with the sanitizer preload if any."""
+    env = dict(os.environ)
+    if SANITIZER_PRELOAD:
+        env["LD_PRELOAD"] = SANITIZER_PRELOAD
+    return env
+
+
 SHELF = "rummage/paper-fig4-ci-v1"
 MUJOCO = "rummage/mujoco-paper-v1"
 

@@ -1,12 +1,14 @@
 """Random arguments into every bound function and method: each call returns or raises a Python exception, never
 crashes the interpreter. Runs in a child interpreter per seed, so a crash is a failed test with its seed, not a dead
 pytest. (Calls that run whole suites or write videos are left out: bench.run and record are tested with bad input
-elsewhere.)"""
-import os
+elsewhere.) In the asan preset's build (scripts/test.sh) the same calls run under AddressSanitizer and UBSan, so a
+read past a buffer or a use after free in the binding fails the test even where it would not crash."""
 import subprocess
 import sys
 
 import pytest
+
+from conftest import SANITIZER_PRELOAD, python_child_env
 
 FUZZ = r'''
 import math, random, sys
@@ -66,13 +68,18 @@ for i in range(calls):
             container = belief.container(0)
         except RuntimeError:
             pass
-print("survived", len(targets), "callables")
+with open("/proc/self/maps") as maps:
+    under_asan = "libclang_rt.asan" in maps.read()
+print("survived", len(targets), "callables", "under AddressSanitizer" if under_asan else "without a sanitizer")
 '''
 
 
-@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("seed", range(8))
 def test_random_arguments_raise_python_exceptions_never_crash(seed, tmp_path):
     done = subprocess.run([sys.executable, "-c", FUZZ, str(seed), "400"], capture_output=True, text=True,
-                          cwd=tmp_path, timeout=600, env=dict(os.environ))
+                          cwd=tmp_path, timeout=600, env=python_child_env())
     assert done.returncode == 0, f"seed {seed}: exit {done.returncode}\n{done.stderr[-3000:]}"
     assert "survived" in done.stdout
+    # Under the asan preset the calls ran with AddressSanitizer and UBSan watching, not merely beside them.
+    expected = "under AddressSanitizer" if SANITIZER_PRELOAD else "without a sanitizer"
+    assert expected in done.stdout, done.stdout
