@@ -33,6 +33,7 @@ rummage_library(bench_runner
   runner/progress_bar.cc
   runner/suite_runner.cc
   runner/report.cc
+  runner/calibration.cc
   runner/results_comparison.cc
   runner/bootstrap.cc
   runner/belief_audit.cc

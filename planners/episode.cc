@@ -1,5 +1,7 @@
 #include "planners/episode.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -7,6 +9,20 @@
 
 namespace rummage {
 namespace {
+
+// Why a decision's probabilities cannot be recorded ("" when they can): one per container, each in [0, 1].
+std::string BadBelief(const Decision& decision, int containers) {
+  for (const auto& [name, p] : {std::pair{"p_target", &decision.p_target}, {"p_the_one", &decision.p_the_one}}) {
+    if (p->empty()) continue;
+    if (p->size() != static_cast<size_t>(containers)) {
+      return fmt::format("has {} values in {} for {} containers", p->size(), name, containers);
+    }
+    for (size_t c = 0; c < p->size(); ++c) {
+      if (!((*p)[c] >= 0.0 && (*p)[c] <= 1.0)) return fmt::format("has {}[{}] = {}, not a probability", name, c, (*p)[c]);
+    }
+  }
+  return "";
+}
 
 const EpisodeOptions& Checked(const EpisodeOptions& options) {
   ThrowIfProblem(options.Problem(), "episode options");
@@ -108,6 +124,10 @@ void Episode::FailPolicy(const std::string& what) {
 const StepResult* Episode::Apply(const Decision& decision, double planning_ms) {
   if (done_) return nullptr;
   if (planning_ms >= 0.0) result_.planning_ms.push_back(planning_ms);
+  if (const std::string bad = BadBelief(decision, world_.num_containers()); !bad.empty()) {
+    End(EpisodeStatus::kPolicyFailure, "the policy's decision " + bad);
+    return nullptr;
+  }
   watch_.OnDecision(context_, decision);
   if (decision.status == Decision::Status::kGiveUp) {
     // Before accepting it, look again where a noisy detector last missed something in view.

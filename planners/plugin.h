@@ -24,7 +24,7 @@
 //    PosteriorSamples::Quantiles (several levels by selection).
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
-#define RUMMAGE_PLUGIN_ABI_VERSION 6
+#define RUMMAGE_PLUGIN_ABI_VERSION 7
 
 namespace rummage {
 

@@ -12,4 +12,22 @@ std::vector<int> SearchContext::RemovableObjects(int container) const {
   return ids;
 }
 
+std::vector<double> ProbabilityOfTheOneTarget(const std::vector<double>& p_target) {
+  std::vector<double> odds(p_target.size(), 0.0);
+  for (size_t c = 0; c < p_target.size(); ++c) {
+    if (p_target[c] >= 1.0) {
+      std::vector<double> certain(p_target.size(), 0.0);
+      certain[c] = 1.0;
+      return certain;
+    }
+    odds[c] = p_target[c] > 0.0 ? p_target[c] / (1.0 - p_target[c]) : 0.0;
+  }
+  double sum = 0.0;
+  for (double o : odds) sum += o;
+  if (sum > 0.0) {
+    for (double& o : odds) o /= sum;
+  }
+  return odds;
+}
+
 }  // namespace rummage

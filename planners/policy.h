@@ -60,14 +60,24 @@ struct Decision {
   std::string reason;  // why it gave up, for the record
   // The policy's P(target in the unobserved space of c) for every container, or empty if it has no such model.
   std::vector<double> p_target;
+  // Optionally, P(the one target is in c): the same belief conditioned on the domain hiding exactly one target, for
+  // a policy whose model is joint over containers. Left empty, the runner derives it from p_target
+  // (ProbabilityOfTheOneTarget), which is exact for a model whose containers are independent, as the paper's is.
+  std::vector<double> p_the_one;
 
   static Decision Act(const Action& action, std::vector<double> p_target = {}) {
-    return {Status::kAct, action, "", std::move(p_target)};
+    return {Status::kAct, action, "", std::move(p_target), {}};
   }
   static Decision GiveUp(std::string reason, std::vector<double> p_target = {}) {
-    return {Status::kGiveUp, Action{}, std::move(reason), std::move(p_target)};
+    return {Status::kGiveUp, Action{}, std::move(reason), std::move(p_target), {}};
   }
 };
+
+// P(the one target is in c) from independent per-container P(target in c): P(c holds a target and no other
+// container does), normalised: p_c / (1 - p_c) over the sum of those odds. A container with p_c = 1 (a target
+// seen there) takes all of it (the first such). All zeros when every p_c is 0: there is no one target to condition
+// on. Empty in, empty out.
+std::vector<double> ProbabilityOfTheOneTarget(const std::vector<double>& p_target);
 
 class Policy {
  public:

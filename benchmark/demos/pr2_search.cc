@@ -75,7 +75,7 @@ class NarrativeObserver final : public EpisodeObserver {
   void Close(std::vector<double> p) {
     if (found_in_ >= 0 && found_in_ < static_cast<int>(p.size())) p[static_cast<size_t>(found_in_)] = 1.0;
     pending_.p_target = p;
-    pending_.p_the_one = ProbabilityOfTheOne(p);
+    pending_.p_the_one = ProbabilityOfTheOneTarget(p);
     result_.steps.push_back(pending_);
     open_ = false;
     if (on_row_) on_row_(result_, result_.steps.back());
@@ -99,24 +99,6 @@ std::string Relative(const JsonField& field, const std::filesystem::path& dir) {
 }
 
 }  // namespace
-
-std::vector<double> ProbabilityOfTheOne(const std::vector<double>& p) {
-  std::vector<double> odds(p.size(), 0.0);
-  for (size_t c = 0; c < p.size(); ++c) {
-    if (p[c] >= 1.0) {  // seen there: certain
-      std::vector<double> certain(p.size(), 0.0);
-      certain[c] = 1.0;
-      return certain;
-    }
-    odds[c] = p[c] / (1.0 - p[c]);
-  }
-  double sum = 0.0;
-  for (double o : odds) sum += o;
-  if (sum > 0.0) {
-    for (double& o : odds) o /= sum;
-  }
-  return odds;
-}
 
 Pr2SearchSetup ReadPr2Search(const std::string& demo_file) {
   const nlohmann::json json = ReadJsonFile(demo_file);

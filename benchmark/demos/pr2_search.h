@@ -44,9 +44,6 @@ struct Pr2SearchResult {
   EpisodeResult episode;
 };
 
-// p_c / (1 - p_c), normalised; a p of 1 takes all of it; all zero if every p is.
-std::vector<double> ProbabilityOfTheOne(const std::vector<double>& p);
-
 struct Pr2SearchHooks {
   // Called once the world is built and reset, before the episode: the observer that also watches it (e.g. a video
   // recorder filming the world), or null. The world, domain and catalog live until RunPr2Search returns.

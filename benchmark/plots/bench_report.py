@@ -1,6 +1,6 @@
 # Benchmark figures for the object-search suite: Fig. 4 (cumulative items moved per policy, one figure per
-# target), Fig. 5 (manipulation footprint of one domain) and a reliability diagram of the predicted
-# P(target in container), plus calibration.json for the C++ report.
+# target), Fig. 5 (manipulation footprint of one domain) and reliability diagrams of the predicted
+# P(target in container) and P(the one target is in container), plus calibration.json beside them.
 #
 # Usage: python3 bench_report.py TRIALS_JSONL CONTEXT_JSON OUT_DIR
 # The C++ runner pipes this file into `python3 - args...`, so nothing here may depend on __file__.
@@ -36,7 +36,7 @@ FOOTPRINT_POLICIES = ("systematic", "sim", "sim-geom")
 LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
 # The trial record this script reads (benchmark/runner/trial_record.h, docs/formats.md "Trial records") and the
 # fields it uses; a record of another schema is an error, not a guess.
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 RECORD_FIELDS = ("trial", "policy", "policy_label", "target", "domain", "found", "items_moved", "removals",
                  "calibration")
 
@@ -61,6 +61,7 @@ class Trial:
     items_moved: int
     removals: list = field(default_factory=list)  # [(container id, type name)] in removal order
     calib_p: list = field(default_factory=list)
+    calib_p_one: list = field(default_factory=list)
     calib_in: list = field(default_factory=list)
 
 
@@ -79,15 +80,16 @@ def parse_trial(obj, where):
     removals = [(int(r["container"]), str(r["type"])) for r in obj["removals"]]
     calibration = obj["calibration"]
     p = [float(v) for v in calibration["p"]]
+    p_one = [float(v) for v in calibration["p_one"]]
     hit = [int(v) for v in calibration["in"]]
-    if len(p) != len(hit):
-        warn(f"calibration p/in lengths differ ({len(p)} vs {len(hit)}); using the common prefix")
-        n = min(len(p), len(hit))
-        p, hit = p[:n], hit[:n]
+    if not len(p) == len(p_one) == len(hit):
+        warn(f"calibration p/p_one/in lengths differ ({len(p)}, {len(p_one)}, {len(hit)}); using the common prefix")
+        n = min(len(p), len(p_one), len(hit))
+        p, p_one, hit = p[:n], p_one[:n], hit[:n]
     # Policies are told apart by their suite label (one registry name may appear with several parameter sets).
     return Trial(policy=str(obj["policy_label"]), target=str(obj["target"]), domain=int(obj["domain"]),
                  found=bool(obj["found"]), items_moved=int(obj["items_moved"]), removals=removals,
-                 calib_p=p, calib_in=hit)
+                 calib_p=p, calib_p_one=p_one, calib_in=hit)
 
 
 def load_trials(path):
@@ -337,9 +339,10 @@ def plot_fig5(trials, target_type, target_label, policies, containers, out_dir):
 # ----------------------------------------------------------------------------------------------- calibration
 
 
-def calibration_pairs(trials, policy):
-    """All (p, in) pairs of a policy pooled over targets; non-finite predictions are dropped."""
-    p = np.array([v for t in trials if t.policy == policy for v in t.calib_p], dtype=float)
+def calibration_pairs(trials, policy, which="calib_p"):
+    """All (p, in) pairs of a policy pooled over targets, p from the field `which` (calib_p: P(target in c);
+    calib_p_one: P(the one target is in c)); non-finite predictions are dropped."""
+    p = np.array([v for t in trials if t.policy == policy for v in getattr(t, which)], dtype=float)
     hit = np.array([v for t in trials if t.policy == policy for v in t.calib_in], dtype=float)
     keep = np.isfinite(p)
     if not keep.all():
@@ -364,7 +367,12 @@ def calibration_summary(p, hit):
     return {"ece": ece, "pairs": int(len(p)), "bins": bins}
 
 
-def plot_reliability(summaries, policies, colours, out_dir):
+# What each reliability diagram shows: the trial field, the figure's name, and the prediction's words.
+BELIEFS = (("calib_p", "reliability", "p_target", "P(target in container)"),
+           ("calib_p_one", "reliability_one", "p_the_one", "P(the one target is in container)"))
+
+
+def plot_reliability(summaries, policies, colours, out_dir, stem="reliability", what="P(target in container)"):
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.0, 6.4), sharex=True,
                                       gridspec_kw={"height_ratios": [3, 1]})
     top.plot([0, 1], [0, 1], color="0.5", linestyle=":", linewidth=1, label="perfectly calibrated")
@@ -386,7 +394,7 @@ def plot_reliability(summaries, policies, colours, out_dir):
     top.set_xlim(0, 1)
     top.set_ylim(0, 1)
     top.set_ylabel("observed frequency (target in container)")
-    top.set_title("Reliability of predicted P(target in container), all targets")
+    top.set_title(f"Reliability of predicted {what}, all targets")
     top.grid(alpha=0.3)
     top.legend(loc="best", fontsize=8, framealpha=0.9)
     bottom.set_yscale("log")
@@ -395,7 +403,7 @@ def plot_reliability(summaries, policies, colours, out_dir):
     bottom.set_xticks(edges)
     bottom.grid(alpha=0.3)
     fig.tight_layout()
-    save_figure(fig, out_dir, "reliability")
+    save_figure(fig, out_dir, stem)
 
 
 # ----------------------------------------------------------------------------------------------- main
@@ -421,13 +429,16 @@ def main(argv):
         plot_fig4(trials, target_type, target_label, policies, colours, out_dir)
     if targets:
         plot_fig5(trials, *targets[-1], policies, containers, out_dir)
-    summaries = {}
-    for name, _ in policies:
-        p, hit = calibration_pairs(trials, name)
-        if len(p):
-            summaries[name] = calibration_summary(p, hit)
-    plot_reliability(summaries, policies, colours, out_dir)
-    save_json(out_dir, "calibration.json", summaries)
+    calibration = {}
+    for which, stem, key, what in BELIEFS:
+        summaries = {}
+        for name, _ in policies:
+            p, hit = calibration_pairs(trials, name, which)
+            if len(p):
+                summaries[name] = calibration_summary(p, hit)
+        plot_reliability(summaries, policies, colours, out_dir, stem, what)
+        calibration[key] = summaries
+    save_json(out_dir, "calibration.json", calibration)
     return 0
 
 

@@ -14,6 +14,7 @@
 
 #include "benchmark/plots/python_plot.h"
 #include "benchmark/runner/bootstrap.h"
+#include "benchmark/runner/calibration.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/task_id.h"
@@ -32,8 +33,10 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 // Bootstrap resamples for the intervals (a report of 6000 trials takes well under a second with them).
 constexpr int kResamples = 2000;
 constexpr uint64_t kBootstrapSeed = 2013;
-// The cost intervals' seeds, apart from the medians' and the orderings' so that adding them changed neither.
+// The cost intervals' seeds, apart from the medians' and the orderings' so that adding them changed neither; the
+// means' and regrets' likewise.
 constexpr uint64_t kCostBootstrapSeed = 20130;
+constexpr uint64_t kMeanBootstrapSeed = 201300;
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 std::string Show(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "never"; }
@@ -42,10 +45,11 @@ struct Group {
   std::vector<double> moved;  // infinity = not found
   std::vector<double> costs;  // the world's cost per trial (items, volume or seconds)
   std::map<int, double> moved_by_domain;
+  std::map<int, double> cost_by_domain;  // infinity = not found
   TrialOutcomes outcomes;
   double containers = 0, cost = 0, planning_ms = 0;
   size_t decisions = 0, found = 0;
-  std::vector<double> p;
+  std::vector<double> p, p_one;
   std::vector<int> truth;
   // Worlds whose robot moves (pr2-arm removals): seconds moved per trial, arm planning, removals done, and the arm's
   // refusals by kind.
@@ -72,23 +76,6 @@ std::string FileLabel(const std::string& label) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '_';
   }
   return out;
-}
-
-double ExpectedCalibrationError(const std::vector<double>& predicted, const std::vector<int>& truth) {
-  constexpr int kBins = 10;
-  std::vector<double> sum_p(kBins, 0.0), sum_y(kBins, 0.0), count(kBins, 0.0);
-  for (size_t i = 0; i < predicted.size(); ++i) {
-    const int b = std::clamp(static_cast<int>(predicted[i] * kBins), 0, kBins - 1);
-    sum_p[static_cast<size_t>(b)] += predicted[i];
-    sum_y[static_cast<size_t>(b)] += truth[i];
-    count[static_cast<size_t>(b)] += 1.0;
-  }
-  double ece = 0.0;
-  for (int b = 0; b < kBins; ++b) {
-    const size_t i = static_cast<size_t>(b);
-    if (count[i] > 0) ece += count[i] / static_cast<double>(predicted.size()) * std::abs(sum_p[i] / count[i] - sum_y[i] / count[i]);
-  }
-  return ece;
 }
 
 namespace {
@@ -160,11 +147,13 @@ LoadedResults LoadResults(const std::string& dir) {
     g.containers += record.containers_visited();
     g.cost += record.episode.cost;
     g.costs.push_back(record.episode.cost);
+    g.cost_by_domain[record.domain] = record.found() ? record.episode.cost : kNever;
     g.outcomes.Add(record);
     r.cost_is_items &= std::abs(record.episode.cost - record.items_moved()) < 1e-9;
     g.decisions += static_cast<size_t>(record.decisions());
     g.planning_ms += record.planning_ms_total();
     g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
+    g.p_one.insert(g.p_one.end(), record.calibration_p_one.begin(), record.calibration_p_one.end());
     g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
     g.motion_s.push_back(record.episode.motion_s);
     g.arm_planning_s += record.episode.arm_planning_s;
@@ -180,6 +169,50 @@ LoadedResults LoadResults(const std::string& dir) {
   return r;
 }
 
+// A mean and its percentile-bootstrap interval; infinite (never) when some value is, as a trial that never found
+// the target costs more than any number; undefined without values.
+struct MeanStats {
+  size_t n = 0;
+  double mean = 0;
+  Interval ci;
+  bool defined() const { return n > 0; }
+};
+
+MeanStats MeanWithInterval(const std::vector<double>& values, uint64_t seed) {
+  MeanStats m;
+  m.n = values.size();
+  if (values.empty()) return m;
+  if (std::any_of(values.begin(), values.end(), [](double v) { return !std::isfinite(v); })) {
+    m.mean = kNever;
+    m.ci = {kNever, kNever};
+    return m;
+  }
+  for (double v : values) m.mean += v;
+  m.mean /= static_cast<double>(values.size());
+  m.ci = BootstrapMean(values, kResamples, seed);
+  return m;
+}
+
+// Per domain that both ran and where the reference found the target: a's value minus the reference's (infinite
+// where a never found it). A domain where the reference failed says nothing about a's regret, so it is left out.
+std::vector<double> PairedDifferences(const std::map<int, double>& a, const std::map<int, double>& reference) {
+  std::vector<double> out;
+  for (const auto& [domain, value] : a) {
+    const auto other = reference.find(domain);
+    if (other == reference.end() || !std::isfinite(other->second)) continue;
+    out.push_back(std::isfinite(value) ? value - other->second : kNever);
+  }
+  return out;
+}
+
+// The suite's oracle (the first policy named "oracle"), against which regret is measured; nullptr without one.
+const Entry* OracleOf(const LoadedResults& r) {
+  for (const Entry& policy : r.policies) {
+    if (policy.name == "oracle") return &policy;
+  }
+  return nullptr;
+}
+
 // One (target, policy) row of the report: its numbers, in summary.json's words.
 struct RowStats {
   const Entry* target = nullptr;
@@ -191,9 +224,12 @@ struct RowStats {
   Interval mean_cost_ci, mean_motion_ci;
   double mean_motion_s = 0;
   const TrialOutcomes* outcomes = nullptr;
-  bool calibrated = false;
-  double ece = 0;
-  size_t calibration_pairs = 0;
+  // Items moved per trial (never found: infinite), and its regret to the oracle on the same domains (items; in the
+  // world's cost too when costs are not items).
+  MeanStats mean_moved, regret, cost_regret;
+  const Entry* regret_to = nullptr;  // the oracle, when the suite ran one for this target
+  // Of P(target in c) and of P(the one target is in c), over every decision and container.
+  CalibrationStats calibration, calibration_one;
   // A moving robot's numbers.
   double motion_median = 0, motion_q25 = 0, motion_q75 = 0, mean_arm_planning_s = 0;
   size_t removals = 0;
@@ -211,6 +247,8 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
       if (it == r.groups.end()) continue;
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());
+      const Entry* oracle = OracleOf(r);
+      if (oracle != nullptr && !r.groups.count({target.name, oracle->label})) oracle = nullptr;
       RowStats row;
       row.target = &target;
       row.policy = &policy;
@@ -223,9 +261,18 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
       row.p90 = SortedPercentile(g.moved, 90);
       row.median_ci = BootstrapMedian(g.moved, kResamples, (*bootstrap_seed)++);
       row.ms_per_decision = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
-      row.calibrated = !g.p.empty();
-      row.ece = row.calibrated ? ExpectedCalibrationError(g.p, g.truth) : 0.0;
-      row.calibration_pairs = g.p.size();
+      row.calibration = Calibration(g.p, g.truth);
+      row.calibration_one = Calibration(g.p_one, g.truth);
+      const uint64_t mean_seed = kMeanBootstrapSeed + 3 * rows.size();
+      row.mean_moved = MeanWithInterval(g.moved, mean_seed);
+      row.regret_to = oracle;
+      if (oracle != nullptr) {
+        const Group& o = r.groups.at({target.name, oracle->label});
+        row.regret = MeanWithInterval(PairedDifferences(g.moved_by_domain, o.moved_by_domain), mean_seed + 1);
+        if (!r.cost_is_items) {
+          row.cost_regret = MeanWithInterval(PairedDifferences(g.cost_by_domain, o.cost_by_domain), mean_seed + 2);
+        }
+      }
       row.mean_containers = g.containers / n;
       row.mean_cost = g.cost / n;
       row.outcomes = &g.outcomes;
@@ -263,6 +310,7 @@ struct PairStats {
   const Entry* a;
   const Entry* b;
   PairedComparison c;
+  MeanStats difference;  // mean over the domains of A's items moved minus B's; undefined if one never found
   std::string verdict;
 };
 
@@ -283,15 +331,27 @@ std::vector<PairStats> Compare(const LoadedResults& r, uint64_t* bootstrap_seed)
         }
         if (moved_a.empty()) continue;
         PairStats pair{&target, &r.policies[i], &r.policies[j],
-                       ComparePaired(moved_a, moved_b, kResamples, (*bootstrap_seed)++), ""};
-        pair.verdict = pair.c.margin.low > 0.0    ? pair.a->label + " fewer"
-                       : pair.c.margin.high < 0.0 ? pair.b->label + " fewer"
-                                                  : "not separated";
+                       ComparePaired(moved_a, moved_b, kResamples, (*bootstrap_seed)++), {}, ""};
+        std::vector<double> difference;
+        for (size_t d = 0; d < moved_a.size(); ++d) difference.push_back(moved_a[d] - moved_b[d]);  // never: not finite
+        const bool finite = std::all_of(difference.begin(), difference.end(), [](double v) { return std::isfinite(v); });
+        if (finite) pair.difference = MeanWithInterval(difference, kMeanBootstrapSeed + 1000000 + pairs.size());
+        // By the mean difference's interval where every domain was found by both; by the shares otherwise.
+        const Interval by = finite ? Interval{-pair.difference.ci.high, -pair.difference.ci.low} : pair.c.margin;
+        pair.verdict = by.low > 0.0    ? pair.a->label + " fewer"
+                       : by.high < 0.0 ? pair.b->label + " fewer"
+                                       : "not separated";
         pairs.push_back(std::move(pair));
       }
     }
   }
   return pairs;
+}
+
+// [low, high] of a mean's interval; null where it is undefined or never found.
+nlohmann::json Interval95(const MeanStats& m) {
+  if (!m.defined() || !std::isfinite(m.mean)) return nullptr;
+  return {m.ci.low, m.ci.high};
 }
 
 nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& rows,
@@ -314,8 +374,23 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                         {"mean_cost_ci95", {row.mean_cost_ci.low, row.mean_cost_ci.high}},
                         {"outcomes", row.outcomes->ToJson()},
                         {"ms_per_decision", row.ms_per_decision},
-                        {"ece", row.calibrated ? nlohmann::json(row.ece) : nlohmann::json(nullptr)},
-                        {"calibration_pairs", row.calibration_pairs}};
+                        {"mean", Finite(row.mean_moved.mean)},
+                        {"mean_ci95", Interval95(row.mean_moved)},
+                        {"regret_to", row.regret_to ? nlohmann::json(row.regret_to->label) : nlohmann::json(nullptr)},
+                        {"regret", row.regret.defined() ? Finite(row.regret.mean) : nlohmann::json(nullptr)},
+                        {"regret_ci95", Interval95(row.regret)},
+                        {"regret_domains", row.regret.n},
+                        {"calibration_pairs", row.calibration.pairs}};
+    const auto calibration = [&](const CalibrationStats& c) { return c.pairs ? nlohmann::json(c.ece) : nlohmann::json(nullptr); };
+    const auto brier = [&](const CalibrationStats& c) { return c.pairs ? nlohmann::json(c.brier) : nlohmann::json(nullptr); };
+    j["ece"] = calibration(row.calibration);
+    j["brier"] = brier(row.calibration);
+    j["ece_one"] = calibration(row.calibration_one);
+    j["brier_one"] = brier(row.calibration_one);
+    if (!r.cost_is_items) {
+      j["cost_regret"] = row.cost_regret.defined() ? Finite(row.cost_regret.mean) : nlohmann::json(nullptr);
+      j["cost_regret_ci95"] = Interval95(row.cost_regret);
+    }
     if (r.moving_robot) {
       j["median_motion_s"] = row.motion_median;
       j["mean_motion_s"] = row.mean_motion_s;
@@ -338,6 +413,9 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                            {"a_fewer", pair.c.a_fewer},
                            {"b_fewer", pair.c.b_fewer},
                            {"margin_ci95", {pair.c.margin.low, pair.c.margin.high}},
+                           {"mean_difference", pair.difference.defined() ? nlohmann::json(pair.difference.mean) : nlohmann::json(nullptr)},
+                           {"mean_difference_ci95", Interval95(pair.difference)},
+                           {"verdict_by", pair.difference.defined() ? "mean_difference" : "margin"},
                            {"verdict", pair.verdict}});
   }
   const std::optional<TaskId> task = ParseTaskId(r.task_id);
@@ -372,22 +450,43 @@ std::string DiffersFromPaper(const nlohmann::json& suite) {
   return "";
 }
 
+// A mean for a table cell: "–" where undefined, "never" where a trial never found the target; signed for a regret.
+std::string ShowMean(const MeanStats& m, bool sign = false) {
+  if (!m.defined()) return "–";
+  if (!std::isfinite(m.mean)) return "never";
+  return sign ? fmt::format("{:+.2f}", m.mean) : fmt::format("{:.2f}", m.mean);
+}
+std::string ShowInterval(const MeanStats& m, bool sign = false) {
+  if (!m.defined() || !std::isfinite(m.mean)) return "–";
+  return sign ? fmt::format("{:+.2f} to {:+.2f}", m.ci.low, m.ci.high) : fmt::format("{:.2f}–{:.2f}", m.ci.low, m.ci.high);
+}
+
 std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& rows,
                            const std::vector<PairStats>& pairs) {
   std::string table =
-      "| target | policy | trials | found | median | 95% CI | IQR | 90th pct | containers visited | ms / decision | ECE |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| target | policy | trials | found | mean | 95% CI | regret to oracle | 95% CI | median | 95% CI | IQR | 90th pct "
+      "| containers visited | ms / decision |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string calibration =
+      "| target | policy | pairs | ECE, P(target in c) | Brier | ECE, P(the one target is in c) | Brier |\n"
+      "|---|---|---:|---:|---:|---:|---:|\n";
   std::string motion_table =
       "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
       "removal success | objects left by the arm | object success | refusals by kind |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const RowStats& row : rows) {
-    table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} | {} |\n",
+    table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {} | {} | {} | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} |\n",
                          row.target->name, row.target->label, row.policy->label, row.trials,
-                         100.0 * static_cast<double>(row.found) / static_cast<double>(row.trials), Show(row.median),
-                         Show(row.median_ci.low), Show(row.median_ci.high), Show(row.q25), Show(row.q75),
-                         Show(row.p90), row.mean_containers, row.ms_per_decision,
-                         row.calibrated ? fmt::format("{:.3f}", row.ece) : "–");
+                         100.0 * static_cast<double>(row.found) / static_cast<double>(row.trials),
+                         ShowMean(row.mean_moved), ShowInterval(row.mean_moved), ShowMean(row.regret, true),
+                         ShowInterval(row.regret, true), Show(row.median), Show(row.median_ci.low),
+                         Show(row.median_ci.high), Show(row.q25), Show(row.q75), Show(row.p90), row.mean_containers,
+                         row.ms_per_decision);
+    if (row.calibration.pairs > 0) {
+      calibration += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", row.target->name,
+                                 row.target->label, row.policy->label, row.calibration.pairs, row.calibration.ece,
+                                 row.calibration.brier, row.calibration_one.ece, row.calibration_one.brier);
+    }
     if (!r.moving_robot) continue;
     std::string kinds;
     for (const auto& [kind, count] : row.arm_failures_by_kind) {
@@ -402,8 +501,8 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
   std::string outcomes =
       "| target | policy | trials | how they ended | refusals by kind | most common reasons (trials) |\n"
       "|---|---|---:|---|---|---|\n";
-  std::string costs = std::string("| target | policy | mean cost | 95% CI |") +
-                      (r.moving_robot ? " robot s / trial (mean) | 95% CI |" : "") + "\n|---|---|---:|---:|" +
+  std::string costs = std::string("| target | policy | mean cost | 95% CI | regret to oracle (cost) | 95% CI |") +
+                      (r.moving_robot ? " robot s / trial (mean) | 95% CI |" : "") + "\n|---|---|---:|---:|---:|---:|" +
                       (r.moving_robot ? "---:|---:|" : "") + "\n";
   for (const RowStats& row : rows) {
     const nlohmann::json o = row.outcomes->ToJson();
@@ -419,21 +518,24 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
     outcomes += fmt::format("| {} ({}) | {} | {} | {} | {} | {} |\n", row.target->name, row.target->label,
                             row.policy->label, row.trials, statuses, refusals.empty() ? "–" : refusals,
                             reasons.empty() ? "–" : reasons);
-    costs += fmt::format("| {} ({}) | {} | {:.2f} | {:.2f}–{:.2f} |", row.target->name, row.target->label,
-                         row.policy->label, row.mean_cost, row.mean_cost_ci.low, row.mean_cost_ci.high);
+    costs += fmt::format("| {} ({}) | {} | {:.2f} | {:.2f}–{:.2f} | {} | {} |", row.target->name, row.target->label,
+                         row.policy->label, row.mean_cost, row.mean_cost_ci.low, row.mean_cost_ci.high,
+                         ShowMean(row.cost_regret, true), ShowInterval(row.cost_regret, true));
     if (r.moving_robot) {
       costs += fmt::format(" {:.1f} | {:.1f}–{:.1f} |", row.mean_motion_s, row.mean_motion_ci.low, row.mean_motion_ci.high);
     }
     costs += "\n";
   }
   std::string orderings =
-      "| target | A | B | domains | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | verdict |\n"
-      "|---|---|---|---:|---:|---:|---:|---|\n";
+      "| target | A | B | domains | mean A − B | 95% CI | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | "
+      "verdict |\n"
+      "|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const PairStats& pair : pairs) {
-    orderings += fmt::format("| {} ({}) | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {} |\n",
+    orderings += fmt::format("| {} ({}) | {} | {} | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {}{} |\n",
                              pair.target->name, pair.target->label, pair.a->label, pair.b->label, pair.c.domains,
+                             ShowMean(pair.difference, true), ShowInterval(pair.difference, true),
                              100.0 * pair.c.a_fewer, 100.0 * pair.c.b_fewer, pair.c.margin.low, pair.c.margin.high,
-                             pair.verdict);
+                             pair.verdict, pair.difference.defined() ? "" : " (by the shares)");
   }
   std::string report = fmt::format("# {} — {} trials\n\nItems moved until the target was seen (lower is better). "
                                    "Trials that never found it count as never (a percentile they reach reads "
@@ -446,7 +548,11 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                   ? "\nPaper (Wong et al. 2013, Fig. 4a): Systematic, small target: median 12, 90% of trials within 20.\n"
                   : "\nThe suite is tagged paper-fig4, but " + differs + ", so the paper's numbers are not shown.\n";
   }
-  report += fmt::format("\n95% CI: percentile bootstrap of the median over the policy's trials ({} resamples).\n",
+  report += fmt::format("\nMean: items moved per trial; a trial that never found the target makes it \"never\". "
+                        "Regret to oracle: the policy's items moved minus the oracle's on the same domains (those "
+                        "where the oracle found the target), mean over domains; \"–\" where the suite runs no "
+                        "oracle. 95% CI: percentile bootstrap over the trials (mean, median) or the domains (regret), "
+                        "{} resamples.\n",
                         kResamples);
   if (!r.cost_is_items) {
     report += fmt::format("\n## Costs\n\nWhat the world charged per trial (its cost model: volume, or the seconds the "
@@ -460,8 +566,14 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
             "policy_failure: the policy threw; physics_unstable: the simulation diverged), the world's refusals by "
             "kind, and the most common reasons given by the trials that were not found.\n\n";
   report += outcomes;
-  report += "\nECE: expected calibration error of the policy's P(target in container) over all decisions and "
-            "containers (10 bins); see reliability.png.\n";
+  if (std::any_of(rows.begin(), rows.end(), [](const RowStats& row) { return row.calibration.pairs > 0; })) {
+    report += "\n## Calibration\n\nHow well the policies' beliefs match where targets really were, over every "
+              "decision and container: the expected calibration error (10 equal bins of the prediction) and the "
+              "Brier score, of P(target in c) (each container on its own, as the model computes it) and of P(the "
+              "one target is in c) (the same belief conditioned on the domain hiding exactly one target). Lower "
+              "is better for both; see reliability.png and reliability_one.png.\n\n";
+    report += calibration;
+  }
   if (r.moving_robot) {
     report += "\n## Robot motion\n\nSeconds the robot moved per trial (arm motions as executed, drives and the "
               "carry as charged; the world's cost), wall-clock seconds of arm planning per trial, and the removals "
@@ -472,10 +584,12 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
     report += motion_table;
   }
   if (!pairs.empty()) {
-    report += fmt::format("\n## Orderings\n\nEach pair of policies on the domains both ran: the share of domains "
-                          "where each moved fewer items (never found counts as more than any number; ties are "
-                          "neither), and a bootstrap interval over domains ({} resamples) of the difference. The "
-                          "verdict names the policy that moves fewer when the interval excludes 0.\n\n",
+    report += fmt::format("\n## Orderings\n\nEach pair of policies on the domains both ran: the mean over domains "
+                          "of A's items moved minus B's, the share of domains where each moved fewer items (never "
+                          "found counts as more than any number; ties are neither), and bootstrap intervals over "
+                          "domains ({} resamples) of both. The verdict names the policy that moves fewer when the "
+                          "mean difference's interval excludes 0; where one of the two never found the target on "
+                          "some domain the mean is undefined, and the verdict goes by the shares' interval.\n\n",
                           kResamples);
     report += orderings;
   }
@@ -498,7 +612,8 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     for (const Entry& target : results.targets) {
       report += fmt::format("![{0}](fig4_{0}.png) ", FileLabel(target.label));
     }
-    report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png)\n";
+    report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png) ![reliability, the one "
+              "target](reliability_one.png)\n";
     RunPythonScript("bench_report.py", kBenchReportPlotScript, {results.trials_path, results.context_path, options.dir});
   }
   WriteFileAtomically(options.dir + "/report.md", report);

@@ -70,18 +70,23 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
   }
 }
 
-// Records, at every decision, the policy's P(target in c) and whether a target really was hidden in c then.
+// Records, at every decision, the policy's P(target in c), its P(the one target is in c) (derived from the first
+// when the policy gives none), and whether a target really was hidden in c then. The episode has checked that each
+// has one probability per container.
 class CalibrationRecorder final : public EpisodeObserver {
  public:
   CalibrationRecorder(const Domain& truth, int target, TrialRecord& record)
       : truth_(truth), target_(target), record_(record) {}
   void OnDecision(const SearchContext& context, const Decision& decision) override {
+    const std::vector<double> the_one =
+        decision.p_the_one.empty() ? ProbabilityOfTheOneTarget(decision.p_target) : decision.p_the_one;
     for (size_t c = 0; c < decision.p_target.size(); ++c) {
       bool hidden_target = false;
       for (int id : truth_.ObjectsIn(static_cast<int>(c))) {
         hidden_target |= truth_.objects[static_cast<size_t>(id)].type == target_ && context.belief.Find(id) == nullptr;
       }
       record_.calibration_p.push_back(decision.p_target[c]);
+      record_.calibration_p_one.push_back(the_one[c]);
       record_.calibration_in.push_back(hidden_target ? 1 : 0);
     }
   }

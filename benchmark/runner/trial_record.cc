@@ -123,6 +123,13 @@ const std::vector<Field>& Fields() {
                    return nlohmann::json(p);
                  },
                  [](const JsonField& v, TrialRecord& r) { r.calibration_p = v.AsFiniteDoubles(0); }});
+    f.push_back({"calibration.p_one",
+                 [](const TrialRecord& r) {
+                   std::vector<double> p;
+                   for (double v : r.calibration_p_one) p.push_back(Round(v, 1e4));
+                   return nlohmann::json(p);
+                 },
+                 [](const JsonField& v, TrialRecord& r) { r.calibration_p_one = v.AsFiniteDoubles(0); }});
     f.push_back({"calibration.in", [](const TrialRecord& r) { return nlohmann::json(r.calibration_in); },
                  [](const JsonField& v, TrialRecord& r) {
                    v.ExpectArray();
@@ -205,6 +212,7 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
     if (!f.derived) f.read(at(f.key), r);
   }
   if (r.calibration_p.size() != r.calibration_in.size()) root["calibration"].Fail("p and in differ in length");
+  if (r.calibration_p_one.size() != r.calibration_in.size()) root["calibration"].Fail("p_one and in differ in length");
   for (const Field& f : Fields()) {
     if (f.derived && f.read) f.read(at(f.key), r);
   }

@@ -15,7 +15,8 @@
 namespace rummage {
 
 struct TrialRecord {
-  static constexpr int kSchemaVersion = 4;  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects
+  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects; 5: calibration.p_one
+  static constexpr int kSchemaVersion = 5;
 
   size_t trial = 0;               // index in the suite's trial order
   std::string policy, policy_label;
@@ -27,8 +28,9 @@ struct TrialRecord {
   EpisodeResult episode;
   std::vector<std::string> removed_types;  // by removal (episode.removals' order): the object's true type
   uint64_t domain_redraws = 0;  // generated domains passed over because a target was in view at the start
-  // At every decision, per container: the policy's P(target in c) and whether a target really was hidden there.
-  std::vector<double> calibration_p;
+  // At every decision, per container: the policy's P(target in c), its P(the one target is in c), and whether a
+  // target really was hidden there.
+  std::vector<double> calibration_p, calibration_p_one;
   std::vector<int> calibration_in;
 
   bool found() const { return episode.status == EpisodeStatus::kFound; }

@@ -44,24 +44,43 @@ void BindContext(py::module_& m) {
                                              : "Action.remove(" + std::to_string(a.object) + ")";
       });
 
+  // p_the_one (optional): the policy's own P(the one target is in c); left out, the runner derives it from p_target.
+  const auto with_the_one = [](Decision d, std::vector<double> the_one) {
+    d.p_the_one = std::move(the_one);
+    return d;
+  };
   py::class_<Decision>(m, "Decision", "What a policy's choose() returns: an action, or giving up.")
       .def_static(
-          "act", [](const Action& a, std::vector<double> p) { return Decision::Act(a, std::move(p)); },
-          py::arg("action"), py::arg("p_target") = std::vector<double>{})
+          "act",
+          [=](const Action& a, std::vector<double> p, std::vector<double> one) {
+            return with_the_one(Decision::Act(a, std::move(p)), std::move(one));
+          },
+          py::arg("action"), py::arg("p_target") = std::vector<double>{}, py::arg("p_the_one") = std::vector<double>{})
       .def_static(
-          "remove", [](int o, std::vector<double> p) { return Decision::Act(Action::Remove(o), std::move(p)); },
-          py::arg("object"), py::arg("p_target") = std::vector<double>{},
-          "Take the object out; p_target (optional): the policy's P(target in c) per container, for calibration.")
+          "remove",
+          [=](int o, std::vector<double> p, std::vector<double> one) {
+            return with_the_one(Decision::Act(Action::Remove(o), std::move(p)), std::move(one));
+          },
+          py::arg("object"), py::arg("p_target") = std::vector<double>{}, py::arg("p_the_one") = std::vector<double>{},
+          "Take the object out; p_target (optional): the policy's P(target in c) per container, for calibration; "
+          "p_the_one (optional): its P(the one target is in c), derived from p_target when left out.")
       .def_static(
-          "look", [](int c, std::vector<double> p) { return Decision::Act(Action::Look(c), std::move(p)); },
-          py::arg("container"), py::arg("p_target") = std::vector<double>{})
+          "look",
+          [=](int c, std::vector<double> p, std::vector<double> one) {
+            return with_the_one(Decision::Act(Action::Look(c), std::move(p)), std::move(one));
+          },
+          py::arg("container"), py::arg("p_target") = std::vector<double>{}, py::arg("p_the_one") = std::vector<double>{})
       .def_static(
-          "give_up", [](std::string reason, std::vector<double> p) { return Decision::GiveUp(std::move(reason), std::move(p)); },
-          py::arg("reason"), py::arg("p_target") = std::vector<double>{})
+          "give_up",
+          [=](std::string reason, std::vector<double> p, std::vector<double> one) {
+            return with_the_one(Decision::GiveUp(std::move(reason), std::move(p)), std::move(one));
+          },
+          py::arg("reason"), py::arg("p_target") = std::vector<double>{}, py::arg("p_the_one") = std::vector<double>{})
       .def_property_readonly("gives_up", [](const Decision& d) { return d.status == Decision::Status::kGiveUp; })
       .def_readonly("action", &Decision::action)
       .def_readonly("reason", &Decision::reason)
-      .def_readonly("p_target", &Decision::p_target);
+      .def_readonly("p_target", &Decision::p_target)
+      .def_readonly("p_the_one", &Decision::p_the_one);
 
   py::class_<Box3>(m, "Box3", "An axis-aligned box in a container's frame (metres): x across, y deep, z up.")
       .def_property_readonly("min", [](const Box3& b) { return std::array<double, 3>{b.min[0], b.min[1], b.min[2]}; })

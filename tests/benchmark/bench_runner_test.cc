@@ -189,8 +189,53 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
     EXPECT_EQ(c["domains"].get<int>(), 6);
     EXPECT_LE(c["a_fewer"].get<double>() + c["b_fewer"].get<double>(), 1.0);
   }
+  // Mean items moved, regret to the oracle and the pairs' mean differences, recomputed from the records.
+  std::map<std::pair<std::string, std::string>, std::map<int, double>> moved;  // (target, policy) -> domain -> items
+  for (const auto& [trial, record] : Records(dir)) {
+    ASSERT_TRUE(record["found"].get<bool>()) << record.dump();  // the shelf world finds every target
+    moved[{record["target"], record["policy_label"]}][record["domain"].get<int>()] = record["items_moved"].get<double>();
+    // P(the one target is in c) sums to 1 over the containers at each decision of a policy with a model.
+    const auto& p_one = record["calibration"]["p_one"];
+    ASSERT_EQ(p_one.size(), record["calibration"]["p"].size());
+    for (size_t d = 0; d + 10 <= p_one.size(); d += 10) {
+      double sum = 0;
+      for (size_t c = d; c < d + 10; ++c) sum += p_one[c].get<double>();
+      EXPECT_NEAR(sum, 1.0, 1e-3) << "trial " << trial << " decision " << d / 10;
+    }
+  }
+  const auto mean_of = [](const std::map<int, double>& a, const std::map<int, double>* b) {
+    double sum = 0;
+    for (const auto& [domain, items] : a) sum += items - (b ? b->at(domain) : 0.0);
+    return sum / static_cast<double>(a.size());
+  };
+  for (const auto& row : summary["rows"]) {
+    const auto& mine = moved.at({row["target"], row["policy_label"]});
+    const auto& oracle = moved.at({row["target"], "oracle"});
+    EXPECT_NEAR(row["mean"].get<double>(), mean_of(mine, nullptr), 1e-9) << row.dump();
+    EXPECT_EQ(row["regret_to"], "oracle");
+    EXPECT_NEAR(row["regret"].get<double>(), mean_of(mine, &oracle), 1e-9) << row.dump();
+    EXPECT_EQ(row["regret_domains"].get<int>(), 6);
+    for (const char* interval : {"mean", "regret"}) {
+      const auto& ci = row[std::string(interval) + "_ci95"];
+      EXPECT_LE(ci[0].get<double>(), row[interval].get<double>() + 1e-12) << row.dump();
+      EXPECT_GE(ci[1].get<double>(), row[interval].get<double>() - 1e-12) << row.dump();
+    }
+    const bool model = row["policy"] == "sim-geom";  // systematic and the oracle record no beliefs
+    for (const char* key : {"ece", "brier", "ece_one", "brier_one"}) {
+      EXPECT_EQ(row[key].is_number(), model) << key << " " << row.dump();
+    }
+  }
+  for (const auto& c : summary["comparisons"]) {
+    const auto& a = moved.at({c["target"], c["a"]});
+    EXPECT_NEAR(c["mean_difference"].get<double>(), mean_of(a, &moved.at({c["target"], c["b"]})), 1e-9) << c.dump();
+    EXPECT_EQ(c["verdict_by"], "mean_difference");
+    const double low = c["mean_difference_ci95"][0], high = c["mean_difference_ci95"][1];
+    EXPECT_EQ(c["verdict"], high < 0 ? c["a"].get<std::string>() + " fewer"
+                            : low > 0 ? c["b"].get<std::string>() + " fewer"
+                                      : std::string("not separated")) << c.dump();
+  }
   for (const char* file : {"report.md", "summary.json", "fig4_small.png", "fig4_small.svg", "fig4_large.png",
-                           "fig5_footprint.png", "reliability.png", "calibration.json"}) {
+                           "fig5_footprint.png", "reliability.png", "reliability_one.png", "calibration.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
   // A suite without the "paper-fig4" tag gets no comparison with the paper's numbers.
@@ -198,6 +243,8 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("Paper (Wong"), std::string::npos);
   EXPECT_NE(text.find("## Orderings"), std::string::npos);
+  EXPECT_NE(text.find("## Calibration"), std::string::npos);
+  EXPECT_NE(text.find("| regret to oracle |"), std::string::npos);
   const auto missing = RunRummage("bench report " + Dir("no-such-results"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("context.json"), std::string::npos) << missing.err;

@@ -119,26 +119,13 @@ TEST_F(Pr2DemoTest, TheCommandWritesItsTableAndFailsLoudlyOffTheNarrative) {
                             {sim, "departs from the paper's narrative", "(c)"});
 }
 
-TEST(Pr2DemoRules, TheOneTargetNormalisesOddsAndSeenMeansCertain) {
-  const std::vector<double> p = ProbabilityOfTheOne({0.5, 0.25, 0.0});
-  EXPECT_NEAR(p[0], 0.75, 1e-12);  // odds 1 and 1/3
-  EXPECT_NEAR(p[1], 0.25, 1e-12);
-  EXPECT_EQ(p[2], 0.0);
-  EXPECT_EQ(ProbabilityOfTheOne({0.3, 1.0, 0.9}), (std::vector<double>{0.0, 1.0, 0.0}));
-  EXPECT_EQ(ProbabilityOfTheOne({0.0, 0.0}), (std::vector<double>{0.0, 0.0}));
-  // Lowering one cupboard's p raises every other's share.
-  const std::vector<double> before = ProbabilityOfTheOne({0.6, 0.4, 0.2}), after = ProbabilityOfTheOne({0.2, 0.4, 0.2});
-  EXPECT_GT(after[1], before[1]);
-  EXPECT_GT(after[2], before[2]);
-}
-
 // A run that goes another way is described step by step.
 TEST(Pr2DemoRules, DeparturesNameTheStepsThatWentOtherwise) {
   Pr2SearchResult r;
   r.cupboards = {"N", "S", "E", "W"};
   r.episode.status = EpisodeStatus::kFound;
-  r.steps.push_back({"first looks", -1, {}, false, {0.2, 0.5, 0.1, 0.1}, ProbabilityOfTheOne({0.2, 0.5, 0.1, 0.1}), 0});
-  r.steps.push_back({"remove x from S", 1, {"brown_box"}, false, {0.2, 0.0, 0.1, 0.1}, ProbabilityOfTheOne({0.2, 0.0, 0.1, 0.1}), 0});
+  r.steps.push_back({"first looks", -1, {}, false, {0.2, 0.5, 0.1, 0.1}, ProbabilityOfTheOneTarget({0.2, 0.5, 0.1, 0.1}), 0});
+  r.steps.push_back({"remove x from S", 1, {"brown_box"}, false, {0.2, 0.0, 0.1, 0.1}, ProbabilityOfTheOneTarget({0.2, 0.0, 0.1, 0.1}), 0});
   const std::vector<std::string> d = NarrativeDepartures(r);
   const auto has = [&](const std::string& prefix) {
     return std::any_of(d.begin(), d.end(), [&](const std::string& line) { return line.rfind(prefix, 0) == 0; });

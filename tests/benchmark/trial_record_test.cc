@@ -32,6 +32,7 @@ TEST(TrialRecordTest, AFilledInRecordReadsBackAsWritten) {
   record.removed_types = {"pot", "cereal"};
   record.episode.planning_ms = {1.5, 2.25};
   record.calibration_p = {0.25, 0.75};
+  record.calibration_p_one = {0.1, 0.9};
   record.calibration_in = {0, 1};
   const TrialRecord back = TrialRecord::FromJson(record.ToJson(), "trials.jsonl", "line 1");
   EXPECT_EQ(back.ToJson(), record.ToJson());
@@ -61,7 +62,7 @@ TEST(TrialRecordTest, EveryWrittenKeyIsReadBackOrCheckedAndNamedWhenMissing) {
       keys.push_back(key);
     }
   }
-  EXPECT_EQ(keys.size(), 30u);  // a new key shows up here, and in docs/formats.md's table
+  EXPECT_EQ(keys.size(), 31u);  // a new key shows up here, and in docs/formats.md's table
   for (const std::string& key : keys) {
     nlohmann::json without = json;
     const size_t dot = key.find('.');
@@ -99,7 +100,7 @@ TEST(TrialRecordTest, TheDocsAndThePlotScriptStateTheSchemaNumberOnce) {
   const std::string formats = testing::ReadSourceFile("docs/formats.md");
   const std::string heading = "## Trial records (schema " + std::to_string(TrialRecord::kSchemaVersion) + ")";
   EXPECT_NE(formats.find(heading), std::string::npos) << heading;
-  for (const char* stale : {"schema_version` 3", "record_schema_version` (3", "always 4", "always 3"}) {
+  for (const char* stale : {"schema_version` 3", "record_schema_version` (3", "always 5", "always 4", "always 3"}) {
     EXPECT_EQ(formats.find(stale), std::string::npos) << stale;
   }
   const std::string readme = testing::ReadSourceFile("README.md");

@@ -2,6 +2,7 @@
 # for the plugin loader's tests (tests/cli/hardening_test.cc loads them through the program).
 rummage_test_program(rummage_planners_tests
   policies_test.cc
+  one_target_test.cc
   episode_test.cc
   plugin_abi_test.cc)
 target_link_libraries(rummage_planners_tests PRIVATE rummage::planners rummage::bench_runner fmt::fmt)

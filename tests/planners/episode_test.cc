@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -290,6 +291,29 @@ TEST(EpisodeTest, APolicyThatThrowsEndsItsEpisodeNotTheProgram) {
   const Outcome b = RunScripted(odd, CupBehindCarton());
   EXPECT_EQ(b.result.status, EpisodeStatus::kPolicyFailure);
   EXPECT_NE(b.result.detail.find("not a std::exception"), std::string::npos);
+}
+
+// Probabilities that cannot be recorded (not one per container, or not in [0, 1]) fail the episode, naming the field,
+// before any observer sees them; good ones go through.
+TEST(EpisodeTest, ADecisionWithMalformedProbabilitiesFailsTheEpisodeByName) {
+  const auto run = [](Decision decision) {
+    ScriptedPolicy policy({std::move(decision)});
+    return RunScripted(policy, CupBehindCarton());
+  };
+  const Outcome two = run(Decision::Act(Action::Remove(0), {0.2, 0.3}));
+  EXPECT_EQ(two.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(two.result.detail.find("has 2 values in p_target for 1 containers"), std::string::npos) << two.result.detail;
+  EXPECT_EQ(std::count(two.transcript.begin(), two.transcript.end(), "decide remove 0"), 0);
+  const Outcome nan = run(Decision::Act(Action::Remove(0), {std::nan("")}));
+  EXPECT_EQ(nan.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(nan.result.detail.find("p_target[0] = nan, not a probability"), std::string::npos) << nan.result.detail;
+  Decision one = Decision::Act(Action::Remove(0), {0.5});
+  one.p_the_one = {1.5};
+  const Outcome bad_one = run(one);
+  EXPECT_EQ(bad_one.result.status, EpisodeStatus::kPolicyFailure);
+  EXPECT_NE(bad_one.result.detail.find("p_the_one[0] = 1.5"), std::string::npos) << bad_one.result.detail;
+  const Outcome good = run(Decision::Act(Action::Remove(0), {0.5}));
+  EXPECT_EQ(good.result.status, EpisodeStatus::kFound);
 }
 
 // A policy whose Reset throws fails its episode the same way.
