@@ -73,6 +73,38 @@ def test_a_python_exception_ends_its_trial_as_policy_failure_not_the_run(tmp_pat
     assert all(r["status"] == "found" for r in by_policy["sim-geom"])
 
 
+class OwnBelief(rummage.Policy):
+    """Beliefs of its own: P(target in c) 0.5 everywhere, P(the one target) all on the container it digs in (from
+    p alone it would be 0.1 everywhere); with bad=True one value too many."""
+    name = "own-belief"
+    params = [rummage.Param("bad", "bool", False, doc="give one probability too many")]
+
+    def __init__(self, bad):
+        self.bad = bad
+
+    def choose(self, ctx):
+        n = ctx.num_containers + (1 if self.bad else 0)
+        for c in range(ctx.num_containers):
+            if ctx.removable_objects(c):
+                return rummage.Decision.remove(ctx.removable_objects(c)[0], p_target=[0.5] * n,
+                                               p_the_one=[1.0 if i == c else 0.0 for i in range(n)])
+        return rummage.Decision.give_up("nothing")
+
+
+def test_a_policys_own_one_target_belief_is_recorded_and_a_malformed_one_fails_its_trial(tmp_path):
+    rummage.bench.run(SHELF, tmp_path / "good", policies=[OwnBelief], stop_after=2, progress=False)
+    for r in records(tmp_path / "good"):
+        assert r["status"] == "found"
+        assert r["calibration"]["p"] and all(p == 0.5 for p in r["calibration"]["p"])
+        p_one = r["calibration"]["p_one"]
+        assert all(sum(p_one[d:d + 10]) == 1.0 and max(p_one[d:d + 10]) == 1.0 for d in range(0, len(p_one), 10))
+    rummage.bench.run(SHELF, tmp_path / "bad", policies=[{"name": OwnBelief, "params": {"bad": True}}], stop_after=2,
+                      progress=False)
+    for r in records(tmp_path / "bad"):
+        assert r["status"] == "policy_failure"
+        assert "has 11 values in p_target for 10 containers" in r["status_detail"]
+
+
 def test_parameters_are_typed_and_ranged_like_cpp_ones(tmp_path):
     rummage.register_policy(Exploding)
     listed = {p["name"]: p for p in rummage.policies()}
