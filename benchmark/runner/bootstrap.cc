@@ -69,6 +69,13 @@ Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint6
   return Bootstrap(values, resamples, seed, level, [](std::vector<double>& resample) { return Median(resample); });
 }
 
+Interval BootstrapPercentile(const std::vector<double>& values, double q, int resamples, uint64_t seed, double level) {
+  return Bootstrap(values, resamples, seed, level, [q](std::vector<double>& resample) {
+    std::sort(resample.begin(), resample.end());
+    return SortedPercentile(resample, q);
+  });
+}
+
 Interval BootstrapMean(const std::vector<double>& values, int resamples, uint64_t seed, double level) {
   return Bootstrap(values, resamples, seed, level, [](std::vector<double>& resample) {
     double sum = 0.0;

@@ -20,6 +20,11 @@ double SortedPercentile(const std::vector<double>& sorted, double q);
 // values must not be empty.
 Interval BootstrapMedian(const std::vector<double>& values, int resamples, uint64_t seed, double level = 0.95);
 
+// The same for percentile q (0..100) of values, as SortedPercentile computes it (e.g. the 90th: "90 % of trials
+// within k").
+Interval BootstrapPercentile(const std::vector<double>& values, double q, int resamples, uint64_t seed,
+                             double level = 0.95);
+
 // The same for the mean of finite values (costs, robot seconds); values must not be empty.
 Interval BootstrapMean(const std::vector<double>& values, int resamples, uint64_t seed, double level = 0.95);
 

@@ -219,7 +219,7 @@ struct RowStats {
   const Entry* policy = nullptr;
   size_t trials = 0, found = 0;
   double median = 0, q25 = 0, q75 = 0, p90 = 0;
-  Interval median_ci;
+  Interval median_ci, p90_ci;
   double mean_containers = 0, mean_cost = 0, ms_per_decision = 0;
   Interval mean_cost_ci, mean_motion_ci;
   double mean_motion_s = 0;
@@ -265,6 +265,7 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
       row.calibration_one = Calibration(g.p_one, g.truth);
       const uint64_t mean_seed = kMeanBootstrapSeed + 3 * rows.size();
       row.mean_moved = MeanWithInterval(g.moved, mean_seed);
+      row.p90_ci = BootstrapPercentile(g.moved, 90, kResamples, kMeanBootstrapSeed + 500000 + rows.size());
       row.regret_to = oracle;
       if (oracle != nullptr) {
         const Group& o = r.groups.at({target.name, oracle->label});
@@ -369,6 +370,7 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
                         {"q25", Finite(row.q25)},
                         {"q75", Finite(row.q75)},
                         {"p90", Finite(row.p90)},
+                        {"p90_ci95", {Finite(row.p90_ci.low), Finite(row.p90_ci.high)}},
                         {"mean_containers_visited", row.mean_containers},
                         {"mean_cost", row.mean_cost},
                         {"mean_cost_ci95", {row.mean_cost_ci.low, row.mean_cost_ci.high}},
@@ -465,8 +467,8 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                            const std::vector<PairStats>& pairs) {
   std::string table =
       "| target | policy | trials | found | mean | 95% CI | regret to oracle | 95% CI | median | 95% CI | IQR | 90th pct "
-      "| containers visited | ms / decision |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| 95% CI | containers visited | ms / decision |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string calibration =
       "| target | policy | pairs | ECE, P(target in c) | Brier | ECE, P(the one target is in c) | Brier |\n"
       "|---|---|---:|---:|---:|---:|---:|\n";
@@ -475,12 +477,13 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
       "removal success | objects left by the arm | object success | refusals by kind |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const RowStats& row : rows) {
-    table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {} | {} | {} | {} | {}–{} | {}–{} | {} | {:.2f} | {:.2f} |\n",
+    table += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {} | {} | {} | {} | {}–{} | {}–{} | {} | {}–{} | {:.2f} | {:.2f} |\n",
                          row.target->name, row.target->label, row.policy->label, row.trials,
                          100.0 * static_cast<double>(row.found) / static_cast<double>(row.trials),
                          ShowMean(row.mean_moved), ShowInterval(row.mean_moved), ShowMean(row.regret, true),
                          ShowInterval(row.regret, true), Show(row.median), Show(row.median_ci.low),
-                         Show(row.median_ci.high), Show(row.q25), Show(row.q75), Show(row.p90), row.mean_containers,
+                         Show(row.median_ci.high), Show(row.q25), Show(row.q75), Show(row.p90), Show(row.p90_ci.low),
+                         Show(row.p90_ci.high), row.mean_containers,
                          row.ms_per_decision);
     if (row.calibration.pairs > 0) {
       calibration += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", row.target->name,
@@ -551,7 +554,7 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
   report += fmt::format("\nMean: items moved per trial; a trial that never found the target makes it \"never\". "
                         "Regret to oracle: the policy's items moved minus the oracle's on the same domains (those "
                         "where the oracle found the target), mean over domains; \"–\" where the suite runs no "
-                        "oracle. 95% CI: percentile bootstrap over the trials (mean, median) or the domains (regret), "
+                        "oracle. 95% CI: percentile bootstrap over the trials (mean, median, 90th percentile) or the domains (regret), "
                         "{} resamples.\n",
                         kResamples);
   if (!r.cost_is_items) {

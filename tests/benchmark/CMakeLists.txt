@@ -8,6 +8,7 @@ rummage_test_program(rummage_benchmark_tests
   suite_options_test.cc
   bench_runner_test.cc
   bootstrap_test.cc
+  tier_suite_test.cc
   calibration_test.cc
   paper_suite_test.cc
   cups_cans_demo_test.cc

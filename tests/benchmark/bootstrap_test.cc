@@ -30,6 +30,26 @@ TEST(BootstrapTest, MedianIntervalCoversTheTrueMedianAtItsLevel) {
   EXPECT_LT(coverage, 0.99);
 }
 
+// The 90th percentile's interval: an exponential's, ln 10, inside it at about its level (400 values, so the tail
+// is sampled well enough for the percentile bootstrap).
+TEST(BootstrapTest, PercentileIntervalCoversTheTruePercentileAtItsLevel) {
+  Rng rng(3);
+  int covered = 0;
+  constexpr int kRepeats = 300;
+  for (int r = 0; r < kRepeats; ++r) {
+    std::vector<double> values(401);
+    for (double& v : values) v = -std::log(rng.UniformPositive());
+    const Interval ci = BootstrapPercentile(values, 90, 400, static_cast<uint64_t>(r));
+    EXPECT_LE(ci.low, ci.high);
+    covered += ci.low <= std::log(10.0) && std::log(10.0) <= ci.high;
+  }
+  const double coverage = static_cast<double>(covered) / kRepeats;
+  EXPECT_GT(coverage, 0.89);
+  EXPECT_LT(coverage, 0.99);
+  // Past the trials that were found, the percentile is never.
+  EXPECT_EQ(BootstrapPercentile({1, kNever, kNever, kNever}, 90, 50, 1).low, kNever);
+}
+
 // The cost columns' interval: the true mean of an exponential (1) inside it at about its level.
 TEST(BootstrapTest, MeanIntervalCoversTheTrueMeanAtItsLevel) {
   Rng rng(2);
