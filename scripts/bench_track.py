@@ -48,6 +48,7 @@ TRACKED = [
     "BM_ArmPlanPath",                # one OMPL arm path
     "BM_VideoFrameBare/640",         # an encoded video frame
     "BM_VideoFrameRecorded/640",     # a recorded episode frame with its belief panel
+    "BM_PolicyDecision/lookahead",   # the lookahead policy's first decision at its defaults
 ]
 CHAIN, REFERENCE = "BM_PosteriorChain/1000", "BM_ReferenceScalarMath"
 FAST = [REFERENCE, CHAIN]

@@ -32,12 +32,12 @@ cmake --build --preset asan -j "$(nproc)"
 stage "building with the sanitizers"
 source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
-# plugin build and Python module, the packing brute-force property test, the real Slurm cluster, and the one-pass =
-# two-pass and reused = new world comparisons, which the default build covers and which take minutes under the
-# sanitizers: the
-# property test alone ran into ctest's 300 s limit on a fresh machine), and the test that runs every OMPL planner
-# (one of OMPL 1.5.2's planners leaks 2000 small allocations inside libompl; RRTConnect, which Rummage uses, is
-# leak-checked by the other planner tests).
+# plugin build and Python module, the packing brute-force property test, the real Slurm cluster, the one-pass =
+# two-pass and reused = new world comparisons, the sparse tier's 2000 trials and the arm's every-failure-kind test
+# (256 s of a 300 s limit under ASan), which the default build covers and which take minutes under the sanitizers:
+# the property test alone ran into ctest's 300 s limit on a fresh machine), and the test that runs every OMPL
+# planner (one of OMPL 1.5.2's planners leaks 2000 small allocations inside libompl; RRTConnect, which Rummage uses,
+# is leak-checked by the other planner tests).
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 # Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render), or
 # builds MuJoCo worlds, which make their renderers (the arm's tests).
@@ -47,8 +47,10 @@ python_tests='^python\.'
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering|$python_tests"
 # llvmpipe's JIT-compiled shaders allocate from code LeakSanitizer cannot name (no module to suppress), so the
 # rendering tests run with every AddressSanitizer check but leak detection; so do the Python tests, because CPython
-# keeps its own objects alive at exit by design, in every stack below the interpreter's frames.
-ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --preset asan -j "$(nproc)" -R "$rendering|$python_tests" -E "$excluded"
+# keeps its own objects alive at exit by design, in every stack below the interpreter's frames. They run after the
+# rendering tests, not beside them: they use both cores themselves (threads, child processes).
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --preset asan -j "$(nproc)" -R "$rendering" -E "$excluded"
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --preset asan -j "$(nproc)" -R "$python_tests" -E "$excluded"
 stage "the tests under the sanitizers"
 bash scripts/fuzz.sh 20 build/asan
 stage "fuzzing"

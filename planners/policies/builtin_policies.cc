@@ -4,7 +4,7 @@ namespace rummage {
 
 void RegisterBuiltinPolicies(PolicyRegistry& registry) {
   for (PolicyInfo info : {SystematicPolicyInfo(), SimPolicyInfo(), SimGeomPolicyInfo(), ExpectedCostPolicyInfo(),
-                          InformationGainPolicyInfo(), OraclePolicyInfo()}) {
+                          InformationGainPolicyInfo(), OraclePolicyInfo(), LookaheadPolicyInfo()}) {
     registry.Register(std::move(info));
   }
 }

@@ -11,5 +11,6 @@ PolicyInfo SimGeomPolicyInfo();
 PolicyInfo ExpectedCostPolicyInfo();
 PolicyInfo InformationGainPolicyInfo();
 PolicyInfo OraclePolicyInfo();
+PolicyInfo LookaheadPolicyInfo();
 
 }  // namespace rummage

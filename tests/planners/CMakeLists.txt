@@ -3,6 +3,7 @@
 rummage_test_program(rummage_planners_tests
   policies_test.cc
   one_target_test.cc
+  lookahead_test.cc
   episode_test.cc
   plugin_abi_test.cc)
 target_link_libraries(rummage_planners_tests PRIVATE rummage::planners rummage::bench_runner fmt::fmt)
