@@ -47,6 +47,17 @@ Field Real(const char* key, Get get, double scale) {
   return {key, [get, scale](const TrialRecord& r) { return nlohmann::json(Round(get(r), scale)); },
           [get](const JsonField& v, TrialRecord& r) { get(r) = v.AsFiniteDouble(); }};
 }
+// A list of probabilities, written to 4 decimals.
+template <typename Get>
+Field Probabilities(const char* key, Get get) {
+  return {key,
+          [get](const TrialRecord& r) {
+            std::vector<double> p;
+            for (double v : get(r)) p.push_back(Round(v, 1e4));
+            return nlohmann::json(p);
+          },
+          [get](const JsonField& v, TrialRecord& r) { get(r) = v.AsFiniteDoubles(0); }};
+}
 template <typename Get>
 Field CountsByName(const char* key, Get get) {
   return {key, [get](const TrialRecord& r) { return nlohmann::json(get(r)); },
@@ -116,20 +127,8 @@ const std::vector<Field>& Fields() {
                      r.removed_types.push_back(v[i]["type"].AsString());
                    }
                  }});
-    f.push_back({"calibration.p",
-                 [](const TrialRecord& r) {
-                   std::vector<double> p;
-                   for (double v : r.calibration_p) p.push_back(Round(v, 1e4));
-                   return nlohmann::json(p);
-                 },
-                 [](const JsonField& v, TrialRecord& r) { r.calibration_p = v.AsFiniteDoubles(0); }});
-    f.push_back({"calibration.p_one",
-                 [](const TrialRecord& r) {
-                   std::vector<double> p;
-                   for (double v : r.calibration_p_one) p.push_back(Round(v, 1e4));
-                   return nlohmann::json(p);
-                 },
-                 [](const JsonField& v, TrialRecord& r) { r.calibration_p_one = v.AsFiniteDoubles(0); }});
+    f.push_back(Probabilities("calibration.p", [](auto& r) -> auto& { return r.calibration_p; }));
+    f.push_back(Probabilities("calibration.p_one", [](auto& r) -> auto& { return r.calibration_p_one; }));
     f.push_back({"calibration.in", [](const TrialRecord& r) { return nlohmann::json(r.calibration_in); },
                  [](const JsonField& v, TrialRecord& r) {
                    v.ExpectArray();

@@ -25,7 +25,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <optional>
 
 #include "planners/policies/builtin_policies.h"
 #include "planners/policies/particle_world.h"
