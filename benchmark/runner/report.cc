@@ -242,13 +242,13 @@ struct RowStats {
 std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
   std::vector<RowStats> rows;
   for (const Entry& target : r.targets) {
+    const Entry* oracle = OracleOf(r);  // regret is measured against it where it ran this target
+    if (oracle != nullptr && !r.groups.count({target.name, oracle->label})) oracle = nullptr;
     for (const Entry& policy : r.policies) {
       const auto it = r.groups.find({target.name, policy.label});
       if (it == r.groups.end()) continue;
       Group& g = it->second;
       std::sort(g.moved.begin(), g.moved.end());
-      const Entry* oracle = OracleOf(r);
-      if (oracle != nullptr && !r.groups.count({target.name, oracle->label})) oracle = nullptr;
       RowStats row;
       row.target = &target;
       row.policy = &policy;

@@ -84,6 +84,8 @@ class LookaheadPolicy final : public SamplingPolicy {
     // sampled worlds, which is what separates them with few particles); below the first level, UCB1 shares one
     // tree per first removal across particles.
     std::vector<Edge> first(roots.size());
+    std::vector<int> root_containers;  // first removals are of seen objects: the belief knows their containers
+    for (int id : roots) root_containers.push_back(context.belief.Find(id)->container);
     for (int s = 0; s < settings_.simulations; ++s) {
       if (s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
                        context.planning_budget_s) {
@@ -92,7 +94,7 @@ class LookaheadPolicy final : public SamplingPolicy {
       const std::vector<ParticleContainer> particle = DrawParticle(context);
       for (size_t r = 0; r < roots.size(); ++r) {
         std::vector<ParticleContainer> world = particle;
-        Simulate(context, world, roots[r], first[r], cost_scale);
+        Simulate(context, world, roots[r], root_containers[r], first[r], cost_scale);
       }
     }
     std::vector<double> score;
@@ -192,22 +194,21 @@ class LookaheadPolicy final : public SamplingPolicy {
   }
 
   // One particle from one first removal (`root`, a real id) down the tree below it and on to the rollout.
-  void Simulate(SearchContext& context, std::vector<ParticleContainer>& particle, int root, Edge& first,
-                double cost_scale) {
+  void Simulate(SearchContext& context, std::vector<ParticleContainer>& particle, int root, int root_container,
+                Edge& first, double cost_scale) {
     std::vector<Edge*> path{&first};
     std::vector<double> step_cost;  // discounted cost of each step on the path
     int last_container = -1;
     bool found = false;
     double discount = 1;
     // The first removal: refused in a particle where a hidden object blocks it, which costs nothing and is not found.
-    for (size_t c = 0; c < particle.size() && last_container < 0; ++c) {
-      for (int i : particle[c].Removable()) {
-        if (particle[c].objects()[static_cast<size_t>(i)].id != root) continue;
-        step_cost.push_back(particle[c].objects()[static_cast<size_t>(i)].cost);
-        found = particle[c].Remove(i, context.target_type);
-        last_container = static_cast<int>(c);
-        break;
-      }
+    ParticleContainer& home = particle[static_cast<size_t>(root_container)];
+    for (int i : home.Removable()) {
+      if (home.objects()[static_cast<size_t>(i)].id != root) continue;
+      step_cost.push_back(home.objects()[static_cast<size_t>(i)].cost);
+      found = home.Remove(i, context.target_type);
+      last_container = root_container;
+      break;
     }
     if (last_container < 0) step_cost.push_back(0.0);
     discount *= settings_.discount;
