@@ -14,18 +14,27 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-TEST(BootstrapTest, MedianIntervalCoversTheTrueMedianAtItsLevel) {
-  Rng rng(1);
+// The share of `repeats` samples of `size` exponential(1) values whose interval (of `interval(values, seed)`)
+// holds `truth`; every interval must have low <= high.
+template <typename IntervalOf>
+double Coverage(uint64_t rng_seed, int repeats, size_t size, double truth, IntervalOf interval) {
+  Rng rng(rng_seed);
   int covered = 0;
-  constexpr int kRepeats = 400;
-  for (int r = 0; r < kRepeats; ++r) {
-    std::vector<double> values(101);
-    for (double& v : values) v = -std::log(rng.UniformPositive());  // exponential: median ln 2
-    const Interval ci = BootstrapMedian(values, 500, static_cast<uint64_t>(r));
+  for (int r = 0; r < repeats; ++r) {
+    std::vector<double> values(size);
+    for (double& v : values) v = -std::log(rng.UniformPositive());
+    const Interval ci = interval(values, static_cast<uint64_t>(r));
     EXPECT_LE(ci.low, ci.high);
-    covered += ci.low <= std::log(2.0) && std::log(2.0) <= ci.high;
+    covered += ci.low <= truth && truth <= ci.high;
   }
-  const double coverage = static_cast<double>(covered) / kRepeats;
+  return static_cast<double>(covered) / repeats;
+}
+
+TEST(BootstrapTest, MedianIntervalCoversTheTrueMedianAtItsLevel) {
+  // Exponential: median ln 2.
+  const double coverage = Coverage(1, 400, 101, std::log(2.0), [](const std::vector<double>& v, uint64_t seed) {
+    return BootstrapMedian(v, 500, seed);
+  });
   EXPECT_GT(coverage, 0.90);
   EXPECT_LT(coverage, 0.99);
 }
@@ -33,17 +42,9 @@ TEST(BootstrapTest, MedianIntervalCoversTheTrueMedianAtItsLevel) {
 // The 90th percentile's interval: an exponential's, ln 10, inside it at about its level (400 values, so the tail
 // is sampled well enough for the percentile bootstrap).
 TEST(BootstrapTest, PercentileIntervalCoversTheTruePercentileAtItsLevel) {
-  Rng rng(3);
-  int covered = 0;
-  constexpr int kRepeats = 300;
-  for (int r = 0; r < kRepeats; ++r) {
-    std::vector<double> values(401);
-    for (double& v : values) v = -std::log(rng.UniformPositive());
-    const Interval ci = BootstrapPercentile(values, 90, 400, static_cast<uint64_t>(r));
-    EXPECT_LE(ci.low, ci.high);
-    covered += ci.low <= std::log(10.0) && std::log(10.0) <= ci.high;
-  }
-  const double coverage = static_cast<double>(covered) / kRepeats;
+  const double coverage = Coverage(3, 300, 401, std::log(10.0), [](const std::vector<double>& v, uint64_t seed) {
+    return BootstrapPercentile(v, 90, 400, seed);
+  });
   EXPECT_GT(coverage, 0.89);
   EXPECT_LT(coverage, 0.99);
   // Past the trials that were found, the percentile is never.
@@ -52,17 +53,9 @@ TEST(BootstrapTest, PercentileIntervalCoversTheTruePercentileAtItsLevel) {
 
 // The cost columns' interval: the true mean of an exponential (1) inside it at about its level.
 TEST(BootstrapTest, MeanIntervalCoversTheTrueMeanAtItsLevel) {
-  Rng rng(2);
-  int covered = 0;
-  constexpr int kRepeats = 400;
-  for (int r = 0; r < kRepeats; ++r) {
-    std::vector<double> values(101);
-    for (double& v : values) v = -std::log(rng.UniformPositive());
-    const Interval ci = BootstrapMean(values, 500, static_cast<uint64_t>(r));
-    EXPECT_LE(ci.low, ci.high);
-    covered += ci.low <= 1.0 && 1.0 <= ci.high;
-  }
-  const double coverage = static_cast<double>(covered) / kRepeats;
+  const double coverage = Coverage(2, 400, 101, 1.0, [](const std::vector<double>& v, uint64_t seed) {
+    return BootstrapMean(v, 500, seed);
+  });
   EXPECT_GT(coverage, 0.90);
   EXPECT_LT(coverage, 0.99);
   EXPECT_EQ(BootstrapMean({2, 2, 2}, 50, 1).low, 2.0);
