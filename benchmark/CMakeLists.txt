@@ -22,6 +22,7 @@ add_custom_target(rummage_git_revision
 rummage_library(bench_runner
   runner/suite.cc
   runner/trial.cc
+  runner/prior_learning.cc
   runner/trial_env.cc
   runner/vector_env.cc
   runner/trial_record.cc
@@ -34,6 +35,7 @@ rummage_library(bench_runner
   runner/suite_runner.cc
   runner/report.cc
   runner/calibration.cc
+  runner/learning_curve.cc
   runner/results_comparison.cc
   runner/bootstrap.cc
   runner/belief_audit.cc

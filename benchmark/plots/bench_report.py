@@ -36,7 +36,7 @@ FOOTPRINT_POLICIES = ("systematic", "sim", "sim-geom")
 LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
 # The trial record this script reads (benchmark/runner/trial_record.h, docs/formats.md "Trial records") and the
 # fields it uses; a record of another schema is an error, not a guess.
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = 6
 RECORD_FIELDS = ("trial", "policy", "policy_label", "target", "domain", "found", "items_moved", "removals",
                  "calibration")
 
@@ -409,6 +409,39 @@ def plot_reliability(summaries, policies, colours, out_dir, stem="reliability", 
 # ----------------------------------------------------------------------------------------------- main
 
 
+def plot_learning(out_dir):
+    """learning_curve.png from the report's learning_curve.json (a learning suite's only): items moved against
+    the domains searched, one panel per target, each policy's mean over sequences with their range as a band."""
+    path = os.path.join(out_dir, "learning_curve.json")
+    if not os.path.exists(path):
+        return
+    try:
+        with open(path, encoding="utf-8") as f:
+            learning = json.load(f)
+        curves = learning["curves"]
+        bin_width = int(learning["bin"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise ReportError(f"{path}: not a learning curve ({e})") from e
+    targets = sorted({t for per_target in curves.values() for t in per_target})
+    fig, axes = plt.subplots(1, max(1, len(targets)), figsize=(5.0 * max(1, len(targets)), 3.6), squeeze=False)
+    for ax, target in zip(axes[0], targets):
+        for label, per_target in curves.items():
+            points = per_target.get(target, [])
+            if not points:
+                continue
+            x = [pt["from"] + bin_width / 2.0 for pt in points]
+            colour = f"C{list(curves).index(label) % 10}"  # several may share a registry name: one colour each
+            ax.plot(x, [pt["mean"] for pt in points], label=label, color=colour)
+            ax.fill_between(x, [pt["low"] for pt in points], [pt["high"] for pt in points], color=colour, alpha=0.15,
+                            linewidth=0)
+        ax.set_title(f"target: {target}")
+        ax.set_xlabel("domains searched in the sequence")
+        ax.set_ylabel("items moved (mean over sequences)")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    save_figure(fig, out_dir, "learning_curve", tight=True)
+
+
 def main(argv):
     if len(argv) != 4:
         raise ReportError("usage: bench_report.py TRIALS_JSONL CONTEXT_JSON OUT_DIR")
@@ -439,6 +472,7 @@ def main(argv):
         plot_reliability(summaries, policies, colours, out_dir, stem, what)
         calibration[key] = summaries
     save_json(out_dir, "calibration.json", calibration)
+    plot_learning(out_dir)
     return 0
 
 

@@ -15,6 +15,7 @@
 #include "benchmark/plots/python_plot.h"
 #include "benchmark/runner/bootstrap.h"
 #include "benchmark/runner/calibration.h"
+#include "benchmark/runner/learning_curve.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/task_id.h"
@@ -97,6 +98,7 @@ struct LoadedResults {
   size_t trials = 0;
   bool moving_robot = false;  // a world whose robot moves (pr2-arm): the report adds its motion table
   bool cost_is_items = true;  // every trial cost what it moved (unit costs): no cost columns
+  int sequences = 0, domains_per_sequence = 0;  // a learning suite's (context "learning"), else 0
 };
 
 LoadedResults LoadResults(const std::string& dir) {
@@ -112,6 +114,11 @@ LoadedResults LoadResults(const std::string& dir) {
     if (context_root.Has(key)) *field = context_root[key].AsString();
   }
   const size_t trials_total = static_cast<size_t>(context_root["trials_total"].AsNonNegativeInt());
+  if (context_root.Has("learning")) {
+    r.sequences = context_root["learning"]["sequences"].AsNonNegativeInt32();
+    r.domains_per_sequence = context_root["learning"]["domains_per_sequence"].AsNonNegativeInt32();
+    if (r.sequences < 1 || r.domains_per_sequence < 1) context_root["learning"].Fail("expected at least 1 of each");
+  }
   const auto entries = [](const JsonField& list, const char* name_key) {
     list.ExpectArray();
     std::vector<Entry> out;
@@ -427,6 +434,44 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
           {"cost_is_items", r.cost_is_items}, {"rows", rows_json}, {"comparisons", comparisons}};
 }
 
+// The learning curve of a learning suite, or null.
+nlohmann::json Learning(const LoadedResults& r) {
+  if (r.sequences == 0) return nullptr;
+  LearningCurveInput in;
+  in.sequences = r.sequences;
+  in.domains_per_sequence = r.domains_per_sequence;
+  for (const Entry& p : r.policies) in.policies.push_back(p.label);
+  for (const Entry& t : r.targets) in.targets.push_back(t.label);
+  for (const auto& [key, group] : r.groups) {
+    const auto target = std::find_if(r.targets.begin(), r.targets.end(), [&](const Entry& t) { return t.name == key.first; });
+    std::map<int, double>& moved = in.moved[{target->label, key.second}];
+    for (const auto& [domain, items] : group.moved_by_domain) {
+      if (std::isfinite(items)) moved[domain] = items;
+    }
+  }
+  return LearningCurve(in);
+}
+
+std::string LearningMarkdown(const nlohmann::json& learning) {
+  if (learning.is_null()) return "";
+  const int window = learning["window"].get<int>();
+  std::string out = fmt::format(
+      "\n## Learning along the sequences\n\n{} sequences of {} domains; mean items moved (both targets) over the "
+      "first and the last {} domains of every sequence, the range of the sequences' last-{} means beside it. The "
+      "curve is learning_curve.png (data: learning_curve.json).\n\n| policy | first {} | last {} | last {}, by "
+      "sequence |\n|---|---:|---:|---|\n",
+      learning["sequences"].get<int>(), learning["domains_per_sequence"].get<int>(), window, window, window, window,
+      window);
+  const auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("-") : fmt::format("{:.2f}", v.get<double>()); };
+  for (const nlohmann::json& row : learning["policies"]) {
+    std::string by;
+    for (const nlohmann::json& m : row["last_sequences"]) by += (by.empty() ? "" : ", ") + fmt::format("{:.2f}", m.get<double>());
+    out += fmt::format("| {} | {} | {} | {} |\n", row["label"].get<std::string>(), show(row["first_mean"]),
+                       show(row["last_mean"]), by);
+  }
+  return out;
+}
+
 // Why a suite tagged paper-fig4 does not measure the paper's Fig. 4a setting (the shelf world, 10 containers, unit
 // costs, Systematic searching for the cup), or "" when it does: a copied suite keeps the tag, and the paper's
 // numbers must not appear beside a different experiment's.
@@ -607,8 +652,13 @@ nlohmann::json WriteReport(const ReportOptions& options) {
   uint64_t bootstrap_seed = kBootstrapSeed;
   const std::vector<RowStats> rows = Aggregate(results, &bootstrap_seed);
   const std::vector<PairStats> pairs = Compare(results, &bootstrap_seed);
-  const nlohmann::json summary = SummaryJson(results, rows, pairs);
-  std::string report = ReportMarkdown(results, rows, pairs);
+  nlohmann::json summary = SummaryJson(results, rows, pairs);
+  const nlohmann::json learning = Learning(results);
+  std::string report = ReportMarkdown(results, rows, pairs) + LearningMarkdown(learning);
+  if (!learning.is_null()) {
+    summary["learning"] = learning;
+    WriteFileAtomically(options.dir + "/learning_curve.json", learning.dump(1) + "\n");
+  }
   WriteFileAtomically(options.dir + "/summary.json", summary.dump(2) + "\n");
   if (options.plots) {
     report += "\n";
@@ -617,6 +667,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     }
     report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png) ![reliability, the one "
               "target](reliability_one.png)\n";
+    if (!learning.is_null()) report += "\n![learning curve](learning_curve.png)\n";
     RunPythonScript("bench_report.py", kBenchReportPlotScript, {results.trials_path, results.context_path, options.dir});
   }
   WriteFileAtomically(options.dir + "/report.md", report);

@@ -1,5 +1,7 @@
 #include "benchmark/runner/shards.h"
 
+#include <fmt/format.h>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -78,10 +80,29 @@ bool Running(const std::string& trials_path) {
   return locked;
 }
 
-size_t ShardSize(const ShardSpec& shard, size_t trials_total, size_t policies) {
+size_t ShardSize(const ShardSpec& shard, size_t trials_total, const ShardUnits& units) {
   size_t n = 0;
-  for (size_t t = 0; t < trials_total; ++t) n += shard.Holds(t, policies) ? 1 : 0;
+  for (size_t t = 0; t < trials_total; ++t) n += shard.Holds(t, units) ? 1 : 0;
   return n;
+}
+
+// Every (sequence, policy) of a learning suite ran in order, each trial's prior fitted to what the trials before it
+// had: its prior_containers are its predecessor's plus the containers that one taught (a fixed prior's stay
+// the same), so a sequence that was cut, reordered or run with another split shows here.
+void CheckSequencesWhole(const std::string& dir, const ShardUnits& units,
+                         const std::map<size_t, std::pair<int, size_t>>& learnt) {
+  std::map<std::pair<size_t, size_t>, std::pair<size_t, size_t>> last;  // (sequence, policy) -> (trial, expected)
+  for (const auto& [trial, counts] : learnt) {
+    const std::pair<size_t, size_t> chain{units.Of(trial), trial % units.policies};
+    const auto it = last.find(chain);
+    if (it != last.end() && static_cast<size_t>(counts.first) != it->second.second) {
+      throw InputError(dir, "", fmt::format("learning sequence {} of policy {} is not whole: trial {} searched with a "
+                                            "prior fitted to {} containers, but the trials before it (to trial {}) "
+                                            "left {}", chain.first, chain.second, trial, counts.first,
+                                            it->second.first, it->second.second));
+    }
+    last[chain] = {trial, static_cast<size_t>(counts.first) + counts.second};
+  }
 }
 
 }  // namespace
@@ -100,8 +121,25 @@ ShardSpec ShardSpec::Parse(const std::string& text, const std::string& source) {
   return spec;
 }
 
-bool ShardSpec::Holds(size_t trial, size_t policies) const {
-  return (trial / policies) % static_cast<size_t>(count) == static_cast<size_t>(index);
+size_t ShardUnits::Of(size_t trial) const {
+  const size_t group = trial / policies;
+  return domains_per_sequence == 0 ? group : group / targets / domains_per_sequence;
+}
+
+ShardUnits ShardUnits::FromContext(const nlohmann::json& context, const std::string& path) {
+  const JsonField root(context, path);
+  ShardUnits units;
+  units.policies = std::max<size_t>(root["suite"]["policies"].Size(), 1);
+  units.targets = std::max<size_t>(root["suite"]["targets"].Size(), 1);
+  if (root.Has("learning")) {
+    units.domains_per_sequence = static_cast<size_t>(root["learning"]["domains_per_sequence"].AsNonNegativeInt());
+    if (units.domains_per_sequence == 0) root["learning"]["domains_per_sequence"].Fail("expected at least 1");
+  }
+  return units;
+}
+
+bool ShardSpec::Holds(size_t trial, const ShardUnits& units) const {
+  return units.Of(trial) % static_cast<size_t>(count) == static_cast<size_t>(index);
 }
 
 std::string ShardSpec::Dir(const std::string& dir) const {
@@ -137,8 +175,7 @@ std::vector<ShardProgress> ShardStatus(const std::string& dir) {
     const nlohmann::json context = ReadJsonFile(context_path);
     const JsonField root(context, context_path);
     const size_t total = static_cast<size_t>(root["trials_total"].AsNonNegativeInt());
-    const size_t policies = root["suite"]["policies"].Size();
-    p.total = ShardSize(ShardSpec{s.index, count}, total, std::max<size_t>(policies, 1));
+    p.total = ShardSize(ShardSpec{s.index, count}, total, ShardUnits::FromContext(context, context_path));
     const std::string trials_path = ResultsStore::TrialsPath(s.path);
     p.done = ReadTrialRecords(trials_path, total).records.size();
     p.state = Running(trials_path) ? ShardProgress::State::kRunning
@@ -167,8 +204,10 @@ MergeSummary MergeShards(const std::string& dir) {
 
   nlohmann::json context;
   std::string hash;
-  size_t total = 0, policies = 1;
+  size_t total = 0;
+  ShardUnits units;
   std::map<size_t, nlohmann::json> records;  // trial -> record, in trial order
+  std::map<size_t, std::pair<int, size_t>> learnt;  // trial -> (prior_containers, known containers)
   for (int k = 0; k < count; ++k) {
     const ShardDir& s = *by_index[static_cast<size_t>(k)];
     const std::string context_path = ResultsStore::ContextPath(s.path);
@@ -178,7 +217,7 @@ MergeSummary MergeShards(const std::string& dir) {
       context = shard_context;
       hash = root["suite_hash"].AsString();
       total = static_cast<size_t>(root["trials_total"].AsNonNegativeInt());
-      policies = std::max<size_t>(root["suite"]["policies"].Size(), 1);
+      units = ShardUnits::FromContext(shard_context, context_path);
     } else if (root["suite_hash"].AsString() != hash) {
       throw InputError(context_path, "suite_hash",
                        "shard " + std::to_string(k) + " ran another suite (" + root["suite_hash"].AsString() +
@@ -190,13 +229,14 @@ MergeSummary MergeShards(const std::string& dir) {
     for (size_t i = 0; i < file.records.size(); ++i) {
       const TrialRecord& r = file.records[i];
       const std::string where = "line " + std::to_string(file.lines[i]) + ".trial";
-      if (!spec.Holds(r.trial, policies)) {
+      if (!spec.Holds(r.trial, units)) {
         throw InputError(trials_path, where, "trial " + std::to_string(r.trial) + " does not belong to shard " +
                                                  std::to_string(k) + " of " + std::to_string(count));
       }
       if (!records.emplace(r.trial, r.ToJson()).second) {
         throw InputError(trials_path, where, "trial " + std::to_string(r.trial) + " is recorded twice");
       }
+      learnt[r.trial] = {r.prior_containers, r.learnt_containers.size()};
     }
   }
   if (records.size() != total) {
@@ -205,12 +245,13 @@ MergeSummary MergeShards(const std::string& dir) {
     for (size_t t = 0; t < total && shown < 5; ++t) {
       if (!records.count(t)) {
         first += (shown++ ? ", " : "") + std::to_string(t) + " (shard " +
-                 std::to_string((t / policies) % static_cast<size_t>(count)) + ")";
+                 std::to_string(units.Of(t) % static_cast<size_t>(count)) + ")";
       }
     }
     throw InputError(dir, "", std::to_string(total - records.size()) + " of " + std::to_string(total) +
                                   " trials have not run yet, e.g. " + first + "; resume those shards first");
   }
+  if (units.domains_per_sequence > 0) CheckSequencesWhole(dir, units, learnt);
   // The merged directory reads as one run's: the shards' context without the shard, then every record in order.
   context.erase("shard");
   context["merged_shards"] = count;

@@ -1,14 +1,25 @@
 // A suite split into N shards that run anywhere (e.g. the tasks of a Slurm job array) and are merged into one
 // result. Shards are whole (domain, target) groups, dealt round-robin, so a group's hidden-target redraw search
-// is done once, and every shard gets early and late domains alike. Shard K of N writes its own results directory,
+// is done once, and every shard gets early and late domains alike; in a suite whose prior learns online they are
+// whole learning sequences instead (benchmark/runner/prior_learning.h), so that no sequence is cut. Shard K of N writes its own results directory,
 // DIR/shard-K-of-N (context.json and trials.jsonl, resumed like a whole run): shards never share a file.
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace rummage {
+
+// What shards deal out: a trial's unit is its (domain, target) group, or its learning sequence.
+struct ShardUnits {
+  size_t policies = 1, targets = 1;
+  size_t domains_per_sequence = 0;  // 0: not a learning suite
+  size_t Of(size_t trial) const;
+  // From a run's context.json ("suite", and "learning" for a learning suite); throws InputError.
+  static ShardUnits FromContext(const nlohmann::json& context, const std::string& path);
+};
 
 struct ShardSpec {
   static constexpr int kMaxShards = 10000;
@@ -16,7 +27,8 @@ struct ShardSpec {
   // "K/N" with 0 <= K < N <= kMaxShards. Throws InputError(source, "", ...).
   static ShardSpec Parse(const std::string& text, const std::string& source);
   // Whether trial `trial` (suite order, domain-major) of a suite with `policies` policies belongs to this shard.
-  bool Holds(size_t trial, size_t policies) const;
+  bool Holds(size_t trial, size_t policies) const { return Holds(trial, ShardUnits{policies, 1, 0}); }
+  bool Holds(size_t trial, const ShardUnits& units) const;
   // Where this shard's results go inside the run's directory.
   std::string Dir(const std::string& dir) const;
 };
@@ -40,7 +52,8 @@ struct MergeSummary {
   size_t trials = 0;
 };
 // Checks that DIR has every shard of one N, all of the same suite (suite_hash), that every record is in the shard
-// that should hold it and that no trial is missing or recorded twice; then writes DIR/context.json and
+// that should hold it and that no trial is missing or recorded twice, and, in a learning suite, that every learning
+// sequence ran whole and in order (each trial's prior was fitted to the containers its predecessors left known); then writes DIR/context.json and
 // DIR/trials.jsonl (records in trial order), which bench report reads as a single run's. Throws InputError naming
 // the missing shards, the shard and line of a bad record, or the missing trials; writes nothing then.
 MergeSummary MergeShards(const std::string& dir);

@@ -54,6 +54,30 @@ const OptionList<Suite>& Suite::GeneratorFields() {
   return list;
 }
 
+bool Suite::Learns() const {
+  for (const SuitePolicy& p : policies) {
+    if (p.learning == PriorLearning::kOnline) return true;
+  }
+  return false;
+}
+
+namespace {
+
+int ReadCount(const JsonField& field, int low, int high) {
+  const int value = field.AsNonNegativeInt32();
+  if (value < low || value > high) field.Fail(fmt::format("expected an integer in [{}, {}], not {}", low, high, value));
+  return value;
+}
+
+PriorLearning ReadLearningMode(const JsonField& field) {
+  const std::string mode = field.AsString();
+  if (mode == "fixed") return PriorLearning::kFixed;
+  if (mode == "online") return PriorLearning::kOnline;
+  field.Fail("unknown prior learning '" + mode + "' (known: fixed, online)");
+}
+
+}  // namespace
+
 std::string Suite::Hash() const {
   return fmt::format("{:016x}", Fnv1a(world->DependencyText(), Fnv1a(catalog.ToJson().dump(), Fnv1a(json.dump()))));
 }
@@ -77,7 +101,7 @@ Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry,
   const JsonField root(suite.json, path);
   // The keys read here; the suite's numbers come from TopLevelFields (read last, their keys known from the start).
   std::vector<std::string> known = {"id",        "name",      "version",    "description", "tags",    "world",  "catalog",
-                                    "generator", "prior_fit",  "cost_model",  "policies", "targets"};
+                                    "generator", "prior_fit",  "cost_model",  "policies", "targets", "prior_learning"};
   for (const WorldInfo& info : worlds.worlds()) known.push_back(info.name);  // each world's own options block
   std::vector<std::string> all = known;
   for (const std::string& key : Suite::TopLevelFields().Keys()) all.push_back(key);
@@ -134,12 +158,19 @@ Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry,
   if (root.Has("prior_fit")) {
     PriorFitOptions::Fields().Read(root["prior_fit"], &suite.prior_fit);
   }
+  PriorLearning default_learning = PriorLearning::kFixed;
+  if (root.Has("prior_learning")) {
+    const JsonField learning = root["prior_learning"];
+    learning.ExpectOnlyKeys({"mode", "sequences"});
+    default_learning = ReadLearningMode(learning["mode"]);
+    if (learning.Has("sequences")) suite.learning_sequences = ReadCount(learning["sequences"], 1, 100000);
+  }
   const JsonField policies = root["policies"];
   policies.ExpectArray();
   if (policies.Size() == 0) policies.Fail("expected at least one policy");
   for (size_t i = 0; i < policies.Size(); ++i) {
     const JsonField entry = policies[i];
-    entry.ExpectOnlyKeys({"name", "label", "params"});
+    entry.ExpectOnlyKeys({"name", "label", "params", "prior"});
     SuitePolicy policy;
     policy.name = entry["name"].AsString();
     registry.Require(policy.name, path, entry["name"].path());
@@ -147,6 +178,16 @@ Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry,
     policy.params = entry.Has("params") ? entry["params"].value() : nlohmann::json();
     policy.values = registry.ValidateParams(policy.name, policy.params, path, entry.path() + ".params");
     registry.Create(policy.name, policy.values);  // a plugin whose factory fails is refused now, not in trial 1
+    policy.learning = default_learning;
+    policy.training_containers = suite.training_containers;
+    if (entry.Has("prior")) {
+      const JsonField prior = entry["prior"];
+      prior.ExpectOnlyKeys({"learning", "training_containers"});
+      if (prior.Has("learning")) policy.learning = ReadLearningMode(prior["learning"]);
+      if (prior.Has("training_containers")) {
+        policy.training_containers = ReadCount(prior["training_containers"], 2, 100000);
+      }
+    }
     for (const SuitePolicy& other : suite.policies) {
       if (other.label == policy.label) {
         entry.Fail("two policies share the label '" + policy.label + "'; give each entry its own \"label\"");
@@ -174,6 +215,14 @@ Suite LoadSuite(const std::string& name_or_path, const PolicyRegistry& registry,
     suite.targets.push_back(target);
   }
   Suite::TopLevelFields().Read(root, &suite, known);
+  if (root.Has("prior_learning") && root["prior_learning"].Has("sequences")) {
+    const JsonField sequences = root["prior_learning"]["sequences"];
+    if (!suite.Learns()) sequences.Fail("learning sequences, but no policy's prior learns online");
+    if (suite.trials % suite.learning_sequences != 0) {
+      sequences.Fail(fmt::format("trials ({}) must be a multiple of the sequences ({}): every sequence has as many "
+                                 "domains", suite.trials, suite.learning_sequences));
+    }
+  }
   // A target that fits in no container can never be found: refuse the suite now, not in trial 1.
   const KitchenDomainGenerator check(suite.catalog, suite.generator, path);
   for (size_t i = 0; i < suite.targets.size(); ++i) {

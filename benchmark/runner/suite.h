@@ -17,11 +17,18 @@
 
 namespace rummage {
 
+// How a policy's prior comes about: fitted once to the generated training containers (fixed), or refitted before
+// every trial of a learning sequence to those and to every container that earlier trials of the sequence left fully
+// known (online; benchmark/runner/prior_learning.h).
+enum class PriorLearning { kFixed, kOnline };
+
 struct SuitePolicy {
   std::string name;
   std::string label;
   nlohmann::json params;  // as written (null = defaults)
   PolicyParams values;    // validated, defaults filled in
+  PriorLearning learning = PriorLearning::kFixed;  // "prior": {"learning"}, else the suite's prior_learning.mode
+  int training_containers = 0;  // "prior": {"training_containers"}, else the generator block's
 };
 
 struct SuiteTarget {
@@ -49,6 +56,9 @@ struct Suite {
   uint64_t seed = 0;
   int max_removals = 200;
   double planning_budget_s = std::numeric_limits<double>::infinity();
+  // prior_learning.sequences: the domains split into this many learning sequences of trials / sequences domains
+  // each, in order; each (sequence, policy) runs in order as one unit of work.
+  int learning_sequences = 1;
 
   // The suite's own numbers, each named once: the top level's (trials, seed, max_removals, planning_budget_s) and
   // the generator block's training_containers (beside KitchenDomainOptions' keys).
@@ -65,6 +75,9 @@ struct Suite {
   // The world's further files (object assets, robot).
   std::string WorldHash() const;
   size_t num_trials() const { return static_cast<size_t>(trials) * targets.size() * policies.size(); }
+  // Whether some policy's prior learns online: then the suite runs (and shards) by learning sequence.
+  bool Learns() const;
+  int domains_per_sequence() const { return trials / learning_sequences; }
 };
 
 // Throws InputError(path, field, ...) on anything wrong: missing fields, unknown world, generator, policy,

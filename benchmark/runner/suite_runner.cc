@@ -7,13 +7,16 @@
 #include <csignal>
 #include <exception>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <Eigen/Core>
 #include <ceres/version.h>
 #include <fmt/format.h>
 
+#include "benchmark/runner/prior_learning.h"
 #include "benchmark/runner/progress_bar.h"
 #include "benchmark/runner/results_store.h"
 #include "benchmark/runner/trial.h"
@@ -54,7 +57,7 @@ class StopSignals {
 nlohmann::json RunContext(const Suite& suite, int threads) {
   char host[256] = {};
   ::gethostname(host, sizeof(host) - 1);
-  return {{"suite", suite.json},
+  nlohmann::json context = {{"suite", suite.json},
           {"task_id", suite.id},
           {"suite_path", suite.path},
           {"suite_hash", suite.Hash()},
@@ -82,6 +85,11 @@ nlohmann::json RunContext(const Suite& suite, int threads) {
             {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
                                           NLOHMANN_JSON_VERSION_PATCH)},
             {"compiler", __VERSION__}}}};
+  if (suite.Learns()) {
+    // How shards and the merge cut the suite (benchmark/runner/shards.h), and what the report's learning curve spans.
+    context["learning"] = {{"sequences", suite.learning_sequences}, {"domains_per_sequence", suite.domains_per_sequence()}};
+  }
+  return context;
 }
 
 std::optional<OptionProblem> RunOptions::Problem() const {
@@ -111,36 +119,73 @@ void CheckRendering(const Suite& suite, const RunOptions& options) {
   }
 }
 
-// The trials this run (or shard) holds and those of them still to run, as whole (domain, target) groups: a
-// thread takes a group, so its policies run one after another on one thread and share its world
-// (TrialWorldCache). At most options.stop_after trials are planned.
+// The trials this run (or shard) holds and those of them still to run, as units that one thread runs in order: whole
+// (domain, target) groups, so a group's policies run one after another on one thread and share its world
+// (TrialWorldCache); or, in a learning suite, whole (sequence, policy) chains, whose completed trials must be a
+// prefix (each refits its prior to what the ones before it learnt). At most options.stop_after trials are planned.
 struct PendingWork {
   size_t total = 0, already_done = 0;
   size_t filmed_done = 0;  // trials options.filmed selects that are already done: no video will be made of them
-  std::vector<size_t> trials;                     // pending trial indices, ascending
+  std::vector<size_t> trials;                     // pending trial indices, a unit's in the order they run
   std::vector<std::pair<size_t, size_t>> groups;  // [first, last) ranges of `trials`
+  // Per group of a learning suite: the policy and the chain's trials already done, in order (what it learnt).
+  std::vector<int> group_policy;
+  std::vector<std::vector<size_t>> group_done;
 };
 
-PendingWork PlanPending(const Suite& suite, const RunOptions& options, const ResultsStore& store) {
-  PendingWork work;
-  for (size_t i = 0; i < suite.num_trials(); ++i) {
-    if (options.shard && !options.shard->Holds(i, suite.policies.size())) continue;
-    ++work.total;
-    if (!store.completed().count(i)) {
-      work.trials.push_back(i);
-    } else if (options.filmed && options.filmed->Contains(i)) {
-      ++work.filmed_done;
+// The units of the suite (or of options.shard): each a list of trial indices in the order they run.
+std::vector<std::vector<size_t>> Units(const Suite& suite, const RunOptions& options) {
+  const ShardUnits units{suite.policies.size(), suite.targets.size(),
+                         suite.Learns() ? static_cast<size_t>(suite.domains_per_sequence()) : 0};
+  std::vector<std::vector<size_t>> out;
+  if (suite.Learns()) {
+    for (int k = 0; k < suite.learning_sequences; ++k) {
+      for (int p = 0; p < static_cast<int>(suite.policies.size()); ++p) {
+        std::vector<size_t> chain = SequenceTrials(suite, k, p);
+        if (!options.shard || options.shard->Holds(chain.front(), units)) out.push_back(std::move(chain));
+      }
     }
+    return out;
   }
-  work.already_done = work.total - work.trials.size();
-  const size_t limit = options.stop_after > 0 ? std::min(options.stop_after, work.trials.size()) : work.trials.size();
-  work.trials.resize(limit);
-  const size_t per_group = suite.policies.size();
-  for (size_t i = 0; i < limit; ++i) {
-    if (work.groups.empty() || work.trials[work.groups.back().first] / per_group != work.trials[i] / per_group) {
-      work.groups.push_back({i, i});
+  for (size_t i = 0; i < suite.num_trials(); ++i) {
+    if (options.shard && !options.shard->Holds(i, units)) continue;
+    if (out.empty() || out.back().front() / suite.policies.size() != i / suite.policies.size()) out.emplace_back();
+    out.back().push_back(i);
+  }
+  return out;
+}
+
+PendingWork PlanPending(const Suite& suite, const RunOptions& options, const ResultsStore& store,
+                        const std::string& trials_path) {
+  PendingWork work;
+  size_t planned = 0;
+  const size_t limit = options.stop_after > 0 ? options.stop_after : SIZE_MAX;
+  for (const std::vector<size_t>& unit : Units(suite, options)) {
+    std::vector<size_t> done, pending;
+    for (size_t i : unit) {
+      work.total += 1;
+      if (!store.completed().count(i)) {
+        pending.push_back(i);
+        continue;
+      }
+      if (options.filmed && options.filmed->Contains(i)) ++work.filmed_done;
+      if (suite.Learns() && !pending.empty()) {
+        throw InputError(trials_path, "trial " + std::to_string(i),
+                         fmt::format("learning sequence {} of policy '{}' has run trial {} but not trial {} before "
+                                     "it; a sequence runs in order (use a new results directory)",
+                                     SequenceOfDomain(suite, TrialKey::FromIndex(suite, i).domain),
+                                     suite.policies[i % suite.policies.size()].label, i, pending.front()));
+      }
+      done.push_back(i);
     }
-    work.groups.back().second = i + 1;
+    work.already_done += done.size();
+    if (pending.empty() || planned >= limit) continue;
+    pending.resize(std::min(pending.size(), limit - planned));
+    planned += pending.size();
+    work.groups.push_back({work.trials.size(), work.trials.size() + pending.size()});
+    work.trials.insert(work.trials.end(), pending.begin(), pending.end());
+    work.group_policy.push_back(static_cast<int>(unit.front() % suite.policies.size()));
+    work.group_done.push_back(std::move(done));
   }
   return work;
 }
@@ -149,7 +194,8 @@ PendingWork PlanPending(const Suite& suite, const RunOptions& options, const Res
 // requested (a signal, or the first trial that throws: its exception is rethrown once every thread has stopped).
 // Returns how many trials ran; *outcomes gets how each ended.
 size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const RunOptions& options, int threads,
-                     ResultsStore& store, ProgressBar* bar, TrialOutcomes* outcomes) {
+                     ResultsStore& store, const std::map<size_t, TrialRecord>& earlier, ProgressBar* bar,
+                     TrialOutcomes* outcomes) {
   std::atomic<size_t> next{0}, ran{0};
   std::exception_ptr failure;
   std::mutex failure_mutex, outcomes_mutex;
@@ -158,10 +204,24 @@ size_t RunWorkerPool(const SuiteSetup& setup, const PendingWork& work, const Run
     while (!g_stop_requested.load()) {
       const size_t group = next.fetch_add(1);
       if (group >= work.groups.size()) return;
+      // A learning chain's online prior: refitted before each trial to what the chain has learnt so far.
+      std::optional<LearningSequence> learning;
+      const int policy = work.group_policy.empty() ? -1 : work.group_policy[group];
+      if (policy >= 0 && setup.suite.policies[static_cast<size_t>(policy)].learning == PriorLearning::kOnline) {
+        learning.emplace(setup, policy);
+        for (size_t t : work.group_done[group]) learning->Learn(earlier.at(t));
+      }
       for (size_t slot = work.groups[group].first; slot < work.groups[group].second && !g_stop_requested.load(); ++slot) {
         try {
           const TrialKey key = TrialKey::FromIndex(setup.suite, work.trials[slot]);
-          const TrialRecord record = RunTrial(setup, key, options.observe, &cache);
+          std::optional<CompositionPrior> refitted;
+          TrialPrior prior;
+          if (learning) {
+            refitted.emplace(learning->Fit());
+            prior = {&*refitted, static_cast<int>(learning->training().size()), true};
+          }
+          const TrialRecord record = RunTrial(setup, key, options.observe, &cache, learning ? &prior : nullptr);
+          if (learning) learning->Learn(record);
           store.Append(record.ToJson());
           std::lock_guard<std::mutex> lock(outcomes_mutex);
           outcomes->Add(record);
@@ -205,7 +265,14 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
     }
   }
   ResultsStore store(options.shard ? options.shard->Dir(options.output_dir) : options.output_dir, context, suite.Hash());
-  const PendingWork work = PlanPending(suite, options, store);
+  const std::string results_dir = options.shard ? options.shard->Dir(options.output_dir) : options.output_dir;
+  const PendingWork work = PlanPending(suite, options, store, ResultsStore::TrialsPath(results_dir));
+  // What the learning chains learnt before this run: their completed trials' records.
+  std::map<size_t, TrialRecord> earlier;
+  if (suite.Learns() && work.already_done > 0) {
+    TrialRecordsFile file = ReadTrialRecords(ResultsStore::TrialsPath(results_dir), suite.num_trials());
+    for (TrialRecord& r : file.records) earlier.emplace(r.trial, std::move(r));
+  }
   RunSummary summary;
   summary.total = work.total;
   summary.already_done = work.already_done;
@@ -213,7 +280,7 @@ RunSummary RunSuite(const Suite& suite, const PolicyRegistry& registry, const Ru
   StopSignals signals;
   std::unique_ptr<ProgressBar> bar;
   if (options.progress) bar = std::make_unique<ProgressBar>(suite.name, summary.total, summary.already_done);
-  summary.ran = RunWorkerPool(setup, work, options, threads, store, bar.get(), &summary.outcomes);
+  summary.ran = RunWorkerPool(setup, work, options, threads, store, earlier, bar.get(), &summary.outcomes);
   summary.interrupted = g_stop_requested.load() && summary.already_done + summary.ran < summary.total;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

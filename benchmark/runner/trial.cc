@@ -1,5 +1,8 @@
 #include "benchmark/runner/trial.h"
 
+#include <algorithm>
+
+#include "benchmark/runner/prior_learning.h"
 #include "core/error.h"
 #include "planners/episode.h"
 #include "planners/search_belief.h"
@@ -97,6 +100,23 @@ class CalibrationRecorder final : public EpisodeObserver {
   TrialRecord& record_;
 };
 
+// The containers fully known when the search begins (after the first looks): a learning sequence leaves them out.
+// The task hides a target from the first looks, so a container in full view never holds one; learning such
+// containers would teach the prior that targets are rarer than they are.
+class StartKnowledge final : public EpisodeObserver {
+ public:
+  explicit StartKnowledge(bool active) : active_(active) {}
+  void OnDecision(const SearchContext& context, const Decision&) override {
+    if (active_ && !taken_) known_ = FullyKnownContainers(context.belief);
+    taken_ = true;
+  }
+  const std::vector<int>& known() const { return known_; }
+
+ private:
+  bool active_, taken_ = false;
+  std::vector<int> known_;
+};
+
 }  // namespace
 
 size_t TrialKey::Index(const Suite& suite) const {
@@ -117,8 +137,30 @@ SuiteSetup::SuiteSetup(const Suite& s, const PolicyRegistry& r)
     : suite(s),
       registry(r),
       generator(s.catalog, s.generator, s.path),
-      prior(FitPrior(TypeNames(s.catalog), generator.TrainingContainers(s.seed, s.training_containers), s.prior_fit,
-                     s.path + " (generated training containers)")) {}
+      prior(Fit(TrainingContainers(s.training_containers), s.path + " (generated training containers)")) {
+  for (const SuitePolicy& policy : s.policies) {
+    if (fixed_priors_.count(policy.training_containers)) continue;
+    fixed_priors_.emplace(policy.training_containers,
+                          policy.training_containers == s.training_containers
+                              ? prior
+                              : Fit(TrainingContainers(policy.training_containers),
+                                    s.path + " (" + std::to_string(policy.training_containers) +
+                                        " generated training containers)"));
+  }
+}
+
+std::vector<TypeCounts> SuiteSetup::TrainingContainers(int count) const {
+  return generator.TrainingContainers(suite.seed, count);
+}
+
+CompositionPrior SuiteSetup::Fit(const std::vector<TypeCounts>& containers, const std::string& source) const {
+  return FitPrior(TypeNames(suite.catalog), containers, suite.prior_fit, source);
+}
+
+TrialPrior SuiteSetup::FixedPrior(int policy) const {
+  const int count = suite.policies[static_cast<size_t>(policy)].training_containers;
+  return {&fixed_priors_.at(count), count, false};
+}
 
 SuiteSetup::HiddenAttemptSlot SuiteSetup::ClaimHiddenAttempt(int domain, int target) const {
   const std::lock_guard<std::mutex> lock(hidden_mutex_);
@@ -152,7 +194,8 @@ TrialWorldCache::TrialWorldCache() = default;
 TrialWorldCache::~TrialWorldCache() = default;
 
 TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe,
-                     TrialWorldCache* cache) {
+                     TrialWorldCache* cache, const TrialPrior* prior) {
+  const TrialPrior trial_prior = prior != nullptr ? *prior : setup.FixedPrior(key.policy);
   const Suite& suite = setup.suite;
   const SuitePolicy& policy_spec = suite.policies[static_cast<size_t>(key.policy)];
   const SuiteTarget& target = suite.targets[static_cast<size_t>(key.target)];
@@ -164,6 +207,7 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   record.target_label = target.label;
   record.domain = key.domain;
   record.seed = setup.TrialSeed(key);
+  record.prior_containers = trial_prior.training_containers;
 
   std::unique_ptr<TrialWorld> made;
   if (cache != nullptr && cache->world_ && cache->domain_ == key.domain && cache->target_ == key.target) {
@@ -190,7 +234,7 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
     record.domain_redraws = trial_world.redraws;
     return record;
   }
-  SearchBelief belief(setup.prior, suite.catalog, domain.containers, policy->posterior_options());
+  SearchBelief belief(*trial_prior.prior, suite.catalog, domain.containers, policy->posterior_options());
   Rng rng(record.seed);
   EpisodeOptions options;
   options.max_removals = suite.max_removals;
@@ -198,10 +242,12 @@ TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialOb
   options.ground_truth = &domain;
   CalibrationRecorder calibration(domain, target.type, record);
   const std::unique_ptr<EpisodeObserver> watcher = observe ? observe(key, *trial_world.world, domain) : nullptr;
-  ObserverList observers({&calibration, watcher.get()});
+  StartKnowledge start(trial_prior.learns);
+  ObserverList observers({&calibration, &start, watcher.get()});
   record.episode =
       RunEpisode(*trial_world.world, *policy, belief, SearchTask(target.type, &domain), rng, options, &observers);
   record.domain_redraws = trial_world.redraws;
+  if (trial_prior.learns) record.learnt_containers = LearntContainers(belief, start.known(), record, suite.catalog);
   for (const EpisodeResult::Removal& r : record.episode.removals) {
     const DomainObject& o = domain.objects[static_cast<size_t>(r.object)];
     record.removed_types.push_back(suite.catalog.type(static_cast<size_t>(o.type)).name);

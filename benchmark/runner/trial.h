@@ -28,15 +28,28 @@ struct TrialKey {
   static TrialKey FromIndex(const Suite& suite, size_t index);
 };
 
-// Everything trials share read-only: the suite, its generator and the prior fitted once from its training
-// containers.
+// The prior a trial searches with, and what it was fitted to.
+struct TrialPrior {
+  const CompositionPrior* prior = nullptr;
+  int training_containers = 0;  // how many containers it was fitted to
+  bool learns = false;          // a learning sequence's: the trial records the containers it leaves fully known
+};
+
+// Everything trials share read-only: the suite, its generator and the priors fitted once from its training
+// containers (one per training size the policies ask for).
 struct SuiteSetup {
   const Suite& suite;
   const PolicyRegistry& registry;
   KitchenDomainGenerator generator;
-  CompositionPrior prior;
+  CompositionPrior prior;  // fitted to the generator block's training_containers (environments, audits)
 
   SuiteSetup(const Suite& suite, const PolicyRegistry& registry);
+  // The first `count` generated training containers (a prefix of any longer list).
+  std::vector<TypeCounts> TrainingContainers(int count) const;
+  // Fits the suite's prior (its prior_fit options) to these containers; source names them in errors.
+  CompositionPrior Fit(const std::vector<TypeCounts>& containers, const std::string& source) const;
+  // A fixed-prior policy's prior: fitted once to its training containers.
+  TrialPrior FixedPrior(int policy) const;
   uint64_t TrialSeed(const TrialKey& key) const;
   // The world's own seed (e.g. a noisy detector): the same for every policy of a (domain, target), so policies
   // meet the same noise, and a stream apart from the policy's.
@@ -53,6 +66,7 @@ struct SuiteSetup {
   HiddenAttemptSlot ClaimHiddenAttempt(int domain, int target) const;
 
  private:
+  std::map<int, CompositionPrior> fixed_priors_;  // by training container count
   mutable std::mutex hidden_mutex_;
   mutable std::map<std::pair<int, int>, std::shared_future<uint64_t>> hidden_attempts_;
 };
@@ -84,14 +98,16 @@ class TrialWorldCache {
   TrialWorldCache& operator=(const TrialWorldCache&) = delete;
 
  private:
-  friend TrialRecord RunTrial(const SuiteSetup&, const TrialKey&, const TrialObserverFactory&, TrialWorldCache*);
+  friend TrialRecord RunTrial(const SuiteSetup&, const TrialKey&, const TrialObserverFactory&, TrialWorldCache*,
+                              const TrialPrior*);
   int domain_ = -1, target_ = -1;
   std::unique_ptr<TrialWorld> world_;
 };
 
 // Runs one trial; observe (may be empty) is asked for an observer. With a cache, a world built for the same
-// (domain, target) is reset and reused: the record is the same either way.
+// (domain, target) is reset and reused: the record is the same either way. prior: the policy's fixed prior when
+// null (a learning sequence hands in its refitted one).
 TrialRecord RunTrial(const SuiteSetup& setup, const TrialKey& key, const TrialObserverFactory& observe = {},
-                     TrialWorldCache* cache = nullptr);
+                     TrialWorldCache* cache = nullptr, const TrialPrior* prior = nullptr);
 
 }  // namespace rummage

@@ -44,6 +44,11 @@ std::vector<EvalTrial> EvalSet(const SuiteSetup& setup) {
 TrialEnv::TrialEnv(const Suite& suite, const PolicyRegistry& registry, std::optional<int> trial,
                    PosteriorOptions posterior)
     : suite_(suite), setup_(suite, registry), posterior_(posterior), fixed_trial_(trial), eval_set_(EvalSet(setup_)) {
+  if (suite.Learns()) {
+    // An environment's episodes come in whatever order its agent asks for, so there is no sequence to learn along.
+    throw InputError(suite.path, "prior_learning",
+                     "a suite whose prior learns online runs with `rummage bench run`, not as an environment");
+  }
   if (trial && (*trial < 0 || *trial >= static_cast<int>(eval_set_.size()))) {
     throw InputError(suite.path, "trial",
                      "trial " + std::to_string(*trial) + " is outside the suite's evaluation set [0, " +

@@ -138,6 +138,26 @@ const std::vector<Field>& Fields() {
                      r.calibration_in.push_back(static_cast<int>(y));
                    }
                  }});
+    f.push_back(Count("learning.prior_containers", [](auto& r) -> auto& { return r.prior_containers; }));
+    f.push_back({"learning.learnt_containers",
+                 [](const TrialRecord& r) {
+                   nlohmann::json list = nlohmann::json::array();
+                   for (const auto& counts : r.learnt_containers) {
+                     nlohmann::json c = nlohmann::json::object();
+                     for (const auto& [type, n] : counts) c[type] = std::lround(n);  // objects seen: whole numbers
+                     list.push_back(std::move(c));
+                   }
+                   return list;
+                 },
+                 [](const JsonField& v, TrialRecord& r) {
+                   v.ExpectArray();
+                   for (size_t i = 0; i < v.Size(); ++i) {
+                     std::map<std::string, double> counts;
+                     for (const auto& [type, n] : Counts(v[i])) counts[type] = n;
+                     if (counts.empty()) v[i].Fail("a learnt container with nothing in it");
+                     r.learnt_containers.push_back(std::move(counts));
+                   }
+                 }});
     f.push_back({"timing.planning_ms",
                  [](const TrialRecord& r) {
                    std::vector<double> ms;

@@ -15,8 +15,8 @@
 namespace rummage {
 
 struct TrialRecord {
-  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects; 5: calibration.p_one
-  static constexpr int kSchemaVersion = 5;
+  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects; 5: calibration.p_one; 6: learning
+  static constexpr int kSchemaVersion = 6;
 
   size_t trial = 0;               // index in the suite's trial order
   std::string policy, policy_label;
@@ -32,6 +32,11 @@ struct TrialRecord {
   // target really was hidden there.
   std::vector<double> calibration_p, calibration_p_one;
   std::vector<int> calibration_in;
+  // The prior the trial searched with was fitted to this many containers; in a learning sequence, the containers the
+  // trial teaches (type name -> count; benchmark/runner/prior_learning.h LearntContainers), which the sequence's next
+  // trial learns from (empty otherwise).
+  int prior_containers = 0;
+  std::vector<std::map<std::string, double>> learnt_containers;
 
   bool found() const { return episode.status == EpisodeStatus::kFound; }
   int items_moved() const { return static_cast<int>(episode.removals.size()); }

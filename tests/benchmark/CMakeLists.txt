@@ -10,6 +10,7 @@ rummage_test_program(rummage_benchmark_tests
   bootstrap_test.cc
   tier_suite_test.cc
   calibration_test.cc
+  prior_learning_test.cc
   paper_suite_test.cc
   cups_cans_demo_test.cc
   pr2_demo_test.cc

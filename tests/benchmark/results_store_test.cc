@@ -100,7 +100,7 @@ TEST(ResultsStoreTest, BadLinesAreNamedByNumber) {
   nlohmann::json old = Record(1);
   old["schema_version"] = 3;
   write(old.dump() + "\n");
-  testing::ExpectInputError([&] { ReadTrialRecords(path, 5); }, {"line 1.schema_version", "schema 3, this rummage reads 5"});
+  testing::ExpectInputError([&] { ReadTrialRecords(path, 5); }, {"line 1.schema_version", "schema 3, this rummage reads 6"});
   EXPECT_TRUE(ReadTrialRecords(dir + "/absent.jsonl", 5).records.empty());  // a missing file has no records
 }
 

@@ -62,7 +62,7 @@ TEST(TrialRecordTest, EveryWrittenKeyIsReadBackOrCheckedAndNamedWhenMissing) {
       keys.push_back(key);
     }
   }
-  EXPECT_EQ(keys.size(), 31u);  // a new key shows up here, and in docs/formats.md's table
+  EXPECT_EQ(keys.size(), 33u);  // a new key shows up here, and in docs/formats.md's table
   for (const std::string& key : keys) {
     nlohmann::json without = json;
     const size_t dot = key.find('.');
