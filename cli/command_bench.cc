@@ -273,9 +273,9 @@ void RegisterBenchCommand(CLI::App& app) {
       target_width = std::max(target_width, row["target"].get<std::string>().size());
       policy_width = std::max(policy_width, row["policy_label"].get<std::string>().size());
     }
-    std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>7} {:>7} {:>7} {:>7} {:>9} {:>7} {:>8}  {}\n", "target", target_width,
-                             "policy", policy_width, "trials", "found%", "mean", "regret", "median", "IQR", "p90", "ECE",
-                             "how they ended");
+    std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>7} {:>7} {:>7} {:>7} {:>9} {:>7} {:>8} {:>8}  {}\n", "target",
+                             target_width, "policy", policy_width, "trials", "found%", "mean", "regret", "median", "IQR",
+                             "p90", "ECE", "ECE|some", "how they ended");
     auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("never") : fmt::format("{:.1f}", v.get<double>()); };
     for (const auto& row : summary["rows"]) {
       std::string ended;
@@ -286,13 +286,15 @@ void RegisterBenchCommand(CLI::App& app) {
       const std::string regret = row["regret_to"].is_null() ? "-"
                                  : row["regret"].is_null()  ? "never"
                                                             : fmt::format("{:+.2f}", row["regret"].get<double>());
-      std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>6.1f}% {:>7} {:>7} {:>7} {:>4}-{:<4} {:>7} {:>8}  {}\n",
+      std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>6.1f}% {:>7} {:>7} {:>7} {:>4}-{:<4} {:>7} {:>8} {:>8}  {}\n",
                                row["target"].get<std::string>(), target_width, row["policy_label"].get<std::string>(),
                                policy_width,
                                row["trials"].get<size_t>(), 100.0 * row["found_fraction"].get<double>(),
                                row["mean"].is_null() ? "never" : fmt::format("{:.2f}", row["mean"].get<double>()), regret,
                                show(row["median"]), show(row["q25"]), show(row["q75"]), show(row["p90"]),
-                               row["ece"].is_null() ? "-" : fmt::format("{:.3f}", row["ece"].get<double>()), ended);
+                               row["ece"].is_null() ? "-" : fmt::format("{:.3f}", row["ece"].get<double>()),
+                               row["ece_task"].is_null() ? "-" : fmt::format("{:.3f}", row["ece_task"].get<double>()),
+                               ended);
     }
     std::cout << "wrote " << report_args->options.dir << "/report.md and summary.json"
               << (report_args->options.plots ? " and the figures" : "") << "\n";

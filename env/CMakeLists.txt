@@ -6,7 +6,8 @@ rummage_library(env
   search_task.cc
   cost_model.cc
   domain.cc
-  kitchen_domains.cc)
+  kitchen_domains.cc
+  noisy_detector.cc)
 target_link_libraries(rummage_env PUBLIC rummage::inference rummage::core PRIVATE fmt::fmt)
 
 

@@ -64,6 +64,11 @@ const OptionList<KitchenDomainOptions>& KitchenDomainOptions::Fields() {
           .Number("concentration", [](auto& o) -> auto& { return o.concentration; },
                   Bounds{0, std::numeric_limits<double>::infinity(), true, false, false}, "",
                   "Dirichlet concentration of each container's composition around its theme")
+          .Number("depth_scale", [](auto& o) -> auto& { return o.depth_scale; }, Bounds::Closed(0.5, 3), "",
+                  "every container's depth times this (the dense tier's deeper cupboards)")
+          .Number("training_shift", [](auto& o) -> auto& { return o.training_shift; }, Bounds::Closed(0, 1), "",
+                  "how far each theme of the training containers moves towards the next theme (the misspecified "
+                  "tier: 0 = the test domains' model)")
           .Rule([](const KitchenDomainOptions& o) -> std::optional<OptionProblem> {
             if (o.min_fill <= o.max_fill) return std::nullopt;
             return OptionProblem{"min_fill", "min_fill must not exceed max_fill"};
@@ -96,8 +101,10 @@ KitchenDomainGenerator::KitchenDomainGenerator(const Catalog& catalog, const Kit
                        "must divide every container width (e.g. 0.01, 0.02); it does not divide " +
                            std::to_string(kContainerSizes[static_cast<size_t>(c)][0]) + " m");
     }
-    containers_.push_back(ContainerGeometry{std::string("shelf-") + static_cast<char>('A' + c),
-                                            kContainerSizes[static_cast<size_t>(c)], options_.resolution});
+    std::array<double, 3> interior = kContainerSizes[static_cast<size_t>(c)];
+    interior[1] *= options_.depth_scale;
+    containers_.push_back(ContainerGeometry{std::string("shelf-") + static_cast<char>('A' + c), interior,
+                                            options_.resolution});
     const ContainerGeometry fine{containers_.back().name, containers_.back().interior, kFillResolution};
     fill_spaces_.push_back(std::make_unique<PackingSpace>(OccupancyGrid(fine.Cells(), kFillResolution), templates));
   }
@@ -109,9 +116,21 @@ KitchenDomainGenerator::KitchenDomainGenerator(const Catalog& catalog, const Kit
     for (double& w : theme.mean) w /= total;
     themes_.push_back(theme);
   }
+  for (size_t t = 0; t < themes_.size(); ++t) {
+    const std::vector<double>& next = themes_[(t + 1) % themes_.size()].mean;
+    themes_[t].training_mean = themes_[t].mean;
+    for (size_t k = 0; k < next.size(); ++k) {
+      themes_[t].training_mean[k] = (1.0 - options_.training_shift) * themes_[t].mean[k] + options_.training_shift * next[k];
+    }
+  }
 }
 
-std::vector<double> KitchenDomainGenerator::DrawComposition(Rng& rng) const {
+const std::vector<double>& KitchenDomainGenerator::ThemeMean(int theme, bool training) const {
+  const Theme& t = themes_.at(static_cast<size_t>(theme));
+  return training ? t.training_mean : t.mean;
+}
+
+std::vector<double> KitchenDomainGenerator::DrawComposition(Rng& rng, bool training) const {
   double u = rng.Uniform(), running = 0.0;
   const Theme* theme = &themes_.back();
   for (const Theme& t : themes_) {
@@ -123,7 +142,8 @@ std::vector<double> KitchenDomainGenerator::DrawComposition(Rng& rng) const {
   }
   std::vector<double> theta(catalog_.size());
   double total = 0.0;
-  for (size_t k = 0; k < theta.size(); ++k) total += theta[k] = rng.Gamma(options_.concentration * theme->mean[k]);
+  const std::vector<double>& mean = training ? theme->training_mean : theme->mean;
+  for (size_t k = 0; k < theta.size(); ++k) total += theta[k] = rng.Gamma(options_.concentration * mean[k]);
   for (double& t : theta) t /= total;
   return theta;
 }
@@ -315,7 +335,7 @@ std::vector<TypeCounts> KitchenDomainGenerator::TrainingContainers(uint64_t seed
   std::vector<TypeCounts> training;
   while (static_cast<int>(training.size()) < count) {
     const int c = static_cast<int>(rng.Below(containers_.size()));
-    const std::vector<DomainObject> objects = Fill(c, DrawComposition(rng), -1, false, rng);
+    const std::vector<DomainObject> objects = Fill(c, DrawComposition(rng, /*training=*/true), -1, false, rng);
     if (objects.empty()) continue;
     TypeCounts counts;
     for (const DomainObject& o : objects) counts[catalog_.type(static_cast<size_t>(o.type)).name] += 1.0;

@@ -10,7 +10,11 @@
 // a target, one container (chosen with probability proportional to its theta of the target, among those where the
 // target fits) is refilled with the target drawn first, so it sits at the back, until what is drawn in front of it
 // hides it (after 20 failures the container is filled to the brim instead, a last resort).
-// Training containers come from the same model.
+// Training containers come from the same model, unless training_shift moves it: each theme's mean composition for
+// training is then (1 - s) x its own + s x the next theme's (drinkware -> dishes -> pantry -> cleaning -> cookware ->
+// drinkware), so the prior learns co-occurrences that differ from the test domains' (a robot moved to a new
+// kitchen); the total variation between the two means of a theme is s x that between the theme and the next
+// (ThemeMean). depth_scale deepens (or shallows) every container.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +37,8 @@ struct KitchenDomainOptions {
   double min_fill = 0.25;         // floor fraction at which filling may stop, in (0, 1]
   double max_fill = 0.7;
   double concentration = 6.0;     // Dirichlet concentration around the theme mean, > 0
+  double depth_scale = 1.0;       // every container's depth times this, in [0.5, 3]
+  double training_shift = 0.0;    // how far the training containers' themes move to the next theme's, in [0, 1]
 
   // A suite's "generator" block (beside its name and training_containers, which the suite reads), each key named
   // once.
@@ -53,15 +59,19 @@ class KitchenDomainGenerator {
   const std::vector<ContainerGeometry>& containers() const { return containers_; }
   // Whether the type fits in an empty container c.
   bool Fits(int type, int c) const;
+  static constexpr int kThemes = 5;
+  // Theme t's mean composition (per catalog type) for test domains, or for training containers (training_shift).
+  const std::vector<double>& ThemeMean(int theme, bool training) const;
 
  private:
   struct Theme {
     const char* name;
     double probability;
-    std::vector<double> mean;  // per catalog type
+    std::vector<double> mean;           // per catalog type
+    std::vector<double> training_mean;  // the same, moved by training_shift
   };
   std::vector<DomainObject> Fill(int c, const std::vector<double>& theta, int forced_first, bool brim, Rng& rng) const;
-  std::vector<double> DrawComposition(Rng& rng) const;
+  std::vector<double> DrawComposition(Rng& rng, bool training = false) const;
   DomainObject PlaceInSlot(int type, int c, const Placement& slot, Rng& rng) const;
   std::vector<int> VisibleTargets(const std::vector<DomainObject>& objects, int c, int target_type) const;
   void HideTargets(std::vector<DomainObject>& objects, int c, int target_type) const;

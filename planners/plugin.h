@@ -22,9 +22,10 @@
 // 5: InputError::problem(); Registry's unknown-name hint; DomainWorld::SearcherMayAskToRemove and kUnaskable (an
 //    unseen object's removal costs infinity); the refusal of an unseen id is not_seen whether it exists or not.
 //    PosteriorSamples::Quantiles (several levels by selection).
+// 8: ProbabilityGivenSomeTarget (planners/policy.h) beside ProbabilityOfTheOneTarget.
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
-#define RUMMAGE_PLUGIN_ABI_VERSION 7
+#define RUMMAGE_PLUGIN_ABI_VERSION 8
 
 namespace rummage {
 

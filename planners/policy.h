@@ -79,6 +79,12 @@ struct Decision {
 // on. Empty in, empty out.
 std::vector<double> ProbabilityOfTheOneTarget(const std::vector<double>& p_target);
 
+// P(a target is in c | some container holds one) from independent per-container P(target in c): the search task's
+// own statement (a target is hidden somewhere; there may be more than one), p_c / (1 - prod_k (1 - p_k)). Each is at
+// most 1 and they sum to 1 or more (to 1 exactly when no two containers can both hold one). All zeros when every
+// p_c is 0. Empty in, empty out.
+std::vector<double> ProbabilityGivenSomeTarget(const std::vector<double>& p_target);
+
 class Policy {
  public:
   virtual ~Policy() = default;

@@ -62,6 +62,7 @@ class Trial:
     removals: list = field(default_factory=list)  # [(container id, type name)] in removal order
     calib_p: list = field(default_factory=list)
     calib_p_one: list = field(default_factory=list)
+    calib_p_task: list = field(default_factory=list)
     calib_in: list = field(default_factory=list)
 
 
@@ -81,15 +82,17 @@ def parse_trial(obj, where):
     calibration = obj["calibration"]
     p = [float(v) for v in calibration["p"]]
     p_one = [float(v) for v in calibration["p_one"]]
+    p_task = [float(v) for v in calibration["p_task"]]
     hit = [int(v) for v in calibration["in"]]
-    if not len(p) == len(p_one) == len(hit):
-        warn(f"calibration p/p_one/in lengths differ ({len(p)}, {len(p_one)}, {len(hit)}); using the common prefix")
-        n = min(len(p), len(p_one), len(hit))
-        p, p_one, hit = p[:n], p_one[:n], hit[:n]
+    if not len(p) == len(p_one) == len(p_task) == len(hit):
+        warn(f"calibration p/p_one/p_task/in lengths differ ({len(p)}, {len(p_one)}, {len(p_task)}, {len(hit)}); "
+             "using the common prefix")
+        n = min(len(p), len(p_one), len(p_task), len(hit))
+        p, p_one, p_task, hit = p[:n], p_one[:n], p_task[:n], hit[:n]
     # Policies are told apart by their suite label (one registry name may appear with several parameter sets).
     return Trial(policy=str(obj["policy_label"]), target=str(obj["target"]), domain=int(obj["domain"]),
                  found=bool(obj["found"]), items_moved=int(obj["items_moved"]), removals=removals,
-                 calib_p=p, calib_p_one=p_one, calib_in=hit)
+                 calib_p=p, calib_p_one=p_one, calib_p_task=p_task, calib_in=hit)
 
 
 def load_trials(path):
@@ -369,7 +372,8 @@ def calibration_summary(p, hit):
 
 # What each reliability diagram shows: the trial field, the figure's name, and the prediction's words.
 BELIEFS = (("calib_p", "reliability", "p_target", "P(target in container)"),
-           ("calib_p_one", "reliability_one", "p_the_one", "P(the one target is in container)"))
+           ("calib_p_one", "reliability_one", "p_the_one", "P(the one target is in container)"),
+           ("calib_p_task", "reliability_task", "p_given_some_target", "P(target in container | some container hides one)"))
 
 
 def plot_reliability(summaries, policies, colours, out_dir, stem="reliability", what="P(target in container)"):

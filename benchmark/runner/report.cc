@@ -50,7 +50,7 @@ struct Group {
   TrialOutcomes outcomes;
   double containers = 0, cost = 0, planning_ms = 0;
   size_t decisions = 0, found = 0;
-  std::vector<double> p, p_one;
+  std::vector<double> p, p_one, p_task;
   std::vector<int> truth;
   // Worlds whose robot moves (pr2-arm removals): seconds moved per trial, arm planning, removals done, and the arm's
   // refusals by kind.
@@ -161,6 +161,7 @@ LoadedResults LoadResults(const std::string& dir) {
     g.planning_ms += record.planning_ms_total();
     g.p.insert(g.p.end(), record.calibration_p.begin(), record.calibration_p.end());
     g.p_one.insert(g.p_one.end(), record.calibration_p_one.begin(), record.calibration_p_one.end());
+    g.p_task.insert(g.p_task.end(), record.calibration_p_task.begin(), record.calibration_p_task.end());
     g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
     g.motion_s.push_back(record.episode.motion_s);
     g.arm_planning_s += record.episode.arm_planning_s;
@@ -236,7 +237,7 @@ struct RowStats {
   MeanStats mean_moved, regret, cost_regret;
   const Entry* regret_to = nullptr;  // the oracle, when the suite ran one for this target
   // Of P(target in c) and of P(the one target is in c), over every decision and container.
-  CalibrationStats calibration, calibration_one;
+  CalibrationStats calibration, calibration_one, calibration_task;
   // A moving robot's numbers.
   double motion_median = 0, motion_q25 = 0, motion_q75 = 0, mean_arm_planning_s = 0;
   size_t removals = 0;
@@ -270,6 +271,7 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
       row.ms_per_decision = g.decisions ? g.planning_ms / static_cast<double>(g.decisions) : 0.0;
       row.calibration = Calibration(g.p, g.truth);
       row.calibration_one = Calibration(g.p_one, g.truth);
+      row.calibration_task = Calibration(g.p_task, g.truth);
       const uint64_t mean_seed = kMeanBootstrapSeed + 3 * rows.size();
       row.mean_moved = MeanWithInterval(g.moved, mean_seed);
       row.p90_ci = BootstrapPercentile(g.moved, 90, kResamples, kMeanBootstrapSeed + 500000 + rows.size());
@@ -396,6 +398,8 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
     j["brier"] = brier(row.calibration);
     j["ece_one"] = calibration(row.calibration_one);
     j["brier_one"] = brier(row.calibration_one);
+    j["ece_task"] = calibration(row.calibration_task);
+    j["brier_task"] = brier(row.calibration_task);
     if (!r.cost_is_items) {
       j["cost_regret"] = row.cost_regret.defined() ? Finite(row.cost_regret.mean) : nlohmann::json(nullptr);
       j["cost_regret_ci95"] = Interval95(row.cost_regret);
@@ -515,8 +519,9 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
       "| 95% CI | containers visited | ms / decision |\n"
       "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string calibration =
-      "| target | policy | pairs | ECE, P(target in c) | Brier | ECE, P(the one target is in c) | Brier |\n"
-      "|---|---|---:|---:|---:|---:|---:|\n";
+      "| target | policy | pairs | ECE, P(target in c) | Brier | ECE, P(the one target is in c) | Brier | ECE, "
+      "P(target in c \\| some target) | Brier |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string motion_table =
       "| target | policy | motion s / trial (median) | IQR | arm planning s / trial | removals done | arm refusals | "
       "removal success | objects left by the arm | object success | refusals by kind |\n"
@@ -531,9 +536,10 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                          Show(row.p90_ci.high), row.mean_containers,
                          row.ms_per_decision);
     if (row.calibration.pairs > 0) {
-      calibration += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", row.target->name,
-                                 row.target->label, row.policy->label, row.calibration.pairs, row.calibration.ece,
-                                 row.calibration.brier, row.calibration_one.ece, row.calibration_one.brier);
+      calibration += fmt::format("| {} ({}) | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n",
+                                 row.target->name, row.target->label, row.policy->label, row.calibration.pairs,
+                                 row.calibration.ece, row.calibration.brier, row.calibration_one.ece,
+                                 row.calibration_one.brier, row.calibration_task.ece, row.calibration_task.brier);
     }
     if (!r.moving_robot) continue;
     std::string kinds;
@@ -617,9 +623,11 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
   if (std::any_of(rows.begin(), rows.end(), [](const RowStats& row) { return row.calibration.pairs > 0; })) {
     report += "\n## Calibration\n\nHow well the policies' beliefs match where targets really were, over every "
               "decision and container: the expected calibration error (10 equal bins of the prediction) and the "
-              "Brier score, of P(target in c) (each container on its own, as the model computes it) and of P(the "
-              "one target is in c) (the same belief conditioned on the domain hiding exactly one target). Lower "
-              "is better for both; see reliability.png and reliability_one.png.\n\n";
+              "Brier score, of P(target in c) (each container on its own, as the model computes it), of P(the "
+              "one target is in c) (the same belief conditioned on the domain hiding exactly one target) and of "
+              "P(target in c | some container hides one) (conditioned on the task's own statement, which allows "
+              "more than one). Lower is better; see reliability.png, reliability_one.png and "
+              "reliability_task.png.\n\n";
     report += calibration;
   }
   if (r.moving_robot) {
@@ -666,7 +674,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
       report += fmt::format("![{0}](fig4_{0}.png) ", FileLabel(target.label));
     }
     report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png) ![reliability, the one "
-              "target](reliability_one.png)\n";
+              "target](reliability_one.png) ![reliability, given some target](reliability_task.png)\n";
     if (!learning.is_null()) report += "\n![learning curve](learning_curve.png)\n";
     RunPythonScript("bench_report.py", kBenchReportPlotScript, {results.trials_path, results.context_path, options.dir});
   }

@@ -74,7 +74,7 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
 }
 
 // Records, at every decision, the policy's P(target in c), its P(the one target is in c) (derived from the first
-// when the policy gives none), and whether a target really was hidden in c then. The episode has checked that each
+// when the policy gives none), P(target in c | some container hides one) (derived from the first), and whether a target really was hidden in c then. The episode has checked that each
 // has one probability per container.
 class CalibrationRecorder final : public EpisodeObserver {
  public:
@@ -83,6 +83,7 @@ class CalibrationRecorder final : public EpisodeObserver {
   void OnDecision(const SearchContext& context, const Decision& decision) override {
     const std::vector<double> the_one =
         decision.p_the_one.empty() ? ProbabilityOfTheOneTarget(decision.p_target) : decision.p_the_one;
+    const std::vector<double> given_some = ProbabilityGivenSomeTarget(decision.p_target);
     for (size_t c = 0; c < decision.p_target.size(); ++c) {
       bool hidden_target = false;
       for (int id : truth_.ObjectsIn(static_cast<int>(c))) {
@@ -90,6 +91,7 @@ class CalibrationRecorder final : public EpisodeObserver {
       }
       record_.calibration_p.push_back(decision.p_target[c]);
       record_.calibration_p_one.push_back(the_one[c]);
+      record_.calibration_p_task.push_back(given_some[c]);
       record_.calibration_in.push_back(hidden_target ? 1 : 0);
     }
   }

@@ -129,6 +129,7 @@ const std::vector<Field>& Fields() {
                  }});
     f.push_back(Probabilities("calibration.p", [](auto& r) -> auto& { return r.calibration_p; }));
     f.push_back(Probabilities("calibration.p_one", [](auto& r) -> auto& { return r.calibration_p_one; }));
+    f.push_back(Probabilities("calibration.p_task", [](auto& r) -> auto& { return r.calibration_p_task; }));
     f.push_back({"calibration.in", [](const TrialRecord& r) { return nlohmann::json(r.calibration_in); },
                  [](const JsonField& v, TrialRecord& r) {
                    v.ExpectArray();
@@ -232,6 +233,7 @@ TrialRecord TrialRecord::FromJson(const nlohmann::json& json, const std::string&
   }
   if (r.calibration_p.size() != r.calibration_in.size()) root["calibration"].Fail("p and in differ in length");
   if (r.calibration_p_one.size() != r.calibration_in.size()) root["calibration"].Fail("p_one and in differ in length");
+  if (r.calibration_p_task.size() != r.calibration_in.size()) root["calibration"].Fail("p_task and in differ in length");
   for (const Field& f : Fields()) {
     if (f.derived && f.read) f.read(at(f.key), r);
   }

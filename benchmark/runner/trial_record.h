@@ -15,7 +15,7 @@
 namespace rummage {
 
 struct TrialRecord {
-  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects; 5: calibration.p_one; 6: learning
+  // 3: motion_s and timing.arm_planning_s; 4: arm_refused_objects; 5: calibration.p_one; 6: learning, calibration.p_task
   static constexpr int kSchemaVersion = 6;
 
   size_t trial = 0;               // index in the suite's trial order
@@ -28,9 +28,10 @@ struct TrialRecord {
   EpisodeResult episode;
   std::vector<std::string> removed_types;  // by removal (episode.removals' order): the object's true type
   uint64_t domain_redraws = 0;  // generated domains passed over because a target was in view at the start
-  // At every decision, per container: the policy's P(target in c), its P(the one target is in c), and whether a
-  // target really was hidden there.
-  std::vector<double> calibration_p, calibration_p_one;
+  // At every decision, per container: the policy's P(target in c), its P(the one target is in c), its P(target in
+  // c | some container hides one) (the task's statement, ProbabilityGivenSomeTarget), and whether a target really
+  // was hidden there.
+  std::vector<double> calibration_p, calibration_p_one, calibration_p_task;
   std::vector<int> calibration_in;
   // The prior the trial searched with was fitted to this many containers; in a learning sequence, the containers the
   // trial teaches (type name -> count; benchmark/runner/prior_learning.h LearntContainers), which the sequence's next

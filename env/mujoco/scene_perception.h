@@ -2,9 +2,7 @@
 // rendered, objects detected from segmentation (at least min_pixels over all their geoms, seen through their own
 // cupboard's opening), and the depth image as a point cloud in the container's frame with the camera as ray origin.
 //
-// The noisy detector (miss_rate, confusion_rate; both 0: perfect recognition, as in the paper): each look misses a
-// visible object not yet seen with probability miss_rate, and an object's first detection reports a wrong type,
-// drawn uniformly, with probability confusion_rate, a mistake it keeps. Its generator is seeded by Reset.
+// The noisy detector (miss_rate, confusion_rate; env/noisy_detector.h) is seeded by Reset.
 #pragma once
 
 #include <cstdint>
@@ -15,25 +13,11 @@
 #include "env/mujoco/mujoco_world_options.h"
 #include "env/mujoco/offscreen_renderer.h"
 #include "env/mujoco/robot_rig.h"
+#include "env/noisy_detector.h"
 #include "env/mujoco/scene_physics.h"
 #include "env/world.h"
 
 namespace rummage {
-
-// The noisy detector's draws, in the order looks ask for them (objects in id order), so they are deterministic.
-class NoisyDetector {
- public:
-  NoisyDetector(double miss_rate, double confusion_rate, int num_types);
-  void Reset(uint64_t seed, size_t num_objects);  // a new generator; no type reported yet
-  bool Misses();                                  // this look misses the object it is asked about
-  int ReportedType(int object, int true_type);    // drawn at the first detection, kept from then on
-
- private:
-  double miss_rate_, confusion_rate_;
-  int num_types_;
-  Rng rng_;
-  std::vector<int> reported_type_;  // by object: the type its first detection reported, -1 before that
-};
 
 class ScenePerception {
  public:

@@ -1,5 +1,6 @@
 #include "env/shelf_sim/shelf_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -16,19 +17,26 @@ FrontViewGrid GridOf(const ContainerGeometry& c) {
 }  // namespace
 
 const OptionList<ShelfWorldOptions>& ShelfWorldOptions::Fields() {
-  static const OptionList<ShelfWorldOptions> list = OptionList<ShelfWorldOptions>().Number(
-      "look_cost", [](auto& o) -> auto& { return o.look_cost; }, Bounds::Closed(0, 1000), "",
-      "what one look costs, in the cost model's units (the paper's looks are free)");
+  static const OptionList<ShelfWorldOptions> list =
+      OptionList<ShelfWorldOptions>()
+          .Number("look_cost", [](auto& o) -> auto& { return o.look_cost; }, Bounds::Closed(0, 1000), "",
+                  "what one look costs, in the cost model's units (the paper's looks are free)")
+          .Number("miss_rate", [](auto& o) -> auto& { return o.miss_rate; }, Bounds::ClosedOpen(0, 1), "",
+                  "noisy detector: the chance that a look leaves an object in view unreported")
+          .Number("confusion_rate", [](auto& o) -> auto& { return o.confusion_rate; }, Bounds::Closed(0, 1), "",
+                  "noisy detector: the chance that an object's first detection reports another type");
   return list;
 }
 
-ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options) : DomainWorld(domain), options_(options) {
+ShelfWorld::ShelfWorld(const Domain& domain, const ShelfWorldOptions& options, int num_types)
+    : DomainWorld(domain), options_(options), detector_(options.miss_rate, options.confusion_rate, num_types) {
   ShelfWorldOptions::Fields().Check(options_, "shelf world options", "");
   Reset(0);
 }
 
-void ShelfWorld::Reset(uint64_t /*seed*/) {
+void ShelfWorld::Reset(uint64_t seed) {
   ForgetSeenAndRemoved();
+  detector_.Reset(seed, domain_.objects.size());
   reported_depth_.clear();
   for (const ContainerGeometry& c : domain_.containers) {
     reported_depth_.emplace_back(static_cast<size_t>(GridOf(c).nx), 0.0);
@@ -90,7 +98,8 @@ StepResult ShelfWorld::Step(const Action& action) {
                                       : domain_.objects[static_cast<size_t>(action.object)].container)) {
     visible += seen_[static_cast<size_t>(id)] && !removed_[static_cast<size_t>(id)] ? 1 : 0;
   }
-  result.info.visible_objects = visible;  // every seen object stays in view until removed
+  result.info.visible_objects = visible + missed_;  // every seen object stays in view until removed
+  result.info.missed_detections = missed_;
   return result;
 }
 
@@ -103,14 +112,24 @@ Observation ShelfWorld::View(int c) {
   const std::vector<bool>& ignore = rays.ignore;
   const std::vector<RayHit>& hits = rays.hits;
   Observation observation;
+  // The objects in view not yet seen, once each and in id order (the detector's draws come in that order).
+  std::vector<int> in_view;
   for (const RayHit& hit : hits) {
-    if (hit.box < 0) continue;
-    const int id = ids[static_cast<size_t>(hit.box)];
-    if (!seen_[static_cast<size_t>(id)]) {
-      seen_[static_cast<size_t>(id)] = true;
-      const DomainObject& o = domain_.objects[static_cast<size_t>(id)];
-      observation.objects.push_back({id, o.type, c, o.box});
+    if (hit.box >= 0 && !seen_[static_cast<size_t>(ids[static_cast<size_t>(hit.box)])]) {
+      in_view.push_back(ids[static_cast<size_t>(hit.box)]);
     }
+  }
+  std::sort(in_view.begin(), in_view.end());
+  in_view.erase(std::unique(in_view.begin(), in_view.end()), in_view.end());
+  missed_ = 0;
+  for (int id : in_view) {
+    if (detector_.Misses()) {
+      ++missed_;
+      continue;
+    }
+    seen_[static_cast<size_t>(id)] = true;
+    const DomainObject& o = domain_.objects[static_cast<size_t>(id)];
+    observation.objects.push_back({id, detector_.ReportedType(id, o.type), c, o.box});
   }
   // New free space per line of sight: the column's full-height slab, merged over neighbouring columns alike. A
   // column is free only up to the nearest object overlapping any part of its width (the line of sight at its
@@ -145,18 +164,25 @@ namespace {
 
 class ShelfWorldFactory final : public WorldFactory {
  public:
-  explicit ShelfWorldFactory(const ShelfWorldOptions& options) : options_(options) {}
+  ShelfWorldFactory(const ShelfWorldOptions& options, int num_types) : options_(options), num_types_(num_types) {}
   const std::string& name() const override { return name_; }
   std::unique_ptr<World> Create(const Domain& domain) const override {
-    return std::make_unique<ShelfWorld>(domain, options_);
+    return std::make_unique<ShelfWorld>(domain, options_, num_types_);
   }
   nlohmann::json Describe() const override {
-    return {{"name", name_}, {"cost_model", CostModelName(options_.cost_model)}, {"look_cost", options_.look_cost}};
+    nlohmann::json described = {
+        {"name", name_}, {"cost_model", CostModelName(options_.cost_model)}, {"look_cost", options_.look_cost}};
+    if (options_.miss_rate > 0 || options_.confusion_rate > 0) {
+      described["miss_rate"] = options_.miss_rate;
+      described["confusion_rate"] = options_.confusion_rate;
+    }
+    return described;
   }
 
  private:
   std::string name_ = "shelf";
   ShelfWorldOptions options_;
+  int num_types_;
 };
 
 }  // namespace
@@ -170,7 +196,8 @@ void RegisterShelfWorld(WorldRegistry& registry) {
                          ShelfWorldOptions::Fields().Read(JsonField(*config.options, config.suite_path, "shelf"),
                                                           &options);
                        }
-                       return std::make_unique<ShelfWorldFactory>(options);
+                       const int types = config.catalog != nullptr ? static_cast<int>(config.catalog->size()) : 0;
+                       return std::make_unique<ShelfWorldFactory>(options, types);
                      }});
 }
 

@@ -6,6 +6,7 @@
 // Predictions come from Algorithm 1's packed configurations. When no removal is predicted to reveal anything
 // (the target would be two layers deep), both fall back to P(target in c) / cost of the container's front object,
 // so they dig where the target most likely is instead of stalling.
+#include <algorithm>
 #include <cmath>
 
 #include "planners/policies/builtin_policies.h"
@@ -17,11 +18,19 @@ namespace {
 
 class RemovalScoringPolicy final : public SamplingPolicy {
  public:
-  RemovalScoringPolicy(const PolicyParams& params, bool information_gain)
-      : SamplingPolicy(params), information_gain_(information_gain) {}
+  RemovalScoringPolicy(const PolicyParams& params, bool information_gain, bool given_some_target = false)
+      : SamplingPolicy(params), information_gain_(information_gain), given_some_target_(given_some_target) {}
 
   Decision Choose(SearchContext& context) override {
     std::vector<double> presence = TargetProbability(context, true);
+    // given_some_target: the task's statement (some container hides a target) scales every presence by the same
+    // 1 / (1 - prod (1 - p)); expected cost ranks by a ratio, so only information gain's entropies change.
+    double scale = 1.0;
+    if (given_some_target_) {
+      double none = 1.0;
+      for (double p : presence) none *= 1.0 - p;
+      if (none < 1.0) scale = 1.0 / (1.0 - none);
+    }
     std::vector<int> objects;
     std::vector<double> scores, fallback;
     for (int c = 0; c < context.world.num_containers(); ++c) {
@@ -32,9 +41,9 @@ class RemovalScoringPolicy final : public SamplingPolicy {
           const RevealPrediction prediction = PredictReveal(context, id);
           if (information_gain_) {
             // Revealed: presence known (entropy 0). Not revealed: presence drops to p_hidden_after / (1 - p).
-            const double p = prediction.p_reveal;
-            const double after = p < 1.0 ? prediction.p_hidden_after / (1.0 - p) : 0.0;
-            value = PresenceEntropy(presence[static_cast<size_t>(c)]) - (1.0 - p) * PresenceEntropy(after);
+            const double p = std::min(1.0, scale * prediction.p_reveal);
+            const double after = p < 1.0 ? std::min(1.0, scale * prediction.p_hidden_after / (1.0 - p)) : 0.0;
+            value = PresenceEntropy(std::min(1.0, scale * presence[static_cast<size_t>(c)])) - (1.0 - p) * PresenceEntropy(after);
           } else {
             value = prediction.p_reveal;
           }
@@ -57,7 +66,7 @@ class RemovalScoringPolicy final : public SamplingPolicy {
   }
 
  private:
-  bool information_gain_;
+  bool information_gain_, given_some_target_;
 };
 
 }  // namespace
@@ -71,8 +80,13 @@ PolicyInfo ExpectedCostPolicyInfo() {
 
 PolicyInfo InformationGainPolicyInfo() {
   return {"info-gain", "Expected reduction of the entropy of the target's location per unit removal cost",
-          {SamplingPolicy::SamplesParam()},
-          [](const PolicyParams& p) { return std::make_unique<RemovalScoringPolicy>(p, true); }};
+          {SamplingPolicy::SamplesParam(),
+           {"given_some_target", ParamSpec::Type::kBool, 0, 0, 1,
+            "take the entropies of P(target in c | some container hides one), the task's statement, instead of the "
+            "model's P(target in c) (on paper-fig4 it moves 1.3x (cup) and 1.6x (pot) more items)"}},
+          [](const PolicyParams& p) {
+            return std::make_unique<RemovalScoringPolicy>(p, true, p.Bool("given_some_target"));
+          }};
 }
 
 }  // namespace rummage

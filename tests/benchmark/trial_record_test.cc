@@ -33,9 +33,13 @@ TEST(TrialRecordTest, AFilledInRecordReadsBackAsWritten) {
   record.episode.planning_ms = {1.5, 2.25};
   record.calibration_p = {0.25, 0.75};
   record.calibration_p_one = {0.1, 0.9};
+  record.calibration_p_task = {0.4, 0.8};
   record.calibration_in = {0, 1};
+  record.prior_containers = 12;
+  record.learnt_containers = {{{"cup", 2}, {"glass", 1}}, {{"pot", 1}}};
   const TrialRecord back = TrialRecord::FromJson(record.ToJson(), "trials.jsonl", "line 1");
   EXPECT_EQ(back.ToJson(), record.ToJson());
+  EXPECT_EQ(back.learnt_containers, record.learnt_containers);
   EXPECT_TRUE(back.found());
   EXPECT_EQ(back.items_moved(), 2);
   EXPECT_EQ(back.decisions(), 2);
@@ -62,7 +66,7 @@ TEST(TrialRecordTest, EveryWrittenKeyIsReadBackOrCheckedAndNamedWhenMissing) {
       keys.push_back(key);
     }
   }
-  EXPECT_EQ(keys.size(), 33u);  // a new key shows up here, and in docs/formats.md's table
+  EXPECT_EQ(keys.size(), 34u);  // a new key shows up here, and in docs/formats.md's table
   for (const std::string& key : keys) {
     nlohmann::json without = json;
     const size_t dot = key.find('.');

@@ -11,7 +11,8 @@ rummage_test_program(rummage_env_tests
   mujoco/urdf_to_mjcf_test.cc
   mujoco/egl_device_test.cc
   mujoco/ring_layout_test.cc
-  mujoco/noisy_detector_test.cc
+  noisy_detector_test.cc
+  kitchen_tiers_test.cc
   mujoco/manipulation/removal_plan_test.cc
   mujoco/manipulation/arm_removal_test.cc
   mujoco/manipulation/arm_execution_test.cc)

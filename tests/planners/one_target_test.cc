@@ -66,5 +66,41 @@ TEST(OneTargetTest, SeenMeansCertainAndNothingAnywhereStaysNothing) {
   EXPECT_GT(after[2], before[2]);
 }
 
+// P(target in c | some container holds one), by the same enumeration: the patterns with at least one holder.
+std::vector<double> GivenSomeByEnumeration(const std::vector<double>& p) {
+  const size_t n = p.size();
+  std::vector<double> in(n, 0.0);
+  double some = 0.0;
+  for (unsigned pattern = 1; pattern < (1u << n); ++pattern) {
+    double probability = 1.0;
+    for (size_t c = 0; c < n; ++c) probability *= ((pattern >> c) & 1u) ? p[c] : 1.0 - p[c];
+    some += probability;
+    for (size_t c = 0; c < n; ++c) in[c] += ((pattern >> c) & 1u) ? probability : 0.0;
+  }
+  for (double& v : in) v /= some;
+  return in;
+}
+
+TEST(OneTargetTest, GivenSomeTargetEqualsEnumerationAndSumsToAtLeastOne) {
+  Rng rng(28);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<double> p(1 + rng.Below(8));
+    for (double& v : p) v = rng.Uniform() < 0.2 ? 0.0 : rng.Uniform() * 0.999;
+    if (std::all_of(p.begin(), p.end(), [](double v) { return v == 0.0; })) p[0] = 0.5;
+    const std::vector<double> q = ProbabilityGivenSomeTarget(p), expected = GivenSomeByEnumeration(p);
+    double sum = 0.0;
+    for (size_t c = 0; c < p.size(); ++c) {
+      EXPECT_NEAR(q[c], expected[c], 1e-9);
+      EXPECT_LE(q[c], 1.0);
+      EXPECT_GE(q[c], p[c] - 1e-12);  // knowing some target exists never lowers one container's chance
+      sum += q[c];
+    }
+    EXPECT_GE(sum, 1.0 - 1e-9);
+  }
+  EXPECT_EQ(ProbabilityGivenSomeTarget({0.0, 0.0}), (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(ProbabilityGivenSomeTarget({0.3, 1.0}), (std::vector<double>{0.3, 1.0}));
+  EXPECT_TRUE(ProbabilityGivenSomeTarget({}).empty());
+}
+
 }  // namespace
 }  // namespace rummage

@@ -216,3 +216,66 @@ TEST(DomainTest, BadDomainFilesNameTheField) {
 
 }  // namespace
 }  // namespace rummage
+
+namespace rummage {
+namespace {
+
+// Over random domains: with miss_rate m, a first look leaves about m of the objects in view unseen (each one counted
+// in missed_detections), and looking again finds them; with confusion_rate 1, every reported type is another one
+// than the truth and stays so; the same seed gives the same looks; rates 0 are the perfect world.
+TEST(ShelfWorldNoiseTest, MissesAndConfusionsComeAtTheirRatesAndAsSeeded) {
+  const Catalog& catalog = KitchenCatalog();
+  const KitchenDomainGenerator generator(catalog, KitchenDomainOptions{}, "test");
+  ShelfWorldOptions noisy;
+  noisy.miss_rate = 0.3;
+  const int types = static_cast<int>(catalog.size());
+  int in_view = 0, missed = 0, found_again = 0;
+  for (uint64_t d = 0; d < 40; ++d) {
+    const Domain domain = generator.Generate(5, d, Type("cup"));
+    ShelfWorld world(domain, noisy, types), perfect(domain, ShelfWorldOptions{}, types);
+    world.Reset(d);
+    for (int c = 0; c < world.num_containers(); ++c) {
+      const int truly = static_cast<int>(world.ObjectsInView(c).size());
+      const StepResult look = world.Step(Action::Look(c));
+      EXPECT_EQ(SeenIds(perfect.Step(Action::Look(c)).observation).size(), static_cast<size_t>(truly));
+      EXPECT_EQ(static_cast<int>(look.observation.objects.size()) + look.info.missed_detections, truly);
+      EXPECT_EQ(look.info.visible_objects, truly);
+      in_view += truly;
+      missed += look.info.missed_detections;
+      // Looks until nothing is missed: each finds what the last missed, and no object twice.
+      for (int k = 0; k < 50 && world.Step(Action::Look(c)).info.missed_detections > 0; ++k) {
+      }
+      for (int id : world.ObjectsInView(c)) found_again += world.IsSeen(id) ? 1 : 0;
+    }
+  }
+  const double rate = static_cast<double>(missed) / in_view;
+  EXPECT_NEAR(rate, 0.3, 0.06) << missed << " of " << in_view;
+  EXPECT_EQ(found_again, in_view);
+
+  // The same seed, the same looks; another seed, other misses.
+  const Domain crowded = generator.Generate(5, 1, Type("cup"));
+  const auto first_looks = [&](uint64_t seed) {
+    ShelfWorld w(crowded, noisy, types);
+    w.Reset(seed);
+    std::vector<std::vector<int>> seen;
+    for (int c = 0; c < w.num_containers(); ++c) seen.push_back(SeenIds(w.Step(Action::Look(c)).observation));
+    return seen;
+  };
+  EXPECT_EQ(first_looks(7), first_looks(7));
+  EXPECT_NE(first_looks(7), first_looks(8));
+
+  ShelfWorldOptions confused;
+  confused.confusion_rate = 1.0;
+  const Domain domain = generator.Generate(5, 0, Type("cup"));
+  ShelfWorld world(domain, confused, types);
+  for (int c = 0; c < world.num_containers(); ++c) {
+    for (const ObjectSighting& o : world.Step(Action::Look(c)).observation.objects) {
+      EXPECT_NE(o.type, domain.objects[static_cast<size_t>(o.object)].type);
+      EXPECT_GE(o.type, 0);
+      EXPECT_LT(o.type, types);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rummage

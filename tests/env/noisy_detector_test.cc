@@ -1,10 +1,10 @@
-// The MuJoCo world's noisy detector on its own (scene_perception.h): its rates, the type it keeps, its seed.
+// The noisy detector on its own (env/noisy_detector.h): its rates, the type it keeps, its seed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "env/mujoco/scene_perception.h"
+#include "env/noisy_detector.h"
 
 namespace rummage {
 namespace {
