@@ -1,8 +1,8 @@
 // A noisy object detector, shared by the worlds that offer one (the shelf world's and the MuJoCo world's "miss_rate"
 // and "confusion_rate"; both 0: perfect recognition, as in the paper). Each look misses an object in view that is not
 // yet seen with probability miss_rate, and an object's first detection reports a wrong type, drawn uniformly from the
-// others, with probability confusion_rate, a mistake it keeps. Draws come in the order looks ask for them (objects in
-// id order), from a generator the world seeds at Reset, so a trial is deterministic.
+// others, with probability confusion_rate, a mistake it keeps. Draws come in the order looks ask for them (the shelf
+// world's objects as its lines of sight meet them from the left, the MuJoCo world's in id order), from a generator the world seeds at Reset, so a trial is deterministic.
 #pragma once
 
 #include <cstdint>

@@ -112,15 +112,15 @@ Observation ShelfWorld::View(int c) {
   const std::vector<bool>& ignore = rays.ignore;
   const std::vector<RayHit>& hits = rays.hits;
   Observation observation;
-  // The objects in view not yet seen, once each and in id order (the detector's draws come in that order).
+  // The objects in view not yet seen, once each, in the order the lines of sight meet them from the left (the
+  // detector's draws come in that order).
   std::vector<int> in_view;
   for (const RayHit& hit : hits) {
-    if (hit.box >= 0 && !seen_[static_cast<size_t>(ids[static_cast<size_t>(hit.box)])]) {
-      in_view.push_back(ids[static_cast<size_t>(hit.box)]);
+    const int id = hit.box >= 0 ? ids[static_cast<size_t>(hit.box)] : -1;
+    if (id >= 0 && !seen_[static_cast<size_t>(id)] && std::find(in_view.begin(), in_view.end(), id) == in_view.end()) {
+      in_view.push_back(id);
     }
   }
-  std::sort(in_view.begin(), in_view.end());
-  in_view.erase(std::unique(in_view.begin(), in_view.end()), in_view.end());
   missed_ = 0;
   for (int id : in_view) {
     if (detector_.Misses()) {

@@ -9,9 +9,14 @@
 // open now (common random numbers, so that first removals are compared on the same worlds). Below the first
 // level, up to `depth` removals, a tree per first removal holds removals of seen objects by id and "dig in c"
 // (take out the largest removable sampled object of c) for what a particle revealed, picked by UCB1 on cost (lower
-// is better) and shared across particles. Then a rollout digs the container of the last removal and then the
-// others in order of P(target in c), each until the target shows or nothing in it is unseen (the rollout knows
-// when a particle's container holds nothing more; every first removal gets the same help). The decision is the
+// is better) and shared across particles. A leaf is valued by a rollout, which digs the container of the last
+// removal and then the others in order of P(target in c), each until the target shows or nothing in it is unseen
+// (it knows when a particle's container holds nothing more; every first removal gets the same help), mixed with
+// weight `hindsight` with the cheapest view of a target in the particle (the oracle's plan, as if the particle
+// were the truth). The rollout is a pessimist and hindsight an optimist; by default the weight comes from the
+// belief, the expected number of hidden targets beyond one (sum_c P(target in c) - 1, clamped to [0, 1]): knowing
+// which container holds a target matters less when several are likely hidden. (On paper-fig4, hindsight 1 gives
+// the cup 0.73x expected cost's regret but the pot 1.2x; the default 0.90x and 1.0x; docs/tiers.md.) The decision is the
 // first removal with the lowest mean cost to find the target over the particles. (Valuing a subtree by its best
 // child instead of its mean, a "max backup", made it 2-4x worse on paper-fig4 domains: the lowest of noisy means
 // is an optimist's estimate.)
@@ -39,7 +44,7 @@ constexpr int kTargetRedraws = 20;     // particles redrawn before one without a
 
 struct Settings {
   int simulations = 0, depth = 0;
-  double exploration = 0, discount = 1;
+  double exploration = 0, discount = 1, hindsight = 0;
   bool truth_particle = false;
 };
 
@@ -76,6 +81,12 @@ class LookaheadPolicy final : public SamplingPolicy {
     order_.clear();
     for (int c = 0; c < context.world.num_containers(); ++c) order_.push_back(c);
     std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return p[static_cast<size_t>(a)] > p[static_cast<size_t>(b)]; });
+    weight_ = settings_.hindsight;
+    if (weight_ < 0) {
+      double expected = 0;
+      for (double v : p) expected += v;
+      weight_ = std::clamp(expected - 1.0, 0.0, 1.0);
+    }
     double cost_scale = 0;
     for (int id : roots) cost_scale += context.world.ActionCost(Action::Remove(id));
     cost_scale /= static_cast<double>(roots.size());
@@ -230,12 +241,26 @@ class LookaheadPolicy final : public SamplingPolicy {
       node = edge.child.get();
     }
     // Each edge is charged what came after it: its own step, the steps below it and the rollout.
-    double to_go = found ? 0.0 : discount * Rollout(particle, last_container, context.target_type);
+    const double to_go_leaf = found ? 0.0 : Leaf(particle, last_container, context.target_type);
+    double to_go = discount * to_go_leaf;
     for (size_t i = path.size(); i-- > 0;) {
       to_go += step_cost[i];
       path[i]->visits += 1;
       path[i]->total += to_go;
     }
+  }
+
+  // The value of a leaf: the rollout's cost, mixed with weight `hindsight` with the cheapest view of a target in the
+  // particle as if its contents were known (ParticleContainer::CheapestViewCost, the oracle's plan). The rollout,
+  // which digs containers to their end, is a pessimist; hindsight, which knows where the target is, an optimist.
+  double Leaf(std::vector<ParticleContainer>& particle, int last_container, int target_type) const {
+    double known = std::numeric_limits<double>::infinity();
+    if (weight_ > 0) {
+      for (const ParticleContainer& c : particle) known = std::min(known, c.CheapestViewCost(target_type));
+    }
+    if (weight_ >= 1 && std::isfinite(known)) return known;
+    const double dug = Rollout(particle, last_container, target_type);
+    return std::isfinite(known) ? weight_ * known + (1 - weight_) * dug : dug;
   }
 
   // UCB1 on cost: untried moves first (the first of them, in move order), then the lowest mean less the bonus.
@@ -278,6 +303,7 @@ class LookaheadPolicy final : public SamplingPolicy {
   }
 
   Settings settings_;
+  double weight_ = 0;  // this decision's hindsight weight
   std::vector<int> order_;
 };
 
@@ -294,11 +320,15 @@ PolicyInfo LookaheadPolicyInfo() {
            {"exploration", ParamSpec::Type::kDouble, 1.0, 0.0, 100.0,
             "UCB1 exploration constant, in units of the mean cost of a removal"},
            {"discount", ParamSpec::Type::kDouble, 1.0, 0.5, 1.0, "discount per removal on future costs"},
+           {"hindsight", ParamSpec::Type::kDouble, -1.0, -1.0, 1.0,
+            "weight of the hindsight value of a leaf (the cheapest view of a target, as if the particle were the "
+            "truth) against the rollout's; 0 = the rollout only; -1 = from the belief, min(1, max(0, sum_c P(target "
+            "in c) - 1)): the more targets beyond one are likely hidden, the less knowing which one matters"},
            {"truth_particle", ParamSpec::Type::kBool, 0, 0, 1,
             "search the true contents as the only particle (needs the ground truth; a check of the search)"}},
           [](const PolicyParams& p) {
             Settings settings{p.Int("simulations"), p.Int("depth"), p.Double("exploration"), p.Double("discount"),
-                              p.Bool("truth_particle")};
+                              p.Double("hindsight"), p.Bool("truth_particle")};
             return std::make_unique<LookaheadPolicy>(p, settings);
           }};
 }

@@ -1,5 +1,8 @@
 #include "planners/policies/particle_world.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace rummage {
 
 ParticleContainer::ParticleContainer(const ContainerGeometry& geometry, std::vector<ParticleObject> objects)
@@ -67,6 +70,46 @@ bool ParticleContainer::HasType(int type) const {
     if (!o.removed && o.type == type) return true;
   }
   return false;
+}
+
+double ParticleContainer::CheapestViewCost(int target_type) const {
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> rays;
+  std::vector<char> needed(objects_.size());
+  std::vector<size_t> stack;
+  for (size_t t = 0; t < objects_.size(); ++t) {
+    const ParticleObject& goal = objects_[t];
+    if (goal.removed || goal.type != target_type) continue;
+    if (goal.seen) return 0.0;
+    RaysThroughFace(grid_, goal.box, &rays);
+    for (int ray : rays) {
+      const double x = (ray + 0.5) * grid_.resolution;
+      std::fill(needed.begin(), needed.end(), 0);
+      stack.clear();
+      // What stands on the line of sight in front of the goal, then, to a fixed point, what blocks taking one out.
+      for (size_t j = 0; j < objects_.size(); ++j) {
+        const Box3& b = objects_[j].box;
+        if (j != t && !objects_[j].removed && x >= b.min[0] && x < b.max[0] && b.min[1] < goal.box.min[1]) {
+          needed[j] = 1;
+          stack.push_back(j);
+        }
+      }
+      while (!stack.empty()) {
+        const size_t o = stack.back();
+        stack.pop_back();
+        for (size_t j = 0; j < objects_.size(); ++j) {
+          if (!needed[j] && !objects_[j].removed && BlocksRemoval(objects_[j].box, objects_[o].box)) {
+            needed[j] = 1;
+            stack.push_back(j);
+          }
+        }
+      }
+      double cost = 0;
+      for (size_t j = 0; j < objects_.size(); ++j) cost += needed[j] ? objects_[j].cost : 0.0;
+      best = std::min(best, cost);
+    }
+  }
+  return best;
 }
 
 }  // namespace rummage

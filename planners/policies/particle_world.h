@@ -35,6 +35,10 @@ class ParticleContainer {
   // policies' choice within a container.
   int LargestFront(const std::vector<int>& candidates) const;
   bool HasType(int type) const;
+  // The least total cost of removals after which a present target of target_type is in view (every present object
+  // on one of its lines of sight in front of it, and what blocks their removal, taken out): the oracle's plan
+  // within this container. 0 when one is seen already, infinity when none is present.
+  double CheapestViewCost(int target_type) const;
   const std::vector<ParticleObject>& objects() const { return objects_; }
 
  private:

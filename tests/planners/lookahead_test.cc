@@ -12,6 +12,7 @@
 #include "env/search_task.h"
 #include "env/shelf_sim/shelf_world.h"
 #include "planners/episode.h"
+#include "planners/policies/particle_world.h"
 #include "planners/policy_registry.h"
 #include "tests/test_helpers.h"
 
@@ -53,18 +54,44 @@ std::vector<Domain> PaperDomains(int count) {
 }
 
 TEST(LookaheadTest, WithTheTruthAsItsOnlyParticleItMovesAsFewItemsAsTheOracle) {
-  const nlohmann::json truth = {{"truth_particle", true}, {"depth", 3}, {"simulations", 200}};
-  size_t lookahead_items = 0, oracle_items = 0;
-  for (const Domain& domain : PaperDomains(16)) {
-    const EpisodeResult oracle = RunOn(domain, "oracle", nullptr, 1);
-    const EpisodeResult lookahead = RunOn(domain, "lookahead", truth, 1);
-    ASSERT_EQ(oracle.status, EpisodeStatus::kFound);
-    ASSERT_EQ(lookahead.status, EpisodeStatus::kFound) << lookahead.detail;
-    EXPECT_EQ(lookahead.removals.size(), oracle.removals.size());
-    lookahead_items += lookahead.removals.size();
-    oracle_items += oracle.removals.size();
+  // With the rollout's leaves, the hindsight's, and the belief's mix of both (the default).
+  for (double hindsight : {0.0, 1.0, -1.0}) {
+    const nlohmann::json truth = {{"truth_particle", true}, {"depth", 3}, {"simulations", 200}, {"hindsight", hindsight}};
+    size_t lookahead_items = 0, oracle_items = 0;
+    for (const Domain& domain : PaperDomains(16)) {
+      const EpisodeResult oracle = RunOn(domain, "oracle", nullptr, 1);
+      const EpisodeResult lookahead = RunOn(domain, "lookahead", truth, 1);
+      ASSERT_EQ(oracle.status, EpisodeStatus::kFound);
+      ASSERT_EQ(lookahead.status, EpisodeStatus::kFound) << lookahead.detail;
+      EXPECT_EQ(lookahead.removals.size(), oracle.removals.size()) << "hindsight " << hindsight;
+      lookahead_items += lookahead.removals.size();
+      oracle_items += oracle.removals.size();
+    }
+    EXPECT_EQ(lookahead_items, oracle_items);
   }
-  EXPECT_EQ(lookahead_items, oracle_items);
+}
+
+// The hindsight value of a leaf against an independent count: with the truth's contents, unit costs and the first
+// looks' objects seen, the cheapest view of a target over the containers is the oracle's number of removals.
+TEST(LookaheadTest, TheCheapestViewInTheTruthIsTheOraclesPlan) {
+  for (const Domain& domain : PaperDomains(30)) {
+    ShelfWorld world(domain, ShelfWorldOptions{});
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < world.num_containers(); ++c) {
+      const std::vector<int> in_view = world.ObjectsInView(c);
+      std::vector<ParticleObject> objects;
+      for (int id : domain.ObjectsIn(c)) {
+        const bool seen = std::find(in_view.begin(), in_view.end(), id) != in_view.end();
+        objects.push_back({domain.objects[static_cast<size_t>(id)].box, domain.objects[static_cast<size_t>(id)].type, id,
+                           1.0, seen, false});
+      }
+      cheapest = std::min(cheapest, ParticleContainer(domain.containers[static_cast<size_t>(c)], objects)
+                                        .CheapestViewCost(domain.target_type));
+    }
+    const EpisodeResult oracle = RunOn(domain, "oracle", nullptr, 1);
+    ASSERT_EQ(oracle.status, EpisodeStatus::kFound);
+    EXPECT_EQ(cheapest, static_cast<double>(oracle.removals.size()));
+  }
 }
 
 TEST(LookaheadTest, TheSameSeedGivesTheSameSearch) {
