@@ -14,9 +14,9 @@
 // (it knows when a particle's container holds nothing more; every first removal gets the same help), mixed with
 // weight `hindsight` with the cheapest view of a target in the particle (the oracle's plan, as if the particle
 // were the truth). The rollout is a pessimist and hindsight an optimist; by default the weight comes from the
-// belief, the expected number of hidden targets beyond one (sum_c P(target in c) - 1, clamped to [0, 1]): knowing
-// which container holds a target matters less when several are likely hidden. (On paper-fig4, hindsight 1 gives
-// the cup 0.73x expected cost's regret but the pot 1.2x; the default 0.90x and 1.0x; docs/tiers.md.) The decision is the
+// belief, P(two or more containers hold a target | one does): knowing which container holds a target matters less
+// when several are likely to. (On paper-fig4, hindsight 1 gives the cup 0.73x expected cost's regret but the pot
+// 1.2x; the default ties expected cost on both; README, "A lookahead policy".) The decision is the
 // first removal with the lowest mean cost to find the target over the particles. (Valuing a subtree by its best
 // child instead of its mean, a "max backup", made it 2-4x worse on paper-fig4 domains: the lowest of noisy means
 // is an optimist's estimate.)
@@ -63,6 +63,16 @@ struct Node {
   std::map<ActionKey, Edge> edges;
 };
 
+// P(at least two containers hold a target | at least one does), the containers independent with P(target in c) = p_c.
+double MoreThanOneTarget(const std::vector<double>& p) {
+  double none = 1.0, one = 0.0;  // over the containers so far
+  for (double v : p) {
+    one = one * (1.0 - v) + none * v;
+    none *= 1.0 - v;
+  }
+  return none < 1.0 ? std::clamp((1.0 - none - one) / (1.0 - none), 0.0, 1.0) : 0.0;
+}
+
 class LookaheadPolicy final : public SamplingPolicy {
  public:
   LookaheadPolicy(const PolicyParams& params, Settings settings) : SamplingPolicy(params), settings_(settings) {}
@@ -81,12 +91,7 @@ class LookaheadPolicy final : public SamplingPolicy {
     order_.clear();
     for (int c = 0; c < context.world.num_containers(); ++c) order_.push_back(c);
     std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return p[static_cast<size_t>(a)] > p[static_cast<size_t>(b)]; });
-    weight_ = settings_.hindsight;
-    if (weight_ < 0) {
-      double expected = 0;
-      for (double v : p) expected += v;
-      weight_ = std::clamp(expected - 1.0, 0.0, 1.0);
-    }
+    weight_ = settings_.hindsight >= 0 ? settings_.hindsight : MoreThanOneTarget(p);
     double cost_scale = 0;
     for (int id : roots) cost_scale += context.world.ActionCost(Action::Remove(id));
     cost_scale /= static_cast<double>(roots.size());
@@ -322,8 +327,8 @@ PolicyInfo LookaheadPolicyInfo() {
            {"discount", ParamSpec::Type::kDouble, 1.0, 0.5, 1.0, "discount per removal on future costs"},
            {"hindsight", ParamSpec::Type::kDouble, -1.0, -1.0, 1.0,
             "weight of the hindsight value of a leaf (the cheapest view of a target, as if the particle were the "
-            "truth) against the rollout's; 0 = the rollout only; -1 = from the belief, min(1, max(0, sum_c P(target "
-            "in c) - 1)): the more targets beyond one are likely hidden, the less knowing which one matters"},
+            "truth) against the rollout's; 0 = the rollout only; -1 = from the belief, P(two or more containers "
+            "hold a target | one does): the likelier several are hidden, the less knowing which one matters"},
            {"truth_particle", ParamSpec::Type::kBool, 0, 0, 1,
             "search the true contents as the only particle (needs the ground truth; a check of the search)"}},
           [](const PolicyParams& p) {
