@@ -22,7 +22,7 @@
 // 5: InputError::problem(); Registry's unknown-name hint; DomainWorld::SearcherMayAskToRemove and kUnaskable (an
 //    unseen object's removal costs infinity); the refusal of an unseen id is not_seen whether it exists or not.
 //    PosteriorSamples::Quantiles (several levels by selection).
-// 8: ProbabilityGivenSomeTarget (planners/policy.h) beside ProbabilityOfTheOneTarget.
+// 8: ProbabilityGivenSomeTarget and ProbabilityOfSomeTarget (planners/policy.h) beside ProbabilityOfTheOneTarget.
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
 #define RUMMAGE_PLUGIN_ABI_VERSION 8

@@ -30,12 +30,17 @@ std::vector<double> ProbabilityOfTheOneTarget(const std::vector<double>& p_targe
   return odds;
 }
 
-std::vector<double> ProbabilityGivenSomeTarget(const std::vector<double>& p_target) {
+double ProbabilityOfSomeTarget(const std::vector<double>& p_target) {
   double none = 1.0;
   for (double p : p_target) none *= 1.0 - std::clamp(p, 0.0, 1.0);
+  return 1.0 - none;
+}
+
+std::vector<double> ProbabilityGivenSomeTarget(const std::vector<double>& p_target) {
+  const double some = ProbabilityOfSomeTarget(p_target);
   std::vector<double> given(p_target.size(), 0.0);
-  if (none >= 1.0) return given;
-  for (size_t c = 0; c < p_target.size(); ++c) given[c] = std::min(1.0, std::clamp(p_target[c], 0.0, 1.0) / (1.0 - none));
+  if (some <= 0.0) return given;
+  for (size_t c = 0; c < p_target.size(); ++c) given[c] = std::min(1.0, std::clamp(p_target[c], 0.0, 1.0) / some);
   return given;
 }
 

@@ -84,6 +84,8 @@ std::vector<double> ProbabilityOfTheOneTarget(const std::vector<double>& p_targe
 // most 1 and they sum to 1 or more (to 1 exactly when no two containers can both hold one). All zeros when every
 // p_c is 0. Empty in, empty out.
 std::vector<double> ProbabilityGivenSomeTarget(const std::vector<double>& p_target);
+// P(some container holds a target), 1 - prod_c (1 - p_c): what ProbabilityGivenSomeTarget divides by.
+double ProbabilityOfSomeTarget(const std::vector<double>& p_target);
 
 class Policy {
  public:

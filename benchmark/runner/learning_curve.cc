@@ -18,7 +18,7 @@ nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 nlohmann::json LearningCurve(const LearningCurveInput& in) {
   const int length = in.domains_per_sequence;
-  const int bin = std::max(1, length / 20);
+  const int bin = std::max(1, length / 10);
   const int window = std::max(1, std::min(100, length / 2));
   nlohmann::json out = {{"sequences", in.sequences}, {"domains_per_sequence", length}, {"bin", bin}, {"window", window}};
   nlohmann::json curves = nlohmann::json::object(), rows = nlohmann::json::array();

@@ -327,8 +327,8 @@ PolicyInfo LookaheadPolicyInfo() {
            {"discount", ParamSpec::Type::kDouble, 1.0, 0.5, 1.0, "discount per removal on future costs"},
            {"hindsight", ParamSpec::Type::kDouble, -1.0, -1.0, 1.0,
             "weight of the hindsight value of a leaf (the cheapest view of a target, as if the particle were the "
-            "truth) against the rollout's; 0 = the rollout only; -1 = from the belief, P(two or more containers "
-            "hold a target | one does): the likelier several are hidden, the less knowing which one matters"},
+            "truth) against the rollout's; 0 = the rollout only; negative (the default) = from the belief, P(two or more "
+            "containers hold a target | one does): the likelier several are hidden, the less knowing which matters"},
            {"truth_particle", ParamSpec::Type::kBool, 0, 0, 1,
             "search the true contents as the only particle (needs the ground truth; a check of the search)"}},
           [](const PolicyParams& p) {

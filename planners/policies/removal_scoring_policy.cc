@@ -25,12 +25,8 @@ class RemovalScoringPolicy final : public SamplingPolicy {
     std::vector<double> presence = TargetProbability(context, true);
     // given_some_target: the task's statement (some container hides a target) scales every presence by the same
     // 1 / (1 - prod (1 - p)); expected cost ranks by a ratio, so only information gain's entropies change.
-    double scale = 1.0;
-    if (given_some_target_) {
-      double none = 1.0;
-      for (double p : presence) none *= 1.0 - p;
-      if (none < 1.0) scale = 1.0 / (1.0 - none);
-    }
+    const double some = given_some_target_ ? ProbabilityOfSomeTarget(presence) : 1.0;
+    const double scale = some > 0.0 ? 1.0 / some : 1.0;
     std::vector<int> objects;
     std::vector<double> scores, fallback;
     for (int c = 0; c < context.world.num_containers(); ++c) {
