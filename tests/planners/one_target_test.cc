@@ -1,5 +1,5 @@
-// P(the one target is in c) against an independent estimate: enumerating every pattern of which containers hold a
-// target, keeping those with exactly one, on random beliefs.
+// P(the one target is in c) and P(target in c | some target) against an independent estimate: enumerating every
+// pattern of which containers hold a target, keeping those with exactly one or at least one, on random beliefs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,11 +11,11 @@
 namespace rummage {
 namespace {
 
-// P(c alone holds a target | exactly one container does), by summing over the 2^C presence patterns.
-std::vector<double> ByEnumeration(const std::vector<double>& p) {
+// P(c holds a target | the pattern of holders is one `keep` accepts), by summing over the 2^C presence patterns.
+std::vector<double> ByEnumeration(const std::vector<double>& p, bool (*keep)(int holders)) {
   const size_t n = p.size();
-  std::vector<double> alone(n, 0.0);
-  double exactly_one = 0.0;
+  std::vector<double> in(n, 0.0);
+  double kept = 0.0;
   for (unsigned pattern = 0; pattern < (1u << n); ++pattern) {
     double probability = 1.0;
     int holders = 0;
@@ -24,21 +24,29 @@ std::vector<double> ByEnumeration(const std::vector<double>& p) {
       probability *= holds ? p[c] : 1.0 - p[c];
       holders += holds ? 1 : 0;
     }
-    if (holders != 1) continue;
-    exactly_one += probability;
-    for (size_t c = 0; c < n; ++c) alone[c] += ((pattern >> c) & 1u) ? probability : 0.0;
+    if (!keep(holders)) continue;
+    kept += probability;
+    for (size_t c = 0; c < n; ++c) in[c] += ((pattern >> c) & 1u) ? probability : 0.0;
   }
-  for (double& a : alone) a /= exactly_one;
-  return alone;
+  for (double& v : in) v /= kept;
+  return in;
+}
+bool ExactlyOne(int holders) { return holders == 1; }
+bool AtLeastOne(int holders) { return holders >= 1; }
+
+// 1-8 containers, a fifth of them certainly empty, none certainly full, not all empty.
+std::vector<double> RandomBelief(Rng& rng) {
+  std::vector<double> p(1 + rng.Below(8));
+  for (double& v : p) v = rng.Uniform() < 0.2 ? 0.0 : rng.Uniform() * 0.999;
+  if (std::all_of(p.begin(), p.end(), [](double v) { return v == 0.0; })) p[0] = 0.5;
+  return p;
 }
 
 TEST(OneTargetTest, EqualsEnumerationOverPresencePatternsAndSumsToOne) {
   Rng rng(27);
   for (int trial = 0; trial < 300; ++trial) {
-    std::vector<double> p(1 + rng.Below(8));
-    for (double& v : p) v = rng.Uniform() < 0.2 ? 0.0 : rng.Uniform() * 0.999;
-    if (std::all_of(p.begin(), p.end(), [](double v) { return v == 0.0; })) p[0] = 0.5;
-    const std::vector<double> q = ProbabilityOfTheOneTarget(p), expected = ByEnumeration(p);
+    const std::vector<double> p = RandomBelief(rng);
+    const std::vector<double> q = ProbabilityOfTheOneTarget(p), expected = ByEnumeration(p, ExactlyOne);
     double sum = 0.0;
     for (size_t c = 0; c < p.size(); ++c) {
       EXPECT_NEAR(q[c], expected[c], 1e-9) << "trial " << trial << " container " << c;
@@ -66,28 +74,11 @@ TEST(OneTargetTest, SeenMeansCertainAndNothingAnywhereStaysNothing) {
   EXPECT_GT(after[2], before[2]);
 }
 
-// P(target in c | some container holds one), by the same enumeration: the patterns with at least one holder.
-std::vector<double> GivenSomeByEnumeration(const std::vector<double>& p) {
-  const size_t n = p.size();
-  std::vector<double> in(n, 0.0);
-  double some = 0.0;
-  for (unsigned pattern = 1; pattern < (1u << n); ++pattern) {
-    double probability = 1.0;
-    for (size_t c = 0; c < n; ++c) probability *= ((pattern >> c) & 1u) ? p[c] : 1.0 - p[c];
-    some += probability;
-    for (size_t c = 0; c < n; ++c) in[c] += ((pattern >> c) & 1u) ? probability : 0.0;
-  }
-  for (double& v : in) v /= some;
-  return in;
-}
-
 TEST(OneTargetTest, GivenSomeTargetEqualsEnumerationAndSumsToAtLeastOne) {
   Rng rng(28);
   for (int trial = 0; trial < 300; ++trial) {
-    std::vector<double> p(1 + rng.Below(8));
-    for (double& v : p) v = rng.Uniform() < 0.2 ? 0.0 : rng.Uniform() * 0.999;
-    if (std::all_of(p.begin(), p.end(), [](double v) { return v == 0.0; })) p[0] = 0.5;
-    const std::vector<double> q = ProbabilityGivenSomeTarget(p), expected = GivenSomeByEnumeration(p);
+    const std::vector<double> p = RandomBelief(rng);
+    const std::vector<double> q = ProbabilityGivenSomeTarget(p), expected = ByEnumeration(p, AtLeastOne);
     double sum = 0.0;
     for (size_t c = 0; c < p.size(); ++c) {
       EXPECT_NEAR(q[c], expected[c], 1e-9);
