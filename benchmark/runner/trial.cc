@@ -74,8 +74,8 @@ TrialWorld MakeTrialWorld(const SuiteSetup& setup, const TrialKey& key, int targ
 }
 
 // Records, at every decision, the policy's P(target in c), its P(the one target is in c) (derived from the first
-// when the policy gives none), P(target in c | some container hides one) (derived from the first), and whether a target really was hidden in c then. The episode has checked that each
-// has one probability per container.
+// when the policy gives none), P(target in c | some container hides one) (derived from the first), and whether a
+// target really was hidden in c then. The episode has checked that each has one probability per container.
 class CalibrationRecorder final : public EpisodeObserver {
  public:
   CalibrationRecorder(const Domain& truth, int target, TrialRecord& record)
