@@ -45,6 +45,9 @@ class ContainerBelief {
   // Algorithm 1 on the current posterior and map. Cached until the next observation changes either; the
   // reference is valid only until then.
   const ContentsEstimate& Estimate(Rng& rng, bool keep_configurations = false);
+  // The estimate the last Estimate call left, or nullptr if an observation has changed the belief since (or none
+  // was made): for readers that must not draw from a trial's generator.
+  const ContentsEstimate* CachedEstimate() const { return estimate_ ? &*estimate_ : nullptr; }
   const PackingSpace& Packing();
   // The map as a dense grid (what Packing is built from), cached until the next observation changes the map.
   const OccupancyGrid& Grid();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "inference/occupancy_grid.h"
+#include "planners/policy.h"
 #include "planners/search_belief.h"
 
 namespace rummage {
@@ -15,6 +16,7 @@ double HiddenTargetCells::KnownFraction() const {
 
 void BeliefAudit::OnDecision(const SearchContext& context, const Decision& decision) {
   AuditedDecision audited;
+  const std::vector<double> given_some = ProbabilityGivenSomeTarget(decision.p_target);
   audited.decision = static_cast<int>(decisions_.size());
   for (int c = 0; c < context.belief.num_containers(); ++c) {
     const std::vector<int> ids = truth_.ObjectsIn(c);
@@ -22,7 +24,10 @@ void BeliefAudit::OnDecision(const SearchContext& context, const Decision& decis
       return truth_.objects[static_cast<size_t>(id)].type == target_type_ && context.belief.Find(id) == nullptr;
     });
     if (!any) continue;
-    const OccupancyGrid grid = context.belief.container(c).space().ToGrid();
+    ContainerBelief& belief = context.belief.container(c);
+    const OccupancyGrid grid = belief.space().ToGrid();
+    // Only what the decision itself estimated: computing an estimate here would change what the trial draws next.
+    const ContentsEstimate* estimate = belief.CachedEstimate();
     const double r = grid.resolution();
     for (int id : ids) {
       const DomainObject& object = truth_.objects[static_cast<size_t>(id)];
@@ -31,6 +36,19 @@ void BeliefAudit::OnDecision(const SearchContext& context, const Decision& decis
       cells.object = id;
       cells.container = c;
       cells.p_target = static_cast<size_t>(c) < decision.p_target.size() ? decision.p_target[static_cast<size_t>(c)] : 0.0;
+      cells.p_given_some = static_cast<size_t>(c) < given_some.size() ? given_some[static_cast<size_t>(c)] : 0.0;
+      if (estimate != nullptr) {
+        cells.estimated = true;
+        cells.theta_target = estimate->theta_mean[static_cast<size_t>(target_type_)];
+        cells.expected_hidden = estimate->expected_hidden;
+      }
+      cells.template_fits = belief.Packing().fits_empty(target_type_);
+      cells.seen_counts.assign(belief.counts().data(), belief.counts().data() + belief.counts().size());
+      cells.true_counts.assign(cells.seen_counts.size(), 0);
+      for (int other : ids) {
+        const int type = truth_.objects[static_cast<size_t>(other)].type;
+        if (type >= 0 && static_cast<size_t>(type) < cells.true_counts.size()) ++cells.true_counts[static_cast<size_t>(type)];
+      }
       std::array<int, 3> from{}, to{};
       for (int a = 0; a < 3; ++a) {  // cells whose centre (i + 1/2) r lies in [min, max]
         from[a] = std::max(0, static_cast<int>(std::ceil(object.box.min[a] / r - 0.5)));
@@ -81,10 +99,13 @@ nlohmann::json BeliefAudit::ToJson() const {
   for (const AuditedDecision& d : decisions_) {
     nlohmann::json targets = nlohmann::json::array();
     for (const HiddenTargetCells& t : d.targets) {
-      targets.push_back({{"object", t.object}, {"container", t.container}, {"p_target", t.p_target},
+      targets.push_back({{"object", t.object}, {"container", t.container}, {"p_target", t.p_target}, {"p_given_some", t.p_given_some},
                          {"unknown", t.unknown}, {"free", t.free}, {"occupied", t.occupied}, {"columns", t.columns},
                          {"short_by_free", t.short_by_free}, {"short_by_occupied", t.short_by_occupied},
-                         {"clearance_view", t.clearance_view}, {"truth_view", t.truth_view}});
+                         {"theta_target", t.estimated ? nlohmann::json(t.theta_target) : nlohmann::json()},
+                         {"expected_hidden", t.estimated ? nlohmann::json(t.expected_hidden) : nlohmann::json()},
+                         {"template_fits", t.template_fits},
+                         {"seen_counts", t.seen_counts}, {"true_counts", t.true_counts}, {"clearance_view", t.clearance_view}, {"truth_view", t.truth_view}});
     }
     out.push_back({{"decision", d.decision}, {"hidden_targets", targets}});
   }

@@ -17,6 +17,7 @@ namespace rummage {
 struct HiddenTargetCells {
   int object = -1, container = -1;
   double p_target = 0;                     // the policy's P(target in container) at this decision
+  double p_given_some = 0;                 // and that given that some container hides a target (the task's)
   size_t unknown = 0, free = 0, occupied = 0;  // cells whose centre lies inside the object's true box
   // The packer needs every column of a footprint unknown from the floor up to the template's height: the columns
   // under the true box, those where a known cell comes first below that height, and what that cell is.
@@ -25,6 +26,15 @@ struct HiddenTargetCells {
   // unknown from the floor up ('0'-'9', then 'a'-'z' for 10-35; '#' where the floor cell is occupied, '.' free),
   // and in truth_view the true box's columns as '*'.
   std::vector<std::string> clearance_view, truth_view;
+  // Which half of the model rules the target out: the posterior's mean share of the target type among the
+  // container's hidden objects, whether its template fits the unobserved space with nothing else packed, and the
+  // expected number of hidden objects that Algorithm 1 packs; from the estimate the decision used (`estimated`
+  // false when it made none, as Systematic's do not).
+  bool estimated = false;
+  double theta_target = 0, expected_hidden = 0;
+  bool template_fits = false;
+  std::vector<double> seen_counts;  // the container's observed count per type
+  std::vector<int> true_counts;     // and what it really holds, per type (the domain's objects)
   double KnownFraction() const;
 };
 

@@ -11,6 +11,7 @@ rummage_test_program(rummage_benchmark_tests
   tier_suite_test.cc
   calibration_test.cc
   prior_learning_test.cc
+  belief_audit_test.cc
   paper_suite_test.cc
   cups_cans_demo_test.cc
   pr2_demo_test.cc

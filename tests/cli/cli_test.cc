@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <array>
 
 #include "tests/test_helpers.h"
 
@@ -78,6 +80,53 @@ TEST(CliTest, DemoWritesCsvAndPlots) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/cups_cans.csv"));
   EXPECT_GT(std::filesystem::file_size(dir + "/cups_cans.png"), 10000u);
   EXPECT_TRUE(std::filesystem::exists(dir + "/cups_cans.svg"));
+}
+
+// bench audit's summary is what its per-decision records say: recounted here from the JSON it writes, per target
+// and policy (cases, P < 0.01, the map-clear share of those, the conditioned P, and trials with such a case).
+TEST(CliTest, BeliefAuditSummaryRecountsFromItsDecisions) {
+  const std::string out = WriteTempFile("audit.json", "");
+  const auto result = RunRummage("bench audit " + SourcePath("benchmark/suites/paper-fig4-ci.json") +
+                                 " --trials 0-47 -o " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("P|some<.01"), std::string::npos) << result.out;
+  std::ifstream in(out);
+  const nlohmann::json audit = nlohmann::json::parse(in);
+  std::map<std::pair<std::string, std::string>, std::array<size_t, 6>> recount;
+  bool some_estimate = false;
+  for (const nlohmann::json& trial : audit["trials"]) {
+    auto& r = recount[{trial["target"].get<std::string>(), trial["policy"].get<std::string>()}];
+    size_t cases = 0, below = 0;
+    for (const nlohmann::json& decision : trial["decisions"]) {
+      for (const nlohmann::json& t : decision["hidden_targets"]) {
+        ++cases;
+        const bool low = t["p_target"].get<double>() < 0.01;
+        below += low;
+        const bool clear = t["short_by_free"].get<size_t>() + t["short_by_occupied"].get<size_t>() == 0;
+        r[2] += low && clear && t["template_fits"].get<bool>();
+        r[3] += t["p_given_some"].get<double>() < 0.01;
+        EXPECT_LE(t["p_target"].get<double>(), t["p_given_some"].get<double>() + 1e-12);
+        some_estimate |= !t["theta_target"].is_null();
+        EXPECT_EQ(t["seen_counts"].size(), 9u);
+        EXPECT_GE(t["true_counts"][0].get<int>() + t["true_counts"][8].get<int>(), 1);  // it holds a target
+      }
+    }
+    r[0] += cases;
+    r[1] += below;
+    r[4] += cases > 0;
+    r[5] += below > 0;
+  }
+  EXPECT_TRUE(some_estimate) << "no decision carried an estimate: the posterior fields went unchecked";
+  ASSERT_FALSE(audit["summary"].empty());
+  for (const nlohmann::json& row : audit["summary"]) {
+    const auto& r = recount.at({row["target"].get<std::string>(), row["policy"].get<std::string>()});
+    EXPECT_EQ(row["cases"].get<size_t>(), r[0]) << row;
+    EXPECT_EQ(row["p_below_0_01"].get<size_t>(), r[1]) << row;
+    EXPECT_EQ(row["p_below_0_01_map_clear"].get<size_t>(), r[2]) << row;
+    EXPECT_EQ(row["p_given_some_below_0_01"].get<size_t>(), r[3]) << row;
+    EXPECT_EQ(row["trials"].get<size_t>(), r[4]) << row;
+    EXPECT_EQ(row["trials_p_below_0_01"].get<size_t>(), r[5]) << row;
+  }
 }
 
 TEST(CliTest, BadInputsGiveOneLineErrorsAndExitTwo) {

@@ -413,10 +413,24 @@ TEST(EpisodeTest, TheBeliefAuditCountsTheHiddenTargetsCells) {
   for (const std::string& row : cup.truth_view) stars += static_cast<size_t>(std::count(row.begin(), row.end(), '*'));
   EXPECT_EQ(stars, cup.columns);
   EXPECT_EQ(cup.truth_view[0].find('*'), std::string::npos);  // the carton's row, in front
+  // A scripted policy estimates nothing, so the audit reports no posterior (it must not make one: that would draw
+  // from the trial's generator); the map and the counts are the belief's own.
+  EXPECT_FALSE(cup.estimated);
+  EXPECT_TRUE(cup.template_fits);
+  EXPECT_EQ(cup.p_given_some, 0.0);  // no probabilities given
+  const int cup_type = domain.objects[1].type, carton_type = domain.objects[0].type;
+  ASSERT_EQ(cup.true_counts.size(), KitchenPrior().num_types());
+  EXPECT_EQ(cup.true_counts[static_cast<size_t>(cup_type)], 1);
+  EXPECT_EQ(cup.true_counts[static_cast<size_t>(carton_type)], 1);
+  EXPECT_EQ(cup.seen_counts[static_cast<size_t>(cup_type)], 0.0);
   for (const AuditedDecision& d : audit.decisions()) EXPECT_EQ(d.targets.size(), 1u) << "decision " << d.decision;
   const nlohmann::json json = audit.ToJson();
   EXPECT_EQ(json.size(), audit.decisions().size());
   EXPECT_EQ(json[0]["hidden_targets"][0]["unknown"].get<size_t>(), cup.unknown);
+  EXPECT_TRUE(json[0]["hidden_targets"][0]["theta_target"].is_null());
+  // Once the carton is out and looked past, the carton counts as seen.
+  const HiddenTargetCells& later = audit.decisions()[1].targets.front();
+  EXPECT_EQ(later.seen_counts[static_cast<size_t>(carton_type)], 1.0);
 }
 
 }  // namespace
