@@ -47,7 +47,9 @@ void BeliefAudit::OnDecision(const SearchContext& context, const Decision& decis
       cells.true_counts.assign(cells.seen_counts.size(), 0);
       for (int other : ids) {
         const int type = truth_.objects[static_cast<size_t>(other)].type;
-        if (type >= 0 && static_cast<size_t>(type) < cells.true_counts.size()) ++cells.true_counts[static_cast<size_t>(type)];
+        if (type >= 0 && static_cast<size_t>(type) < cells.true_counts.size()) {
+          ++cells.true_counts[static_cast<size_t>(type)];
+        }
       }
       std::array<int, 3> from{}, to{};
       for (int a = 0; a < 3; ++a) {  // cells whose centre (i + 1/2) r lies in [min, max]
@@ -99,13 +101,23 @@ nlohmann::json BeliefAudit::ToJson() const {
   for (const AuditedDecision& d : decisions_) {
     nlohmann::json targets = nlohmann::json::array();
     for (const HiddenTargetCells& t : d.targets) {
-      targets.push_back({{"object", t.object}, {"container", t.container}, {"p_target", t.p_target}, {"p_given_some", t.p_given_some},
-                         {"unknown", t.unknown}, {"free", t.free}, {"occupied", t.occupied}, {"columns", t.columns},
-                         {"short_by_free", t.short_by_free}, {"short_by_occupied", t.short_by_occupied},
+      targets.push_back({{"object", t.object},
+                         {"container", t.container},
+                         {"p_target", t.p_target},
+                         {"p_given_some", t.p_given_some},
                          {"theta_target", t.estimated ? nlohmann::json(t.theta_target) : nlohmann::json()},
                          {"expected_hidden", t.estimated ? nlohmann::json(t.expected_hidden) : nlohmann::json()},
                          {"template_fits", t.template_fits},
-                         {"seen_counts", t.seen_counts}, {"true_counts", t.true_counts}, {"clearance_view", t.clearance_view}, {"truth_view", t.truth_view}});
+                         {"seen_counts", t.seen_counts},
+                         {"true_counts", t.true_counts},
+                         {"unknown", t.unknown},
+                         {"free", t.free},
+                         {"occupied", t.occupied},
+                         {"columns", t.columns},
+                         {"short_by_free", t.short_by_free},
+                         {"short_by_occupied", t.short_by_occupied},
+                         {"clearance_view", t.clearance_view},
+                         {"truth_view", t.truth_view}});
     }
     out.push_back({{"decision", d.decision}, {"hidden_targets", targets}});
   }

@@ -1,7 +1,7 @@
 // The recorded case behind "Sim+Geom is wrong on lower shelves" (issue 25): trial 26 of mujoco-paper-shelves, the
 // cup hidden at the back of container 2 (the lower shelf of the second unit), where Sim+Geom's P(cup) stays below
-// 0.01 for 26 decisions. These 26 were 26 of the 28 such decisions over the suite's first 60 trials. The map is
-// right there, and so is the posterior: the container is a pantry (7 spice jars and 4 cereal boxes seen, no cup),
+// 0.01 at 28 decisions: every such decision of the suite's first 60 trials. The map is right there, and so is the
+// posterior: the container is a pantry (7 spice jars and 4 cereal boxes seen, no cup),
 // and the generator gives a pantry's cup a Dirichlet weight of 0.055 against 6 in all. So after 11 objects without
 // a cup, the next object is a cup with probability 0.055 / 17 = 0.3 %, which is what the model says. What the
 // task adds, that some container hides a cup, is in the conditioned probability, and that one rises to 1 as the
