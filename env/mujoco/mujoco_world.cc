@@ -20,6 +20,7 @@ MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const Obj
   const std::string robot = options_.robot_urdf.empty()    ? std::string()
                             : !options_.robot_mjcf.empty() ? options_.robot_mjcf
                                                            : UrdfToMjcf(options_.robot_urdf, options_.robot_extras);
+  options_.robot_mjcf = robot;  // the parts below (the arm's IK model) see the robot the scene has
   if (objects.size() != catalog.size()) {
     throw InputError("mujoco world", "objects", "the object library does not match the catalog");
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -228,10 +229,12 @@ SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options) {
   return {kCompileRows, kCompileRows, PhysicsSizes(domain, options).nstack};
 }
 
-std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
-  const SceneLayout layout = LayoutScene(domain, options.layout);
-  const SceneSizes sizes = options.sizes ? *options.sizes : PhysicsSizes(domain, options);
-  std::string xml = fmt::format(
+namespace {
+
+// What every scene starts with: the compiler's and the physics' settings, the defaults, the light and the floor.
+// The robot-only model (RobotKinematicsMjcf) shares it, so its robot compiles as the scene's does.
+std::string SceneHead(const SceneSizes& sizes, const SceneOptions& options) {
+  return fmt::format(
       "<mujoco model=\"rummage-domain\">\n"
       "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
       "  <option timestep=\"0.002\"/>\n"
@@ -246,6 +249,26 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
       sizes.njmax, sizes.nconmax, sizes.nstack,
       options.offscreen_width,
       options.offscreen_height);
+}
+
+// The robot's bodies and actuators as the scene has them.
+std::string RobotMjcf(const SceneOptions& options) {
+  return NonColliding(Section(options.robot_mjcf, "worldbody"));
+}
+
+}  // namespace
+
+std::string RobotKinematicsMjcf(const SceneOptions& options) {
+  if (options.robot_mjcf.empty()) throw std::invalid_argument("RobotKinematicsMjcf: the options have no robot");
+  std::string xml = SceneHead(CompileSizes(Domain{}, options), options) + RobotMjcf(options) + "  </worldbody>\n";
+  xml += "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
+  return xml + "</mujoco>\n";
+}
+
+std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
+  const SceneLayout layout = LayoutScene(domain, options.layout);
+  const SceneSizes sizes = options.sizes ? *options.sizes : PhysicsSizes(domain, options);
+  std::string xml = SceneHead(sizes, options);
   for (size_t c = 0; c < domain.containers.size(); ++c) {
     xml += CupboardMjcf(static_cast<int>(c), domain.containers[c].interior, layout.frames[c],
                         layout.base_heights[c]);
@@ -255,7 +278,7 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
     const DomainObject& object = domain.objects[i];
     xml += ObjectMjcf(i, object, objects.asset(object.type), layout.frames[static_cast<size_t>(object.container)]);
   }
-  if (!options.robot_mjcf.empty()) xml += NonColliding(Section(options.robot_mjcf, "worldbody"));
+  if (!options.robot_mjcf.empty()) xml += RobotMjcf(options);
   xml += "  </worldbody>\n";
   if (!options.robot_mjcf.empty()) xml += "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
   xml += "</mujoco>\n";

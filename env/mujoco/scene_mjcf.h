@@ -97,5 +97,9 @@ SceneSizes CompileSizes(const Domain& domain, const SceneOptions& options);
 // apart), turned by 90 degrees about z when the domain box is; the mass is the asset's and the inertia the asset's
 // scaled with the size (by the factor squared).
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options = {});
+// The scene's robot alone (options.robot_mjcf, which must not be empty), with the scene's compiler settings, so its
+// bodies compile as in DomainToMjcf's scene: their kinematics are the scene's to the last bit, at a fraction of the
+// cost (the arm's IK, ArmManipulator). Sized to compile and pose, not to step.
+std::string RobotKinematicsMjcf(const SceneOptions& options);
 
 }  // namespace rummage

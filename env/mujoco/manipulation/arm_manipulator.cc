@@ -55,7 +55,7 @@ const ArmOptions& Checked(const ArmOptions& options) {
 
 }  // namespace
 
-ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
+ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options, const mjModel* robot_alone)
     : options_(Checked(options)),
       checker_(world,
                BindArm(world, ReadArmChain(options.urdf, "torso_lift_link", options.side + "_gripper_tool_frame"),
@@ -74,6 +74,42 @@ ArmManipulator::ArmManipulator(const mjModel* world, const ArmOptions& options)
   finger_gap_ = 2.0 * arm().finger_open - 0.01;
   planner_ = std::make_unique<JointSpacePlanner>(
       arm().chain, [this](const Eigen::VectorXd& q) { return checker_.Valid(q); }, options_.planner, options_.source);
+  if (robot_alone != nullptr) {
+    RobotAlone alone;
+    alone.model = robot_alone;
+    alone.data.reset(mj_makeData(robot_alone));
+    alone.arm = BindArm(robot_alone, arm().chain, "base_footprint", options_.source);
+    for (int j = 0; j < robot_alone->njnt; ++j) {
+      const char* name = mj_id2name(robot_alone, mjOBJ_JOINT, j);
+      const int in_world = name != nullptr ? mj_name2id(world, mjOBJ_JOINT, name) : -1;
+      if (in_world < 0 || robot_alone->jnt_type[j] != world->jnt_type[in_world]) {
+        throw std::logic_error(std::string("ArmManipulator: the robot-alone model's joint ") + (name ? name : "?") +
+                               " is not the scene's");
+      }
+      const int width = robot_alone->jnt_type[j] == mjJNT_FREE ? 7 : robot_alone->jnt_type[j] == mjJNT_BALL ? 4 : 1;
+      for (int k = 0; k < width; ++k) {
+        alone.qpos.emplace_back(robot_alone->jnt_qposadr[j] + k, world->jnt_qposadr[in_world] + k);
+      }
+    }
+    alone.elbow_body = mj_name2id(robot_alone, mjOBJ_BODY, (options_.side + "_elbow_flex_link").c_str());
+    alone_ = std::move(alone);
+  }
+}
+
+IkResult ArmManipulator::Ik(const ToolPose& goal, const std::vector<Eigen::VectorXd>& seeds, IkSettings settings,
+                            const std::function<bool(const Eigen::VectorXd&)>& accept) {
+  const mjModel* m = checker_.model();
+  mjData* d = checker_.data();
+  if (!alone_) return SolveIk(m, d, arm(), goal, seeds, settings, accept);
+  for (const auto& [to, from] : alone_->qpos) alone_->data->qpos[to] = d->qpos[from];
+  if (settings.raise_body >= 0) {
+    if (settings.raise_body != elbow_body_) throw std::logic_error("ArmManipulator::Ik: raise only the elbow");
+    settings.raise_body = alone_->elbow_body;
+  }
+  const IkResult result = SolveIk(alone_->model, alone_->data.get(), alone_->arm, goal, seeds, settings, accept);
+  arm().Set(d, alone_->arm.Get(alone_->data.get()));
+  mj_kinematics(m, d);
+  return result;
 }
 
 void ArmManipulator::SetStand(mjData* d, const StandPose& stand, bool ctrl) const {
@@ -164,7 +200,7 @@ std::vector<Eigen::VectorXd> ArmManipulator::Line(const Eigen::VectorXd& q, cons
     ToolPose p;
     p.position = from.position + s * (to.position - from.position);
     p.rotation = qa.slerp(s, qb).toRotationMatrix();
-    const IkResult ik = SolveIk(m, d, arm(), p, {path.back()}, tight);
+    const IkResult ik = Ik(p, {path.back()}, tight);
     // Small steps only: a jump to another branch of the IK would leave the line between the checked points.
     if (!ik.ok || (ik.q - path.back()).cwiseAbs().maxCoeff() > 0.3 || !planner_->SegmentValid(path.back(), ik.q)) return {};
     path.push_back(ik.q);
@@ -248,8 +284,7 @@ std::optional<Eigen::VectorXd> ArmManipulator::GraspIk(const RemovalInputs& in, 
   SetFingers(checker_.data(), g.opening);
   // The grasp itself touches the object: it may be touched there and on the approach, not cut through.
   checker_.Expect({.touched = in.body});
-  const IkResult at = SolveIk(checker_.model(), checker_.data(), arm(), g.grasp, in.seeds, in.grasp_ik,
-                              [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+  const IkResult at = Ik(g.grasp, in.seeds, in.grasp_ik, [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
   if (at.ok) return at.q;
   // Why, for the refusal's text: reached but colliding (what it hit), or out of reach.
   if (at.refused > 0) {
@@ -263,8 +298,7 @@ std::optional<Eigen::VectorXd> ArmManipulator::GraspIk(const RemovalInputs& in, 
 
 std::optional<Eigen::VectorXd> ArmManipulator::PregraspIk(const Grasp& g, const Eigen::VectorXd& at_grasp) {
   checker_.Expect({});
-  const IkResult before = SolveIk(checker_.model(), checker_.data(), arm(), g.pregrasp, {at_grasp}, {},
-                                  [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
+  const IkResult before = Ik(g.pregrasp, {at_grasp}, {}, [this](const Eigen::VectorXd& q) { return checker_.Valid(q); });
   if (!before.ok) return std::nullopt;
   return before.q;
 }

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "core/box.h"
 #include "env/mujoco/container_frame.h"
+#include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/manipulation/arm_collision.h"
 #include "env/mujoco/manipulation/arm_ik.h"
 #include "env/motion/grasps.h"
@@ -80,8 +82,11 @@ struct RemovalPlan {
 class ArmManipulator {
  public:
   // world: the compiled scene with the robot (its joints named as in the URDF, plus base_x, base_y, base_yaw).
-  // Throws InputError naming options.source on bad options or a robot without the arm.
-  ArmManipulator(const mjModel* world, const ArmOptions& options);
+  // robot_alone (optional, outliving the manipulator): the same robot compiled without the scene
+  // (RobotKinematicsMjcf), on which IK runs: its kinematics are the scene's robot's to the last bit, without the
+  // scene's objects, which were most of every IK iteration's kinematics. Without it IK runs on the scene; plans are the
+  // same either way. Throws InputError naming options.source on bad options or a robot without the arm.
+  ArmManipulator(const mjModel* world, const ArmOptions& options, const mjModel* robot_alone = nullptr);
 
   const ArmInModel& arm() const { return checker_.arm(); }
   const ArmOptions& options() const { return options_; }
@@ -114,6 +119,11 @@ class ArmManipulator {
   // Where to stand for an object whose box (the cupboard's frame) is `box`, placed in the world by `frame`.
   std::vector<StandPose> Stands(const Box3& box, const ContainerFrame& frame) const;
   std::vector<Eigen::VectorXd> IkSeeds(uint64_t seed) const;
+  // SolveIk for the arm in the scene the checks see (accept, if given, checks there), on the robot-alone model when
+  // there is one (its robot's joints first set as the checks' scene has them). Either way the checks' scene is left
+  // as a solve on it leaves it: the arm at the solve's last configuration, posed.
+  IkResult Ik(const ToolPose& goal, const std::vector<Eigen::VectorXd>& seeds, IkSettings settings,
+              const std::function<bool(const Eigen::VectorXd&)>& accept = {});
 
   // The scene the checks see, as one value, set whole: the world's poses, the robot standing at `stand`, its
   // gripper open by `opening` (none: as the world has it), and, when `focus` is given, what the arm cannot reach from
@@ -153,6 +163,16 @@ class ArmManipulator {
   double torso_max_ = 0.0;
   double finger_gap_ = 0.0;
   int elbow_body_ = -1;  // raised through the arm's redundancy when a grasp's first IK solution collides
+  // The robot-alone model's state: its data, the arm bound in it, each of its joints' qpos address there and in the
+  // checks' scene, and the bodies IK names (the elbow) by their ids there.
+  struct RobotAlone {
+    const mjModel* model = nullptr;
+    MjDataPtr data;
+    ArmInModel arm;
+    std::vector<std::pair<int, int>> qpos;  // (robot-alone address, scene address)
+    int elbow_body = -1;
+  };
+  std::optional<RobotAlone> alone_;
 };
 
 // Plans with the first of `arms` that can (e.g. the right arm, then the left where the right has no plan). Refused

@@ -43,12 +43,15 @@ ArmRemover::ArmRemover(ScenePhysics& physics, RobotRig& rig, const MujocoWorldOp
       rig_(rig),
       travel_(rig, options.robot_urdf, static_cast<int>(physics.domain().containers.size())),
       settle_seconds_(options.settle_seconds) {
+  SceneOptions scene;
+  scene.robot_mjcf = options.robot_mjcf;
+  if (!scene.robot_mjcf.empty()) robot_alone_ = LoadMjcfString(RobotKinematicsMjcf(scene), "the robot alone");
   for (const std::string& side : options.ArmSides()) {
     ArmOptions arm = options.arm;
     arm.urdf = options.robot_urdf;
     arm.side = side;
     // Each arm's checker copies the model as it is now: the other arm is robot to it, tucked where the world has it.
-    arms_.push_back({std::make_unique<ArmManipulator>(physics_.model(), arm), {}, {}});
+    arms_.push_back({std::make_unique<ArmManipulator>(physics_.model(), arm, robot_alone_.get()), {}, {}});
   }
   const mjModel* m = physics_.model();
   robot_geom_.assign(static_cast<size_t>(m->ngeom), 0);

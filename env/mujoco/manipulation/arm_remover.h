@@ -99,6 +99,7 @@ class ArmRemover final : public Remover {
   RobotRig& rig_;
   RobotTravel travel_;  // where each look stands, and what the robot's moves take
   double settle_seconds_;
+  MjModelPtr robot_alone_;  // the robot without the scene, for the arms' IK (RobotKinematicsMjcf)
   uint64_t seed_ = 0;
   std::vector<ArmDrive> arms_;
   const ArmDrive* active_arm_ = nullptr;     // the one moving, during a removal

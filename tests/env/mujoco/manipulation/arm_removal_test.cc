@@ -8,7 +8,9 @@
 #include "core/random.h"
 #include "env/kitchen_domains.h"
 #include "env/mujoco/manipulation/arm_manipulator.h"
+#include "env/mujoco/mjcf_model.h"
 #include "env/mujoco/mujoco_world.h"
+#include "env/mujoco/scene_mjcf.h"
 #include "env/mujoco/urdf_to_mjcf.h"
 #include "tests/env/mujoco/egl_fixture.h"
 #include "tests/test_helpers.h"
@@ -378,6 +380,90 @@ TEST_F(ArmRemovalTest, PlannedRemovalsReplayCollisionFreeAndRepeatBySeed) {
   std::cerr << planned << " of " << front << " front objects planned\n";
   EXPECT_GE(front, 5);
   EXPECT_GE(planned, (front * 8) / 10);
+}
+
+// IK on the robot alone (RobotKinematicsMjcf) is IK on the scene, to the last bit: the tool's pose and its Jacobian's
+// inputs for random arm configurations, then every removal plan of a domain's front objects
+// (refusals included), waypoint for waypoint, by two manipulators that differ only in where their IK runs.
+TEST_F(ArmRemovalTest, IkOnTheRobotAlonePlansExactlyAsOnTheScene) {
+  const KitchenDomainGenerator generator(KitchenCatalog(), KitchenDomainOptions{}, "test");
+  const Domain domain = generator.Generate(1, 4, Type("cup"));
+  const MujocoWorldOptions options = CounterPr2Options();
+  MujocoWorld world(domain, KitchenCatalog(), KitchenObjects(), options);
+  SceneOptions scene;
+  scene.robot_mjcf = UrdfToMjcf(options.robot_urdf, options.robot_extras);
+  const MjModelPtr alone = LoadMjcfString(RobotKinematicsMjcf(scene), "robot alone");
+  ASSERT_LT(alone->nbody, world.model()->nbody / 2) << "the robot alone should be a small part of the scene";
+
+  // Kinematics: the same robot state gives the same tool pose and the same subtree centre of mass (which the
+  // Jacobians are taken about).
+  ArmManipulator on_scene(world.model(), Arm());
+  const ArmInModel alone_arm = BindArm(alone.get(), on_scene.arm().chain, "base_footprint", "test");
+  MjDataPtr alone_data(mj_makeData(alone.get()));
+  mjData* d = on_scene.checker().data();
+  on_scene.checker().SyncScene(world.data());
+  on_scene.SetStand(d, {0.4, -0.6, M_PI / 2, 0.15});
+  for (int j = 0; j < alone->njnt; ++j) {
+    const int w = mj_name2id(world.model(), mjOBJ_JOINT, mj_id2name(alone.get(), mjOBJ_JOINT, j));
+    ASSERT_GE(w, 0);
+    alone_data->qpos[alone->jnt_qposadr[j]] = d->qpos[world.model()->jnt_qposadr[w]];
+  }
+  Rng rng(7);
+  const mjModel* m = on_scene.checker().model();
+  const int root_scene = mj_name2id(m, mjOBJ_BODY, "base_footprint");
+  const int root_alone = mj_name2id(alone.get(), mjOBJ_BODY, "base_footprint");
+  for (int k = 0; k < 50; ++k) {
+    Eigen::VectorXd q(on_scene.arm().chain.dof());
+    for (int i = 0; i < q.size(); ++i) {
+      const auto& joint = on_scene.arm().chain.joints[static_cast<size_t>(i)];
+      const double lo = std::max(joint.lower, -3.0), hi = std::min(joint.upper, 3.0);
+      q[i] = lo + rng.Uniform() * (hi - lo);
+    }
+    on_scene.arm().Set(d, q);
+    alone_arm.Set(alone_data.get(), q);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_kinematics(alone.get(), alone_data.get());
+    mj_comPos(alone.get(), alone_data.get());
+    const ToolPose a = ToolPoseIn(d, on_scene.arm()), b = ToolPoseIn(alone_data.get(), alone_arm);
+    ASSERT_EQ(a.position, b.position) << "configuration " << k;
+    ASSERT_EQ(a.rotation, b.rotation) << "configuration " << k;
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(d->subtree_com[3 * root_scene + i], alone_data->subtree_com[3 * root_alone + i]) << "configuration " << k;
+    }
+  }
+
+  // Plans.
+  ArmManipulator scene_ik(world.model(), Arm());
+  ArmManipulator alone_ik(world.model(), Arm(), alone.get());
+  const std::vector<bool> seen(domain.objects.size(), true), removed(domain.objects.size(), false);
+  int planned = 0, refused = 0;
+  for (int c = 0; c < 4; ++c) {
+    for (int o : domain.ObjectsIn(c)) {
+      const Box3& box = domain.objects[static_cast<size_t>(o)].box;
+      // The front rows, and deeper ones until one is refused (each refusal costs both seconds).
+      if (box.min[1] > 0.12 && (box.min[1] > 0.25 || refused > 0)) continue;
+      const int body = mj_name2id(world.model(), mjOBJ_BODY, ("object_" + std::to_string(o)).c_str());
+      const auto& interior = domain.containers[static_cast<size_t>(c)].interior;
+      const RemovalPlan a = scene_ik.PlanRemoval(world.data(), body, box, world.container_frame(c), interior, 11);
+      const RemovalPlan b = alone_ik.PlanRemoval(world.data(), body, box, world.container_frame(c), interior, 11);
+      ASSERT_EQ(a.status, b.status) << "object " << o;
+      EXPECT_EQ(a.why, b.why) << "object " << o;
+      (a.ok() ? planned : refused)++;
+      if (!a.ok()) continue;
+      EXPECT_EQ(a.stand.x, b.stand.x);
+      EXPECT_EQ(a.stand.torso, b.stand.torso);
+      EXPECT_EQ(a.grasp.grasp.position, b.grasp.grasp.position) << "object " << o;
+      EXPECT_EQ(a.to_pregrasp, b.to_pregrasp) << "object " << o;
+      EXPECT_EQ(a.approach, b.approach) << "object " << o;
+      EXPECT_EQ(a.lift, b.lift) << "object " << o;
+      EXPECT_EQ(a.to_home, b.to_home) << "object " << o;
+      EXPECT_EQ(a.base_retreat, b.base_retreat) << "object " << o;
+    }
+  }
+  std::cerr << planned << " planned, " << refused << " refused by both\n";
+  EXPECT_GE(planned, 5);
+  EXPECT_EQ(refused, 1) << "the refusal path went unchecked";
 }
 
 TEST_F(ArmRemovalTest, BadArmOptionsAreRefusedByName) {
