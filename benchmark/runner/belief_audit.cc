@@ -25,32 +25,31 @@ void BeliefAudit::OnDecision(const SearchContext& context, const Decision& decis
     });
     if (!any) continue;
     ContainerBelief& belief = context.belief.container(c);
-    const OccupancyGrid grid = belief.space().ToGrid();
-    // Only what the decision itself estimated: computing an estimate here would change what the trial draws next.
-    const ContentsEstimate* estimate = belief.CachedEstimate();
+    const OccupancyGrid& grid = belief.Grid();  // the one Packing is built from
     const double r = grid.resolution();
+    // What every hidden target of this container shares: the decision's probabilities, its estimate (only what the
+    // decision itself estimated: estimating here would change what the trial draws next), the fit, the counts.
+    HiddenTargetCells shared;
+    shared.container = c;
+    shared.p_target = static_cast<size_t>(c) < decision.p_target.size() ? decision.p_target[static_cast<size_t>(c)] : 0.0;
+    shared.p_given_some = static_cast<size_t>(c) < given_some.size() ? given_some[static_cast<size_t>(c)] : 0.0;
+    if (const ContentsEstimate* estimate = belief.CachedEstimate()) {
+      shared.estimated = true;
+      shared.theta_target = estimate->theta_mean[static_cast<size_t>(target_type_)];
+      shared.expected_hidden = estimate->expected_hidden;
+    }
+    shared.template_fits = belief.Packing().fits_empty(target_type_);
+    shared.seen_counts.assign(belief.counts().data(), belief.counts().data() + belief.counts().size());
+    shared.true_counts.assign(shared.seen_counts.size(), 0);
+    for (int id : ids) {
+      const int type = truth_.objects[static_cast<size_t>(id)].type;
+      if (type >= 0 && static_cast<size_t>(type) < shared.true_counts.size()) ++shared.true_counts[static_cast<size_t>(type)];
+    }
     for (int id : ids) {
       const DomainObject& object = truth_.objects[static_cast<size_t>(id)];
       if (object.type != target_type_ || context.belief.Find(id) != nullptr) continue;
-      HiddenTargetCells cells;
+      HiddenTargetCells cells = shared;
       cells.object = id;
-      cells.container = c;
-      cells.p_target = static_cast<size_t>(c) < decision.p_target.size() ? decision.p_target[static_cast<size_t>(c)] : 0.0;
-      cells.p_given_some = static_cast<size_t>(c) < given_some.size() ? given_some[static_cast<size_t>(c)] : 0.0;
-      if (estimate != nullptr) {
-        cells.estimated = true;
-        cells.theta_target = estimate->theta_mean[static_cast<size_t>(target_type_)];
-        cells.expected_hidden = estimate->expected_hidden;
-      }
-      cells.template_fits = belief.Packing().fits_empty(target_type_);
-      cells.seen_counts.assign(belief.counts().data(), belief.counts().data() + belief.counts().size());
-      cells.true_counts.assign(cells.seen_counts.size(), 0);
-      for (int other : ids) {
-        const int type = truth_.objects[static_cast<size_t>(other)].type;
-        if (type >= 0 && static_cast<size_t>(type) < cells.true_counts.size()) {
-          ++cells.true_counts[static_cast<size_t>(type)];
-        }
-      }
       std::array<int, 3> from{}, to{};
       for (int a = 0; a < 3; ++a) {  // cells whose centre (i + 1/2) r lies in [min, max]
         from[a] = std::max(0, static_cast<int>(std::ceil(object.box.min[a] / r - 0.5)));

@@ -251,9 +251,12 @@ std::string SceneHead(const SceneSizes& sizes, const SceneOptions& options) {
       options.offscreen_height);
 }
 
-// The robot's bodies and actuators as the scene has them.
+// The robot's bodies, and its actuators, as the scene has them.
 std::string RobotMjcf(const SceneOptions& options) {
   return NonColliding(Section(options.robot_mjcf, "worldbody"));
+}
+std::string RobotActuatorsMjcf(const SceneOptions& options) {
+  return "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
 }
 
 }  // namespace
@@ -261,8 +264,7 @@ std::string RobotMjcf(const SceneOptions& options) {
 std::string RobotKinematicsMjcf(const SceneOptions& options) {
   if (options.robot_mjcf.empty()) throw std::invalid_argument("RobotKinematicsMjcf: the options have no robot");
   std::string xml = SceneHead(CompileSizes(Domain{}, options), options) + RobotMjcf(options) + "  </worldbody>\n";
-  xml += "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
-  return xml + "</mujoco>\n";
+  return xml + RobotActuatorsMjcf(options) + "</mujoco>\n";
 }
 
 std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, const SceneOptions& options) {
@@ -280,7 +282,7 @@ std::string DomainToMjcf(const Domain& domain, const ObjectLibrary& objects, con
   }
   if (!options.robot_mjcf.empty()) xml += RobotMjcf(options);
   xml += "  </worldbody>\n";
-  if (!options.robot_mjcf.empty()) xml += "  <actuator>" + Section(options.robot_mjcf, "actuator") + "  </actuator>\n";
+  if (!options.robot_mjcf.empty()) xml += RobotActuatorsMjcf(options);
   xml += "</mujoco>\n";
   return xml;
 }
