@@ -34,6 +34,7 @@ struct EpisodeArgs {
   std::vector<std::string> plugins;
   int64_t trial = -1;
   int strip_frames = 4;
+  bool strip_grasps = false;
   uint64_t seed = 2013;
   VideoArgs video;
   bool json = false;
@@ -143,11 +144,15 @@ void RegisterEpisodeCommand(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "MP4 file to write")->required();
   cmd->add_option("--strip", args->strip, "Also write a PNG strip of frames from the episode");
   cmd->add_option("--strip-frames", args->strip_frames, "Frames in the strip")->capture_default_str();
+  cmd->add_flag("--strip-grasps", args->strip_grasps,
+                "The strip picks from the frames where an arm's hand is nearest the object it takes out (one per removal)");
   cmd->add_flag("--json", args->json, "Print a JSON summary");
   args->video.AddTo(cmd);
   cmd->callback([args] {
     RecorderOptions options = args->video.Options();
     options.keep_strip = !args->strip.empty();
+    options.strip_grasps = args->strip_grasps;
+    if (args->strip_grasps && args->strip.empty()) throw InputError("--strip-grasps", "", "needs --strip");
     if (args->strip_frames < 1 || args->strip_frames > 16) throw InputError("--strip-frames", "", "must be in [1, 16]");
     if (!args->suite.empty()) {
       RunSuiteTrial(*args, options);

@@ -41,7 +41,7 @@ source scripts/sanitizer-env.sh
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 # Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render), or
 # builds MuJoCo worlds, which make their renderers (the arm's tests).
-rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest|Pr2DemoTest|BeliefAuditTest"
+rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest|Pr2DemoTest|BeliefAuditTest|RemovalCamerasTest"
 # The Python tests (python.*): the module under python3, with clang's shared runtime preloaded (python/CMakeLists.txt).
 python_tests='^python\.'
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering|$python_tests"

@@ -4,6 +4,7 @@ rummage_library(video
   belief_panel.cc
   episode_recorder.cc
   frame_canvas.cc
+  removal_cameras.cc
   strip_builder.cc
   trial_videos.cc
   video_scene.cc)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "benchmark/video/removal_cameras.h"
 #include "core/error.h"
 
 namespace rummage {
@@ -77,12 +78,17 @@ void EpisodeRecorder::OnDecision(const SearchContext& context, const Decision& d
   }
   panel_.Choose(chosen);
   if (chosen >= 0 && chosen < panel_.size()) view_container_ = chosen;
+  const bool removal = decision.status == Decision::Status::kAct && decision.action.kind == Action::Kind::kRemove;
+  removing_ = removal ? decision.action.object : -1;
+  removal_overview_.reset();
+  grasp_pixels_.clear();
   dirty_ = true;
 }
 
 void EpisodeRecorder::OnStep(const Action& action, const StepResult& result) {
   if (!started_) return;
   if (!result.ok) {
+    removing_ = -1;
     action_text_ += " - refused";
     dirty_ = true;
     return;
@@ -96,10 +102,13 @@ void EpisodeRecorder::OnStep(const Action& action, const StepResult& result) {
   } else {
     scene_.Replay(action, result, 1.0 / options_.video.fps, [this](double seconds) { Advance(seconds); });
     ++moved_;
+    if (!grasp_pixels_.empty()) strip_.Keep(grasp_pixels_, canvas_->width(), canvas_->height());
+    grasp_pixels_.clear();
   }
+  removing_ = -1;  // the views go back to where the looks have them, to show what the removal revealed
   if (known) panel_.UpdateMap(*belief_, c);  // the belief has taken the step in: show what it revealed
   Advance(look ? options_.look_hold_s : 0.0);
-  KeepForStrip();
+  if (!options_.strip_grasps) KeepForStrip();
 }
 
 void EpisodeRecorder::OnPhysicsFrame(const PhysicsFrame& frame) {
@@ -131,13 +140,29 @@ void EpisodeRecorder::EmitDue() {
   }
 }
 
+void EpisodeRecorder::AimCameras() {
+  head_camera_ = FixedCamera(scene_.ViewCamera(view_container_));
+  overview_camera_ = overview_;
+  focus_ = removing_ >= 0 ? scene_.FocusOn(removing_) : std::nullopt;
+  const std::optional<RemovalFocus>& focus = focus_;
+  if (!focus) return;
+  if (focus->eye) head_camera_ = HeadTowardsHand(scene_.model(), *focus);
+  if (!removal_overview_ || (focus->hand && !removal_overview_has_hand_)) {
+    const mjrRect& last = layout_.views.back();
+    removal_overview_ = BesideOpening(scene_.model(), *focus, static_cast<double>(last.width) / last.height);
+    removal_overview_has_hand_ = focus->hand.has_value();
+  }
+  overview_camera_ = *removal_overview_;
+}
+
 void EpisodeRecorder::Render() {
   dirty_ = false;
+  AimCameras();
   const std::vector<mjrRect>& views = layout_.views;
   const bool head_first = options_.cameras != RecorderCameras::kOverview;
   for (size_t v = 0; v < views.size(); ++v) {
     const bool head = head_first && v == 0;
-    canvas_->DrawView(scene_.data(), head ? FixedCamera(scene_.ViewCamera(view_container_)) : overview_, views[v]);
+    canvas_->DrawView(scene_.data(), head ? head_camera_ : overview_camera_, views[v]);
   }
   panel_.Draw(*canvas_);
   const mjrRect& first = views.front();
@@ -150,6 +175,13 @@ void EpisodeRecorder::Render() {
   canvas_->Text(last, mjGRID_TOPRIGHT, "moved\ntime", fmt::format("{}\n{:.1f} s", moved_, scene_.data()->time));
   const std::vector<uint8_t>& pixels = canvas_->Read();
   if (frame_hook_) frame_hook_(pixels);
+  if (options_.keep_strip && options_.strip_grasps && focus_ && focus_->hand) {
+    const double distance = (*focus_->hand - focus_->object).norm();
+    if (grasp_pixels_.empty() || distance < grasp_distance_) {
+      grasp_pixels_ = pixels;
+      grasp_distance_ = distance;
+    }
+  }
 }
 
 void EpisodeRecorder::KeepForStrip() {

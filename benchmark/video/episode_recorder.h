@@ -32,6 +32,9 @@ struct RecorderOptions {
   double look_hold_s = 0.5;  // how long each look is shown, in [0, 10]
   double end_hold_s = 1.0;   // how long the end is shown, in [0, 10]
   bool keep_strip = false;   // keep a half-size frame per step for Strip() (memory grows with the episode)
+  // With keep_strip: keep, instead of the frame after each step, the frame of each removal a hand makes in which the
+  // hand came nearest the object (and the end's frame), so that the strip shows the manipulation.
+  bool strip_grasps = false;
   std::optional<OptionProblem> Problem() const;  // the first bad field, by its name here (video's by theirs)
 };
 
@@ -59,6 +62,9 @@ class EpisodeRecorder final : public EpisodeObserver {
   const std::vector<uint8_t>& last_frame() const { return canvas_->pixels(); }
   // Called with every rendered frame (tests look at frames during a removal).
   void set_frame_hook(std::function<void(const std::vector<uint8_t>&)> hook) { frame_hook_ = std::move(hook); }
+  // The cameras of the last rendered frame (removal_cameras.h says where they look during a removal).
+  const mjvCamera& head_camera() const { return head_camera_; }
+  const mjvCamera& overview_camera() const { return overview_camera_; }
   // Up to n frames of the episode side by side (one kept after each step, then evenly picked, the last included),
   // each at half the video's size: the README's strip.
   RgbImage Strip(int n) const;
@@ -71,6 +77,7 @@ class EpisodeRecorder final : public EpisodeObserver {
   void Advance(double seconds);
   void EmitDue();
   void Render();
+  void AimCameras();  // head_camera_ and overview_camera_ for the frame about to be drawn
   void KeepForStrip();  // a half-size copy of the frame as the episode stands now
 
   std::unique_ptr<VideoScene> owned_scene_;
@@ -85,7 +92,16 @@ class EpisodeRecorder final : public EpisodeObserver {
   FrameClock clock_;
   StripBuilder strip_;
   const Catalog& catalog_;
-  mjvCamera overview_{};
+  mjvCamera overview_{};  // of the whole row, for looks
+  mjvCamera head_camera_{}, overview_camera_{};
+  int removing_ = -1;  // the object being taken out, from its decision to its step's end
+  // The overview beside the opening, placed once per removal: when the removal starts, again once its hand moves.
+  std::optional<mjvCamera> removal_overview_;
+  bool removal_overview_has_hand_ = false;
+  std::optional<RemovalFocus> focus_;  // of the frame being drawn, during a removal
+  // strip_grasps: this removal's rendered frame with the hand nearest the object, and that distance.
+  std::vector<uint8_t> grasp_pixels_;
+  double grasp_distance_ = 0.0;
   SearchBelief* belief_ = nullptr;  // the episode's, from its start to its end
   bool dirty_ = true, started_ = false;
   int looks_ = 0, moved_ = 0, view_container_ = 0;

@@ -23,6 +23,38 @@ KinematicReplayScene::KinematicReplayScene(const Domain& domain, const ObjectLib
   mj_forward(model_.get(), data_.get());
 }
 
+namespace {
+
+Eigen::Vector3d At(const double* xyz) { return Eigen::Vector3d(xyz[0], xyz[1], xyz[2]); }
+
+RemovalFocus FocusIn(const Domain& domain, const mjData* data, int object_body, const ContainerFrame& frame,
+                     int container) {
+  RemovalFocus focus;
+  focus.object = At(data->xpos + 3 * object_body);
+  focus.frame = frame;
+  const std::array<double, 3>& interior = domain.containers[static_cast<size_t>(container)].interior;
+  focus.interior = Eigen::Vector3d(interior[0], interior[1], interior[2]);
+  const Eigen::Vector3d local = frame.ToLocal(focus.object);
+  focus.object_inside = (local.array() >= 0.0).all() && (local.array() <= focus.interior.array()).all();
+  return focus;
+}
+
+}  // namespace
+
+std::optional<RemovalFocus> MujocoWorldScene::FocusOn(int object) const {
+  const int c = world_.domain().objects[static_cast<size_t>(object)].container;
+  RemovalFocus focus = FocusIn(world_.domain(), world_.data(), world_.ObjectBody(object), world_.container_frame(c), c);
+  if (const int hand = world_.MovingHandBody(); hand >= 0) focus.hand = At(world_.data()->xpos + 3 * hand);
+  if (const int eye = world_.HeadCamera(); eye >= 0) focus.eye = At(world_.data()->cam_xpos + 3 * eye);
+  return focus;
+}
+
+std::optional<RemovalFocus> KinematicReplayScene::FocusOn(int object) const {
+  const int c = domain_.objects[static_cast<size_t>(object)].container;
+  const int body = mj_name2id(model_.get(), mjOBJ_BODY, ("object_" + std::to_string(object)).c_str());
+  return FocusIn(domain_, data_.get(), body, layout_.frames[static_cast<size_t>(c)], c);
+}
+
 int KinematicReplayScene::ViewCamera(int container) const {
   return mj_name2id(model_.get(), mjOBJ_CAMERA, ("look_" + std::to_string(container)).c_str());
 }

@@ -103,6 +103,13 @@ class MujocoWorld final : public DomainWorld {
   // The camera that shows container c: the robot's head camera (where the world last posed the robot), or the
   // fixed camera of c without a robot.
   int ViewCamera(int container) const { return rig_->ViewCamera(container); }
+  // The robot's head camera, -1 without a robot.
+  int HeadCamera() const { return rig_->HeadCamera(); }
+  // The body of object o (a domain object id).
+  int ObjectBody(int o) const { return physics_->ObjectBody(o); }
+  // While a removal's physics runs (inside Step): the tool body of the hand that moves, -1 when none does (a
+  // scripted slide, or between steps).
+  int MovingHandBody() const { return remover_ ? remover_->MovingHandBody() : -1; }
   // For tests that break the physics on purpose (e.g. a NaN velocity), or move fixed bodies into an arm's way.
   mjData* mutable_data() { return physics_->data(); }
   mjModel* mutable_model() { return physics_->model(); }

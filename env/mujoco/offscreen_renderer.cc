@@ -54,9 +54,23 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
+namespace {
+mjvCamera ModelCamera(int id) {
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = id;
+  return camera;
+}
+}  // namespace
+
 void OffscreenRenderer::Draw(const mjData* data, int camera, bool segmentation, const std::vector<uint8_t>* hidden) {
-  camera_.type = mjCAMERA_FIXED;
-  camera_.fixedcamid = camera;
+  Draw(data, ModelCamera(camera), segmentation, hidden);
+}
+
+void OffscreenRenderer::Draw(const mjData* data, const mjvCamera& camera, bool segmentation,
+                             const std::vector<uint8_t>* hidden) {
+  camera_ = camera;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   RequireCompleteScene(scene_);
   if (hidden != nullptr) {  // compact the scene's geom list; segmentation colours index the compacted list
@@ -120,6 +134,11 @@ void OffscreenRenderer::Render(const mjData* data, int camera, Frame* frame, boo
 }
 
 void OffscreenRenderer::RenderPerception(const mjData* data, int camera, Frame* frame,
+                                         const std::vector<uint8_t>* hidden) {
+  RenderPerception(data, ModelCamera(camera), frame, hidden);
+}
+
+void OffscreenRenderer::RenderPerception(const mjData* data, const mjvCamera& camera, Frame* frame,
                                          const std::vector<uint8_t>* hidden) {
   frame->width = width_;
   frame->height = height_;

@@ -41,6 +41,9 @@ class OffscreenRenderer {
   // reflections or skybox; it writes the depth buffer like any pass), read back together; frame->rgb is left empty.
   // Geoms g with hidden[g] != 0 are left out of the scene (hidden may be null: all are drawn).
   void RenderPerception(const mjData* data, int camera, Frame* frame, const std::vector<uint8_t>* hidden = nullptr);
+  // The same from any camera (a free one: what a video's view shows).
+  void RenderPerception(const mjData* data, const mjvCamera& camera, Frame* frame,
+                        const std::vector<uint8_t>* hidden = nullptr);
   // The same without conversions: what a bare mjr_render + mjr_readPixels loop costs (the benchmark baseline).
   void RenderRaw(const mjData* data, int camera);
 
@@ -49,6 +52,7 @@ class OffscreenRenderer {
 
  private:
   void Draw(const mjData* data, int camera, bool segmentation, const std::vector<uint8_t>* hidden = nullptr);
+  void Draw(const mjData* data, const mjvCamera& camera, bool segmentation, const std::vector<uint8_t>* hidden);
   void ReadDepth(Frame* frame) const;         // raw_depth_ -> frame->depth, metres, row 0 at the top
   void ReadSegmentation(Frame* frame) const;  // raw_rgb_ (segmentation colours) -> frame->segmentation
 

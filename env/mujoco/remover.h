@@ -25,6 +25,9 @@ class Remover {
   // the side table, filling in result's cost and info (disturbance_m, and what the remover reports). False with
   // *result the refusal, the world as it was, when it cannot.
   virtual bool Remove(int o, StepResult* result) = 0;
+  // While Remove moves a hand (an arm's removal, as its physics frames are handed out): that hand's tool body;
+  // -1 otherwise. A video aims its cameras at it.
+  virtual int MovingHandBody() const { return -1; }
 };
 
 }  // namespace rummage

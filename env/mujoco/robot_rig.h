@@ -24,6 +24,7 @@ class RobotRig {
 
   // The camera that shows container c: the robot's head camera, or the fixed camera of c without a robot.
   int ViewCamera(int c) const { return camera_ >= 0 ? camera_ : c; }
+  int HeadCamera() const { return camera_; }  // -1 without a robot
   // The camera of the last pose (PoseToLookAt), where a picture is taken from; container 0's before any.
   int PictureCamera() const { return last_camera_ >= 0 ? last_camera_ : ViewCamera(0); }
 

@@ -445,6 +445,8 @@ TEST(VideoCliErrorTest, EpisodeCommandWritesOneTrialAndRefusesBadInput) {
   EXPECT_TRUE(std::filesystem::exists(strip));
   testing::ExpectCleanError(testing::RunRummage("episode " + suite + " --trial 9 -o " + TempPath("x.mp4")),
                             {"--trial", "0-3"});
+  testing::ExpectCleanError(testing::RunRummage("episode " + suite + " --trial 0 --strip-grasps -o " + TempPath("x.mp4")),
+                            {"--strip-grasps", "--strip"});
   testing::ExpectCleanError(testing::RunRummage("episode " + suite + " --trial 0 -o /nonexistent-dir/x.mp4"),
                             {"/nonexistent-dir/x.mp4"});
   testing::ExpectCleanError(

@@ -249,6 +249,7 @@ Refusal ArmRemover::Execute(int o, const RemovalPlan& plan, std::string* why, do
       remover.physics_.SetDriver(nullptr);
       remover.Carry(-1);
       remover.physics_.ReleaseHeld();
+      remover.active_arm_ = nullptr;
     }
   } restore{*this};
   const std::vector<Eigen::Vector3d> start = physics_.ObjectPositions();

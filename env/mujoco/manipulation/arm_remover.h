@@ -62,6 +62,7 @@ class ArmRemover final : public Remover {
 
   // The plan Remove would carry out for object o (a seen, not removed object), made now if the scene changed.
   const RemovalPlan& Plan(int o) const { return CachedPlanFor(o).plan; }
+  int MovingHandBody() const override { return active_arm_ != nullptr ? active_arm_->arm->arm().tool_body : -1; }
 
  private:
   // Each arm (ArmSides() order) with the robot joint index of each of its joints and fingers (robot_qpos_ order).
