@@ -25,7 +25,7 @@
 // 8: ProbabilityGivenSomeTarget and ProbabilityOfSomeTarget (planners/policy.h) beside ProbabilityOfTheOneTarget.
 // The number is tied to the installed headers: tests/planners/plugin_abi_test.cc fails until planners/plugin_abi.txt records
 // this version with the headers' hash.
-#define RUMMAGE_PLUGIN_ABI_VERSION 8
+#define RUMMAGE_PLUGIN_ABI_VERSION 9
 
 namespace rummage {
 

@@ -32,7 +32,7 @@ cmake --build --preset asan -j "$(nproc)"
 stage "building with the sanitizers"
 source scripts/sanitizer-env.sh
 # The fast tests: all but those in tests/asan_excluded.txt (the paper and MuJoCo suite runs, the installed-package
-# plugin build and Python module, the packing brute-force property test, the real Slurm cluster, the one-pass =
+# plugin build and Python module, the rendered oracle's suite run, the packing brute-force property test, the real Slurm cluster, the one-pass =
 # two-pass and reused = new world comparisons, the sparse tier's 2000 trials and the arm's every-failure-kind test
 # (256 s of a 300 s limit under ASan), which the default build covers and which take minutes under the sanitizers:
 # the property test alone ran into ctest's 300 s limit on a fresh machine), and the test that runs every OMPL
@@ -41,7 +41,7 @@ source scripts/sanitizer-env.sh
 excluded=$(paste -sd "|" tests/asan_excluded.txt)
 # Every test that renders (its name says so: MuJoCo views, video recorders, commands that film or render), or
 # builds MuJoCo worlds, which make their renderers (the arm's tests).
-rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest|Pr2DemoTest|BeliefAuditTest|RemovalCamerasTest"
+rendering="MujocoRenderTest|MujocoWorldTest|MujocoCliTest|RecorderTest|VideoCliTest|VideoCliErrorTest|EpisodeCommandTest|HardeningTest.RenderJson|ArmRemovalTest|ArmExecutionTest|RingLayoutTest|Pr2DemoTest|BeliefAuditTest|RemovalCamerasTest|RenderedOracleTest"
 # The Python tests (python.*): the module under python3, with clang's shared runtime preloaded (python/CMakeLists.txt).
 python_tests='^python\.'
 ctest --preset asan -j "$(nproc)" -E "$excluded|$rendering|$python_tests"

@@ -12,7 +12,7 @@ namespace rummage {
 
 MujocoWorld::MujocoWorld(const Domain& domain, const Catalog& catalog, const ObjectLibrary& objects,
                          const MujocoWorldOptions& options, Use use)
-    : DomainWorld(domain), options_(options), use_(use), layout_(LayoutScene(domain, options.Layout())) {
+    : DomainWorld(domain), catalog_(catalog), objects_(objects), options_(options), use_(use), layout_(LayoutScene(domain, options.Layout())) {
   if (const std::optional<OptionProblem> problem = options_.Problem()) {
     throw InputError("mujoco world options", problem->key, problem->message);
   }
@@ -61,6 +61,18 @@ void MujocoWorld::Reset(uint64_t seed) {
   ForgetSeenAndRemoved();
   perception_->Reset(seed);
   if (remover_) remover_->Reset(seed);
+}
+
+std::optional<std::vector<int>> MujocoWorld::ViewWithout(int c, const std::vector<int>& removed) const {
+  if (c < 0 || c >= num_containers()) throw std::out_of_range("ViewWithout: no container " + std::to_string(c));
+  for (int o : removed) {
+    if (o < 0 || o >= static_cast<int>(domain().objects.size())) {
+      throw std::out_of_range("ViewWithout: no object " + std::to_string(o));
+    }
+  }
+  if (use_ == Use::kViewOnly) return perception_->ObjectsInViewWithout(c, removed);
+  if (!domain_view_) domain_view_ = std::make_unique<MujocoWorld>(domain(), catalog_, objects_, options_, Use::kViewOnly);
+  return domain_view_->perception_->ObjectsInViewWithout(c, removed);
 }
 
 double MujocoWorld::ActionCost(const Action& action) const {

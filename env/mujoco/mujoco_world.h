@@ -83,6 +83,9 @@ class MujocoWorld final : public DomainWorld {
   // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
   // nothing but the robot's pose and the last frame.
   std::vector<int> ObjectsInView(int c) override { return perception_->ObjectsInView(c); }
+  // Rendered in a view-only twin of this world built from the same domain and options (made on first use, so the
+  // live scene, its robot and its last frame are untouched); a view-only world answers from its own scene.
+  std::optional<std::vector<int>> ViewWithout(int c, const std::vector<int>& removed) const override;
   void SetFrameListener(FrameListener* listener) override { physics_->SetListener(listener); }
 
   // Where container c's interior frame (observations' coordinates) sits in the world, and its corner.
@@ -126,6 +129,8 @@ class MujocoWorld final : public DomainWorld {
   // A look into c: the perception's new detections become seen.
   Observation Look(int c, StepInfo* info);
 
+  const Catalog& catalog_;
+  const ObjectLibrary& objects_;
   MujocoWorldOptions options_;
   Use use_;
   SceneLayout layout_;
@@ -134,6 +139,7 @@ class MujocoWorld final : public DomainWorld {
   std::unique_ptr<RobotRig> rig_;
   std::unique_ptr<ScenePerception> perception_;
   std::unique_ptr<Remover> remover_;  // none in a view-only world
+  mutable std::unique_ptr<MujocoWorld> domain_view_;  // ViewWithout's twin (kViewOnly), of a kSimulate world
 };
 
 }  // namespace rummage

@@ -38,9 +38,17 @@ Frame ScenePerception::RenderPicture() {
   return picture;
 }
 
-std::vector<int> ScenePerception::ObjectsInView(int c) {
+std::vector<int> ScenePerception::ObjectsInView(int c) { return ObjectsInViewWithout(c, {}); }
+
+std::vector<int> ScenePerception::ObjectsInViewWithout(int c, const std::vector<int>& removed) {
   const int camera = rig_.PoseToLookAt(c);
-  const std::vector<uint8_t> hidden = GeomsHiddenFromLook(c);
+  std::vector<uint8_t> hidden = GeomsHiddenFromLook(c);
+  std::vector<uint8_t> gone(physics_.domain().objects.size(), 0);  // by object
+  for (int o : removed) gone[static_cast<size_t>(o)] = 1;
+  for (size_t g = 0; g < hidden.size(); ++g) {
+    const int object = physics_.ObjectOfGeom(static_cast<int>(g));
+    if (object >= 0 && gone[static_cast<size_t>(object)]) hidden[g] = 1;
+  }
   renderer_->RenderPerception(physics_.data(), camera, &frame_, &hidden);
   const Domain& domain = physics_.domain();
   std::vector<int> pixels(domain.objects.size(), 0);  // over all of an object's geoms
@@ -52,7 +60,7 @@ std::vector<int> ScenePerception::ObjectsInView(int c) {
   for (size_t object = 0; object < pixels.size(); ++object) {
     // Seen through the opening of its own cupboard only.
     if (pixels[object] >= min_pixels_ && domain.objects[object].container == c &&
-        !physics_.IsRemoved(static_cast<int>(object))) {
+        !physics_.IsRemoved(static_cast<int>(object)) && !gone[object]) {
       visible.push_back(static_cast<int>(object));
     }
   }

@@ -28,6 +28,8 @@ class ScenePerception {
   // Renders container c as a look does and returns the objects in view (true ids, no detector noise), changing
   // nothing but the robot's pose and the last frame.
   std::vector<int> ObjectsInView(int c);
+  // The same with the objects `removed` left out of the scene as well (and of the answer).
+  std::vector<int> ObjectsInViewWithout(int c, const std::vector<int>& removed);
   // A look into c: the objects in view that are not yet `seen` and that the detector does not miss (by their
   // current box and reported type), and the point cloud; info gets visible_objects and missed_detections.
   Observation Look(int c, const std::vector<bool>& seen, StepInfo* info);

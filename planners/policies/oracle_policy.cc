@@ -1,11 +1,18 @@
-// Oracle: knows the true contents and takes out only what blocks the cheapest view of a target. A target becomes
-// visible when one line of sight to it is clear (core/front_view.h); clearing a line means removing every object
-// on it in front of the target, and removing an object first requires removing everything in front of it that
-// overlaps its x range. The oracle takes the smallest such set over all targets and lines of sight, so no policy
-// can find the target with fewer removals: the lower bound every table shows. It bounds items moved, not cost:
-// under the volume cost model two cheap removals can cost less than the oracle's one expensive one.
+// Oracle: knows the true contents and takes out only what blocks the cheapest view of a target, so no policy can
+// find the target with fewer removals: the lower bound every table shows. It bounds items moved, not cost: under
+// the volume cost model two cheap removals can cost less than the oracle's one expensive one.
+// - In a world that renders its looks (World::ViewWithout answers), what a removal reveals is what the world's
+//   looks really show: a breadth-first search over removal sequences, each removal an object the look shows with
+//   nothing in front of it, stopped at the first sequence after which a look shows a target. Its length is the
+//   fewest removals any policy can make there (up to what the physics of a removal disturbs), since every policy
+//   can take out only what it has seen and nothing stands in front of.
+// - Otherwise (the shelf world) by the front-layer model its looks follow: a target becomes visible when one line
+//   of sight to it is clear (core/front_view.h); clearing a line means removing every object on it in front of the
+//   target, and removing an object first requires removing everything in front of it that overlaps its x range.
+//   The oracle takes the smallest such set over all targets and lines of sight.
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <set>
 
 #include "core/front_view.h"
@@ -17,11 +24,20 @@ namespace {
 
 class OraclePolicy final : public Policy {
  public:
+  explicit OraclePolicy(bool front_layer) : front_layer_(front_layer) {}
+  // Looks the rendered search may ask for before it leaves the trial to the front-layer model (a few seconds).
+  static constexpr int kMaxViews = 4000;
+
   bool needs_ground_truth() const override { return true; }
 
   void Reset(SearchContext& context) override {
     plan_.clear();
+    next_ = 0;
     const Domain& truth = *context.truth;
+    if (std::optional<std::vector<int>> rendered = front_layer_ ? std::nullopt : FewestRemovalsInView(context)) {
+      plan_ = std::move(*rendered);  // already in an order the world allows
+      return;
+    }
     size_t best_size = SIZE_MAX;
     for (size_t t = 0; t < truth.objects.size(); ++t) {
       if (truth.objects[t].type != context.target_type) continue;
@@ -52,6 +68,53 @@ class OraclePolicy final : public Policy {
     // The plan is exhausted only if the world disagrees with the truth it was given; move anything.
     for (int c : ContainersWithRemovableObjects(context)) return Decision::Act(Action::Remove(LargestFrontObject(context, c)));
     return Decision::GiveUp("nothing left to move");
+  }
+
+  // The search over what the world's looks show; nullopt if the world renders none (the front-layer model applies)
+  // or if the search would need more than kMaxViews looks (then that model's plan is the oracle's).
+  static std::optional<std::vector<int>> FewestRemovalsInView(const SearchContext& context) {
+    const Domain& truth = *context.truth;
+    std::set<int> target_containers;
+    for (const DomainObject& o : truth.objects) {
+      if (o.type == context.target_type) target_containers.insert(o.container);
+    }
+    std::optional<std::vector<int>> best;
+    int views = 0;
+    for (int c : target_containers) {
+      // Breadth first: every sequence of `depth` removals (as sets: the order of the same removals changes nothing
+      // a look shows) before any longer one, no deeper than the best found so far.
+      std::vector<std::vector<int>> level = {{}};
+      std::set<std::vector<int>> visited = {{}};
+      for (size_t depth = 0; !level.empty() && (!best || depth < best->size()); ++depth) {
+        std::vector<std::vector<int>> next;
+        for (const std::vector<int>& removed : level) {
+          if (++views > kMaxViews) return std::nullopt;
+          const std::optional<std::vector<int>> view = context.world.ViewWithout(c, removed);
+          if (!view) return std::nullopt;
+          const bool shows_target = std::any_of(view->begin(), view->end(), [&](int o) {
+            return truth.objects[static_cast<size_t>(o)].type == context.target_type;
+          });
+          if (shows_target) {
+            best = removed;
+            break;
+          }
+          std::vector<bool> gone(truth.objects.size(), false);
+          for (int o : removed) gone[static_cast<size_t>(o)] = true;
+          for (int o : *view) {
+            if (gone[static_cast<size_t>(o)] || truth.RemovalBlocked(o, gone)) continue;
+            std::vector<int> longer = removed;
+            longer.push_back(o);
+            std::vector<int> key = longer;
+            std::sort(key.begin(), key.end());
+            if (visited.insert(key).second) next.push_back(std::move(longer));
+          }
+        }
+        if (best && best->size() == depth) break;
+        level = std::move(next);
+      }
+    }
+    if (!best) best.emplace();  // no target can be brought into view: nothing is worth moving for it
+    return best;
   }
 
   // reachable: whether any line of sight meets the target at all.
@@ -94,6 +157,7 @@ class OraclePolicy final : public Policy {
   }
 
  private:
+  bool front_layer_;
   std::vector<int> plan_;
   size_t next_ = 0;
 };
@@ -101,8 +165,12 @@ class OraclePolicy final : public Policy {
 }  // namespace
 
 PolicyInfo OraclePolicyInfo() {
-  return {"oracle", "Knows the true contents; removes only what blocks the cheapest view of a target (lower bound)", {},
-          [](const PolicyParams&) { return std::make_unique<OraclePolicy>(); }};
+  return {"oracle",
+          "Knows the true contents; removes only what blocks the cheapest view of a target (lower bound)",
+          {{"front_layer", ParamSpec::Type::kBool, 0, 0, 1,
+            "Plan by the front-layer model even where the world renders its looks (the oracle before rendered "
+            "views: there a strong baseline, not a lower bound)"}},
+          [](const PolicyParams& p) { return std::make_unique<OraclePolicy>(p.Bool("front_layer")); }};
 }
 
 }  // namespace rummage

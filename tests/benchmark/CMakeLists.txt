@@ -17,6 +17,7 @@ rummage_test_program(rummage_benchmark_tests
   pr2_demo_test.cc
   video_parts_test.cc
   removal_cameras_test.cc
+  rendered_oracle_test.cc
   video_decode.cc
   video_test.cc)
 target_link_libraries(rummage_benchmark_tests PRIVATE rummage::bench_runner rummage::reports rummage::video

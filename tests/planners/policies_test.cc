@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <optional>
+#include <set>
 
 #include <memory>
 
@@ -163,6 +166,116 @@ TEST(OraclePolicyTest, RemovesOnlyWhatBlocksTheCheapestView) {
   d.target_type = Type("cup");
   Harness h(d, "oracle", 1);
   EXPECT_EQ(h.Run(), (std::vector<int>{1}));
+}
+
+// A shelf world whose looks are said to be rendered: ViewWithout answers from a given rule of sight (the oracle's
+// input in the MuJoCo world), while everything else is the shelf world's.
+class RenderedViewWorld final : public World {
+ public:
+  using Sight = std::function<std::vector<int>(int c, const std::set<int>& removed)>;
+  RenderedViewWorld(ShelfWorld& inner, Sight sight) : inner_(inner), sight_(std::move(sight)) {}
+  int num_containers() const override { return inner_.num_containers(); }
+  const ContainerGeometry& container(int c) const override { return inner_.container(c); }
+  double ActionCost(const Action& a) const override { return inner_.ActionCost(a); }
+  StepResult Step(const Action& a) override { return inner_.Step(a); }
+  void Reset(uint64_t seed) override { inner_.Reset(seed); }
+  std::vector<int> RemovableObjects(int c) const override { return inner_.RemovableObjects(c); }
+  std::vector<int> ObjectsInView(int c) override { return inner_.ObjectsInView(c); }
+  std::optional<std::vector<int>> ViewWithout(int c, const std::vector<int>& removed) const override {
+    ++views;
+    return sight_(c, std::set<int>(removed.begin(), removed.end()));
+  }
+  mutable int views = 0;
+
+ private:
+  ShelfWorld& inner_;
+  Sight sight_;
+};
+
+// The oracle's removals, in order, until its plan runs out (it then moves whatever it can).
+std::vector<int> OraclePlan(const Domain& d, const RenderedViewWorld::Sight& sight, bool front_layer,
+                            int* views = nullptr) {
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  ShelfWorld shelf(d, ShelfWorldOptions{});
+  RenderedViewWorld world(shelf, sight);
+  const auto policy = registry.Create("oracle", registry.ValidateParams("oracle", {{"front_layer", front_layer}}, "t", "p"));
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
+  Rng rng(5);
+  SearchContext context(world, belief, d.target_type, rng, &d);
+  for (int c = 0; c < world.num_containers(); ++c) belief.Apply(world.Step(Action::Look(c)).observation);
+  policy->Reset(context);
+  if (views != nullptr) *views = world.views;
+  std::vector<int> plan;
+  for (int k = 0; k < 3; ++k) {
+    const Decision decision = policy->Choose(context);
+    if (decision.status != Decision::Status::kAct) break;
+    plan.push_back(decision.action.object);
+    const StepResult step = world.Step(decision.action);
+    EXPECT_TRUE(step.ok) << "removal " << k << ": " << step.info.refusal_text;
+    belief.Apply(step.observation);
+  }
+  return plan;
+}
+
+// Two cans at the front (0 on the left, 1 on the right), a glass (2) behind the right can, a cup (3) behind the
+// left can: by the front-layer model the left can hides the cup.
+Domain CansGlassCup() {
+  Domain d;
+  d.containers = {ContainerGeometry{"c", {0.40, 0.40, 0.30}, 0.02}};
+  d.objects.push_back({Type("can"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.11}}});
+  d.objects.push_back({Type("can"), 0, Box3{{0.20, 0.0, 0.0}, {0.27, 0.07, 0.11}}});
+  d.objects.push_back({Type("glass"), 0, Box3{{0.20, 0.10, 0.0}, {0.27, 0.17, 0.12}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.0, 0.20, 0.0}, {0.08, 0.28, 0.10}}});
+  d.target_type = Type("cup");
+  return d;
+}
+
+TEST(OraclePolicyTest, WhereLooksAreRenderedItTakesOutWhatTheViewsSayRevealsTheTarget) {
+  const Domain d = CansGlassCup();
+  // Seen from the side: the cup shows once the right can is gone.
+  const auto diagonal = [](int, const std::set<int>& removed) {
+    std::vector<int> view;
+    for (int o : {0, 1, 2}) {
+      if (!removed.count(o)) view.push_back(o);
+    }
+    if (removed.count(1)) view.push_back(3);
+    return view;
+  };
+  EXPECT_EQ(OraclePlan(d, diagonal, false).front(), 1);
+  // The front-layer model, asked for or where the world renders nothing, takes the left can.
+  EXPECT_EQ(OraclePlan(d, diagonal, true).front(), 0);
+  // The cup shows only once the right can and the glass behind it are gone: two removals, the can first although
+  // the glass is in view from the start (the can stands in front of it), never the left can.
+  int views = 0;
+  const auto deep = [](int, const std::set<int>& removed) {
+    std::vector<int> view;
+    for (int o : {0, 1, 2}) {
+      if (!removed.count(o)) view.push_back(o);
+    }
+    if (removed.count(1) && removed.count(2)) view.push_back(3);
+    return view;
+  };
+  const std::vector<int> plan = OraclePlan(d, deep, false, &views);
+  ASSERT_GE(plan.size(), 2u);
+  EXPECT_EQ(plan[0], 1);
+  EXPECT_EQ(plan[1], 2);
+  // Breadth first over sets: {}, {0}, {1}, then {0,1}, {1,2} ({1,0} is {0,1}); {1,2} shows the cup.
+  EXPECT_EQ(views, 5);
+  // An object the views never show is never planned: with the glass hidden until the can goes, the same plan.
+  const auto hidden_glass = [](int, const std::set<int>& removed) {
+    std::vector<int> view;
+    for (int o : {0, 1}) {
+      if (!removed.count(o)) view.push_back(o);
+    }
+    if (removed.count(1) && !removed.count(2)) view.push_back(2);
+    if (removed.count(1) && removed.count(2)) view.push_back(3);
+    return view;
+  };
+  const std::vector<int> hidden_plan = OraclePlan(d, hidden_glass, false);
+  ASSERT_GE(hidden_plan.size(), 2u);
+  EXPECT_EQ(hidden_plan[0], 1);
+  EXPECT_EQ(hidden_plan[1], 2);
 }
 
 TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
