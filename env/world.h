@@ -148,10 +148,10 @@ class World {
   // The objects of container c that a look would show now, by the true ids and without detector noise; changes
   // nothing the searcher can observe. For set-up checks (is a target in view at the start?), never for policies.
   virtual std::vector<int> ObjectsInView(int container) = 0;
-  // For ground-truth policies (the oracle, which plans with it before the search starts): the objects of container
-  // c that a noise-free look would show in the scene as the world built it from its domain, had the objects
-  // `removed` (of c) been taken out and nothing else moved. nullopt from a world whose looks follow the front-layer
-  // model of core/front_view.h (the shelf world), which ground-truth policies then apply themselves.
+  // For ground-truth policies (the oracle plans with it): the objects of container c that a noise-free look would
+  // show in the scene as it stands now, had the objects `removed` (of c) been taken out as well and nothing else
+  // moved. nullopt from a world whose looks follow the front-layer model of core/front_view.h (the shelf world),
+  // which ground-truth policies then apply themselves.
   virtual std::optional<std::vector<int>> ViewWithout(int container, const std::vector<int>& removed) const {
     (void)container, (void)removed;
     return std::nullopt;

@@ -70,9 +70,19 @@ std::optional<std::vector<int>> MujocoWorld::ViewWithout(int c, const std::vecto
       throw std::out_of_range("ViewWithout: no object " + std::to_string(o));
     }
   }
-  if (use_ == Use::kViewOnly) return perception_->ObjectsInViewWithout(c, removed);
+  std::vector<int> gone = removed;  // and what this world has taken out (on the side table)
+  for (int o = 0; o < static_cast<int>(domain().objects.size()); ++o) {
+    if (IsRemoved(o)) gone.push_back(o);
+  }
+  if (use_ == Use::kViewOnly) return perception_->ObjectsInViewWithout(c, gone);
   if (!domain_view_) domain_view_ = std::make_unique<MujocoWorld>(domain(), catalog_, objects_, options_, Use::kViewOnly);
-  return domain_view_->perception_->ObjectsInViewWithout(c, removed);
+  // The twin's objects where this world's stand now (removals may have pushed neighbours); the look poses its robot.
+  const mjModel* m = model();
+  mjData* twin = domain_view_->physics_->data();
+  if (domain_view_->model()->nq != m->nq) throw std::logic_error("ViewWithout: the twin's joints differ");
+  std::copy(data()->qpos, data()->qpos + m->nq, twin->qpos);
+  mj_kinematics(domain_view_->model(), twin);
+  return domain_view_->perception_->ObjectsInViewWithout(c, gone);
 }
 
 double MujocoWorld::ActionCost(const Action& action) const {

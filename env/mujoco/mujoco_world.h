@@ -83,8 +83,9 @@ class MujocoWorld final : public DomainWorld {
   // Renders container c as Look does and returns the objects in view (true ids, no detector noise), changing
   // nothing but the robot's pose and the last frame.
   std::vector<int> ObjectsInView(int c) override { return perception_->ObjectsInView(c); }
-  // Rendered in a view-only twin of this world built from the same domain and options (made on first use, so the
-  // live scene, its robot and its last frame are untouched); a view-only world answers from its own scene.
+  // Rendered in a view-only twin of this world built from the same domain and options (made on first use), its
+  // objects put where this world's stand now, so the live scene, its robot and its last frame are untouched; a
+  // view-only world answers from its own scene.
   std::optional<std::vector<int>> ViewWithout(int c, const std::vector<int>& removed) const override;
   void SetFrameListener(FrameListener* listener) override { physics_->SetListener(listener); }
 

@@ -4,8 +4,10 @@
 // - In a world that renders its looks (World::ViewWithout answers), what a removal reveals is what the world's
 //   looks really show: a breadth-first search over removal sequences, each removal an object the look shows with
 //   nothing in front of it, stopped at the first sequence after which a look shows a target. Its length is the
-//   fewest removals any policy can make there (up to what the physics of a removal disturbs), since every policy
-//   can take out only what it has seen and nothing stands in front of.
+//   fewest removals any policy can make there, since every policy can take out only what it has seen and nothing
+//   stands in front of. Where the world does not do what the views said (a removal pushed a neighbour, the arm
+//   refused an object, a noisy detector missed one: it looks again first), it plans again from the scene as it
+//   stands, without the refused objects.
 // - Otherwise (the shelf world) by the front-layer model its looks follow: a target becomes visible when one line
 //   of sight to it is clear (core/front_view.h); clearing a line means removing every object on it in front of the
 //   target, and removing an object first requires removing everything in front of it that overlaps its x range.
@@ -27,15 +29,21 @@ class OraclePolicy final : public Policy {
   explicit OraclePolicy(bool front_layer) : front_layer_(front_layer) {}
   // Looks the rendered search may ask for before it leaves the trial to the front-layer model (a few seconds).
   static constexpr int kMaxViews = 4000;
+  static constexpr int kLooksAgain = 5;   // at a planned object a noisy detector missed
+  static constexpr int kMaxReplans = 20;  // a trial's
 
   bool needs_ground_truth() const override { return true; }
 
   void Reset(SearchContext& context) override {
     plan_.clear();
     next_ = 0;
+    looks_again_ = replans_ = 0;
+    rendered_ = false;
     const Domain& truth = *context.truth;
-    if (std::optional<std::vector<int>> rendered = front_layer_ ? std::nullopt : FewestRemovalsInView(context)) {
+    refused_.clear();
+    if (std::optional<std::vector<int>> rendered = front_layer_ ? std::nullopt : FewestRemovalsInView(context, {})) {
       plan_ = std::move(*rendered);  // already in an order the world allows
+      rendered_ = true;
       return;
     }
     size_t best_size = SIZE_MAX;
@@ -57,12 +65,43 @@ class OraclePolicy final : public Policy {
   }
 
   Decision Choose(SearchContext& context) override {
-    while (next_ < plan_.size()) {
-      const int object = plan_[next_++];
-      const int c = context.truth->objects[static_cast<size_t>(object)].container;
-      const std::vector<int> removable = context.RemovableObjects(c);
-      if (std::find(removable.begin(), removable.end(), object) != removable.end()) {
-        return Decision::Act(Action::Remove(object));
+    refused_.insert(context.refused_objects.begin(), context.refused_objects.end());
+    for (;;) {
+      while (next_ < plan_.size()) {
+        const int object = plan_[next_];
+        const int c = context.truth->objects[static_cast<size_t>(object)].container;
+        const std::vector<int> removable = context.RemovableObjects(c);
+        if (std::find(removable.begin(), removable.end(), object) != removable.end()) {
+          ++next_;
+          looks_again_ = 0;
+          return Decision::Act(Action::Remove(object));
+        }
+        // In view but not seen: a noisy detector missed it. Look again, a few times. (Refused: plan without it.)
+        if (!rendered_ || refused_.count(object) || context.belief.Find(object) != nullptr ||
+            looks_again_ >= kLooksAgain) {
+          break;
+        }
+        ++looks_again_;
+        return Decision::Act(Action::Look(c));
+      }
+      if (!rendered_) break;
+      // The world did not do what the views said (a removal pushed a neighbour, or a detection was missed again and
+      // again): plan again from the scene as it stands.
+      if (++replans_ > kMaxReplans) break;
+      std::optional<std::vector<int>> again = FewestRemovalsInView(context, refused_);
+      if (!again || again->empty()) break;
+      plan_ = std::move(*again);
+      next_ = 0;
+      looks_again_ = 0;
+    }
+    if (!rendered_) {  // the front-layer plan: its objects in turn, skipping those the world does not allow
+      while (next_ < plan_.size()) {
+        const int object = plan_[next_++];
+        const int c = context.truth->objects[static_cast<size_t>(object)].container;
+        const std::vector<int> removable = context.RemovableObjects(c);
+        if (std::find(removable.begin(), removable.end(), object) != removable.end()) {
+          return Decision::Act(Action::Remove(object));
+        }
       }
     }
     // The plan is exhausted only if the world disagrees with the truth it was given; move anything.
@@ -72,11 +111,16 @@ class OraclePolicy final : public Policy {
 
   // The search over what the world's looks show; nullopt if the world renders none (the front-layer model applies)
   // or if the search would need more than kMaxViews looks (then that model's plan is the oracle's).
-  static std::optional<std::vector<int>> FewestRemovalsInView(const SearchContext& context) {
+  // Objects in `refused` (the world would not take them out) are never planned.
+  static std::optional<std::vector<int>> FewestRemovalsInView(const SearchContext& context, const std::set<int>& refused) {
     const Domain& truth = *context.truth;
     std::set<int> target_containers;
     for (const DomainObject& o : truth.objects) {
       if (o.type == context.target_type) target_containers.insert(o.container);
+    }
+    std::vector<bool> taken_out(truth.objects.size(), false);  // by the search so far
+    for (const SeenObject& o : context.belief.seen()) {
+      if (o.removed) taken_out[static_cast<size_t>(o.id)] = true;
     }
     std::optional<std::vector<int>> best;
     int views = 0;
@@ -98,10 +142,10 @@ class OraclePolicy final : public Policy {
             best = removed;
             break;
           }
-          std::vector<bool> gone(truth.objects.size(), false);
+          std::vector<bool> gone = taken_out;
           for (int o : removed) gone[static_cast<size_t>(o)] = true;
           for (int o : *view) {
-            if (gone[static_cast<size_t>(o)] || truth.RemovalBlocked(o, gone)) continue;
+            if (gone[static_cast<size_t>(o)] || refused.count(o) || truth.RemovalBlocked(o, gone)) continue;
             std::vector<int> longer = removed;
             longer.push_back(o);
             std::vector<int> key = longer;
@@ -158,8 +202,11 @@ class OraclePolicy final : public Policy {
 
  private:
   bool front_layer_;
+  bool rendered_ = false;  // the plan comes from the world's views (and is made again when the world disagrees)
   std::vector<int> plan_;
   size_t next_ = 0;
+  int looks_again_ = 0, replans_ = 0;
+  std::set<int> refused_;  // objects the world refused to take out this trial
 };
 
 }  // namespace
