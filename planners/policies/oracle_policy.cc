@@ -37,7 +37,7 @@ class OraclePolicy final : public Policy {
   void Reset(SearchContext& context) override {
     plan_.clear();
     next_ = 0;
-    looks_again_ = replans_ = 0;
+    looks_again_ = replans_ = target_looks_ = 0;
     rendered_ = false;
     const Domain& truth = *context.truth;
     refused_.clear();
@@ -88,8 +88,15 @@ class OraclePolicy final : public Policy {
       // The world did not do what the views said (a removal pushed a neighbour, or a detection was missed again and
       // again): plan again from the scene as it stands.
       if (++replans_ > kMaxReplans) break;
-      std::optional<std::vector<int>> again = FewestRemovalsInView(context, refused_);
-      if (!again || again->empty()) break;
+      int shown_in = -1;
+      std::optional<std::vector<int>> again = FewestRemovalsInView(context, refused_, &shown_in);
+      if (!again) break;
+      if (again->empty()) {  // a target in view now that the detector missed: look again, a few times
+        if (shown_in < 0 || target_looks_ >= kLooksAgain) break;
+        ++target_looks_;
+        --replans_;
+        return Decision::Act(Action::Look(shown_in));
+      }
       plan_ = std::move(*again);
       next_ = 0;
       looks_again_ = 0;
@@ -111,8 +118,10 @@ class OraclePolicy final : public Policy {
 
   // The search over what the world's looks show; nullopt if the world renders none (the front-layer model applies)
   // or if the search would need more than kMaxViews looks (then that model's plan is the oracle's).
-  // Objects in `refused` (the world would not take them out) are never planned.
-  static std::optional<std::vector<int>> FewestRemovalsInView(const SearchContext& context, const std::set<int>& refused) {
+  // Objects in `refused` (the world would not take them out) are never planned. *shown_in (if given): the container
+  // whose look shows a target after the plan, -1 if none can.
+  static std::optional<std::vector<int>> FewestRemovalsInView(const SearchContext& context, const std::set<int>& refused,
+                                                             int* shown_in = nullptr) {
     const Domain& truth = *context.truth;
     std::set<int> target_containers;
     for (const DomainObject& o : truth.objects) {
@@ -140,6 +149,7 @@ class OraclePolicy final : public Policy {
           });
           if (shows_target) {
             best = removed;
+            if (shown_in != nullptr) *shown_in = c;
             break;
           }
           std::vector<bool> gone = taken_out;
@@ -205,7 +215,7 @@ class OraclePolicy final : public Policy {
   bool rendered_ = false;  // the plan comes from the world's views (and is made again when the world disagrees)
   std::vector<int> plan_;
   size_t next_ = 0;
-  int looks_again_ = 0, replans_ = 0;
+  int looks_again_ = 0, replans_ = 0, target_looks_ = 0;
   std::set<int> refused_;  // objects the world refused to take out this trial
 };
 
