@@ -273,9 +273,18 @@ void RegisterBenchCommand(CLI::App& app) {
       target_width = std::max(target_width, row["target"].get<std::string>().size());
       policy_width = std::max(policy_width, row["policy_label"].get<std::string>().size());
     }
-    std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>7} {:>7} {:>7} {:>7} {:>9} {:>7} {:>8} {:>8}  {}\n", "target",
-                             target_width, "policy", policy_width, "trials", "found%", "mean", "regret", "median", "IQR",
-                             "p90", "ECE", "ECE|some", "how they ended");
+    // A moving robot's suite leads with the seconds it took to find the target (median, and regret to the oracle).
+    const bool seconds = !summary["rows"].empty() && summary["rows"][0].contains("seconds_median");
+    const auto signed_or_dash = [](const nlohmann::json& row, const char* key) {
+      return row["regret_to"].is_null() ? std::string("-")
+             : row[key].is_null()       ? std::string("never")
+                                        : fmt::format("{:+.2f}", row[key].get<double>());
+    };
+    std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>7} ", "target", target_width, "policy", policy_width, "trials",
+                             "found%");
+    if (seconds) std::cout << fmt::format("{:>9} {:>9} ", "median s", "regret s");
+    std::cout << fmt::format("{:>7} {:>7} {:>7} {:>9} {:>7} {:>8} {:>8}  {}\n", "mean", "regret", "median", "IQR", "p90",
+                             "ECE", "ECE|some", "how they ended");
     auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("never") : fmt::format("{:.1f}", v.get<double>()); };
     for (const auto& row : summary["rows"]) {
       std::string ended;
@@ -283,13 +292,12 @@ void RegisterBenchCommand(CLI::App& app) {
         ended += (ended.empty() ? "" : ", ") + fmt::format("{} {}", n.get<int>(), name);
       }
       // The regret is "-" without an oracle in the suite, "never" when the policy missed a target the oracle found.
-      const std::string regret = row["regret_to"].is_null() ? "-"
-                                 : row["regret"].is_null()  ? "never"
-                                                            : fmt::format("{:+.2f}", row["regret"].get<double>());
-      std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>6.1f}% {:>7} {:>7} {:>7} {:>4}-{:<4} {:>7} {:>8} {:>8}  {}\n",
-                               row["target"].get<std::string>(), target_width, row["policy_label"].get<std::string>(),
-                               policy_width,
-                               row["trials"].get<size_t>(), 100.0 * row["found_fraction"].get<double>(),
+      const std::string regret = signed_or_dash(row, "regret");
+      std::cout << fmt::format("{:<{}} {:<{}} {:>6} {:>6.1f}% ", row["target"].get<std::string>(), target_width,
+                               row["policy_label"].get<std::string>(), policy_width, row["trials"].get<size_t>(),
+                               100.0 * row["found_fraction"].get<double>());
+      if (seconds) std::cout << fmt::format("{:>9} {:>9} ", show(row["seconds_median"]), signed_or_dash(row, "seconds_regret"));
+      std::cout << fmt::format("{:>7} {:>7} {:>7} {:>4}-{:<4} {:>7} {:>8} {:>8}  {}\n",
                                row["mean"].is_null() ? "never" : fmt::format("{:.2f}", row["mean"].get<double>()), regret,
                                show(row["median"]), show(row["q25"]), show(row["q75"]), show(row["p90"]),
                                row["ece"].is_null() ? "-" : fmt::format("{:.3f}", row["ece"].get<double>()),

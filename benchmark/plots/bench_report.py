@@ -1,5 +1,5 @@
 # Benchmark figures for the object-search suite: Fig. 4 (cumulative items moved per policy, one figure per
-# target), Fig. 5 (manipulation footprint of one domain) and reliability diagrams of the predicted
+# target; with a robot that moves, the same over its seconds as seconds_<target>), Fig. 5 (manipulation footprint of one domain) and reliability diagrams of the predicted
 # P(target in container) and P(the one target is in container), plus calibration.json beside them.
 #
 # Usage: python3 bench_report.py TRIALS_JSONL CONTEXT_JSON OUT_DIR
@@ -38,7 +38,7 @@ LABEL_TO_NAME = {}  # suite label -> registry name, filled by load_context
 # fields it uses; a record of another schema is an error, not a guess.
 SCHEMA_VERSION = 6
 RECORD_FIELDS = ("trial", "policy", "policy_label", "target", "domain", "found", "items_moved", "removals",
-                 "calibration")
+                 "calibration", "motion_s")
 
 
 class ReportError(Exception):
@@ -64,6 +64,7 @@ class Trial:
     calib_p_one: list = field(default_factory=list)
     calib_p_task: list = field(default_factory=list)
     calib_in: list = field(default_factory=list)
+    motion_s: float = 0.0  # seconds the robot moved (0 where it does not move)
 
 
 def check_schema(version, where):
@@ -92,7 +93,8 @@ def parse_trial(obj, where):
     # Policies are told apart by their suite label (one registry name may appear with several parameter sets).
     return Trial(policy=str(obj["policy_label"]), target=str(obj["target"]), domain=int(obj["domain"]),
                  found=bool(obj["found"]), items_moved=int(obj["items_moved"]), removals=removals,
-                 calib_p=p, calib_p_one=p_one, calib_p_task=p_task, calib_in=hit)
+                 calib_p=p, calib_p_one=p_one, calib_p_task=p_task, calib_in=hit,
+                 motion_s=float(obj["motion_s"]))
 
 
 def load_trials(path):
@@ -213,24 +215,26 @@ def note_empty(ax, message):
 
 
 def found_within(moved, found, ks):
-    """Percentage of trials that found the target with at most k items moved, for each k in ks.
+    """Percentage of trials that found the target with at most k items moved (or seconds), for each k in ks.
     Trials that never found it stay in the denominator."""
     hits = np.sort(moved[found])
     return 100.0 * np.searchsorted(hits, ks, side="right") / len(moved)
 
 
-def plot_fig4(trials, target_type, target_label, policies, colours, out_dir):
+def plot_found_within(trials, target_type, target_label, policies, colours, out_dir, value, xlabel, stem, integer):
+    """Cumulative % of trials found within x of value(trial) per policy, with bootstrap resamples dashed."""
     of_target = [t for t in trials if t.target == target_type]
-    found_moves = [t.items_moved for t in of_target if t.found]
-    # k = 0..max, plus one more step so the last level (reached at k = max) is visible as a segment.
-    ks = np.arange(0, max(found_moves, default=0) + 2)
+    found_values = [value(t) for t in of_target if t.found]
+    top = max(found_values, default=0)
+    # Integers: k = 0..max plus one more step, so the last level (reached at k = max) is visible as a segment.
+    ks = np.arange(0, top + 2) if integer else np.linspace(0.0, max(top, 1.0) * 1.05, 400)
     rng = np.random.default_rng(seed=0)  # one generator per figure: each figure is reproducible alone
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for name, label in policies:
         mine = [t for t in of_target if t.policy == name]
         if not mine:
             continue
-        moved = np.array([t.items_moved for t in mine])
+        moved = np.array([value(t) for t in mine])
         found = np.array([t.found for t in mine], dtype=bool)
         # Bootstrap lines first so the solid line is drawn on top of its own spread.
         for _ in range(BOOTSTRAP_RESAMPLES):
@@ -242,17 +246,29 @@ def plot_fig4(trials, target_type, target_label, policies, colours, out_dir):
                 label=f"{label} (n={len(mine)})", clip_on=False, zorder=3)
     if not of_target:
         note_empty(ax, f"no trials for target {target_type}")
-    ax.set_xlabel("items moved")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("% of trials with target found")
     ax.set_title(f"Searching for a {target_label} object ({target_type})")
     ax.set_ylim(0, 100)
-    ax.set_xlim(0, int(ks[-1]))
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set_xlim(0, ks[-1])
+    if integer:
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.grid(alpha=0.3)
     if of_target:
         ax.legend(loc="best", fontsize=8, framealpha=0.9)  # usually lower right, where a CDF is empty
     fig.tight_layout()
-    save_figure(fig, out_dir, f"fig4_{file_stem(target_label)}")
+    save_figure(fig, out_dir, f"{stem}_{file_stem(target_label)}")
+
+
+def plot_fig4(trials, target_type, target_label, policies, colours, out_dir):
+    plot_found_within(trials, target_type, target_label, policies, colours, out_dir, lambda t: t.items_moved,
+                      "items moved", "fig4", integer=True)
+
+
+def plot_seconds(trials, target_type, target_label, policies, colours, out_dir):
+    """The robot's time to find the target (a world whose robot moves: the pr2-arm removals)."""
+    plot_found_within(trials, target_type, target_label, policies, colours, out_dir, lambda t: t.motion_s,
+                      "robot seconds moved", "seconds", integer=False)
 
 
 # ----------------------------------------------------------------------------------------------- Fig. 5
@@ -462,8 +478,11 @@ def main(argv):
     stray = sorted({t.target for t in trials} - known_targets)
     if stray:
         warn("trials for targets not in the suite are ignored: " + ", ".join(stray))
+    moving_robot = any(t.motion_s > 0 for t in trials)
     for target_type, target_label in targets:
         plot_fig4(trials, target_type, target_label, policies, colours, out_dir)
+        if moving_robot:
+            plot_seconds(trials, target_type, target_label, policies, colours, out_dir)
     if targets:
         plot_fig5(trials, *targets[-1], policies, containers, out_dir)
     calibration = {}

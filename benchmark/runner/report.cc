@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -38,6 +39,7 @@ constexpr uint64_t kBootstrapSeed = 2013;
 // means' and regrets' likewise.
 constexpr uint64_t kCostBootstrapSeed = 20130;
 constexpr uint64_t kMeanBootstrapSeed = 201300;
+constexpr uint64_t kSecondsBootstrapSeed = 7201300;
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 std::string Show(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "never"; }
@@ -55,6 +57,9 @@ struct Group {
   // Worlds whose robot moves (pr2-arm removals): seconds moved per trial, arm planning, removals done, and the arm's
   // refusals by kind.
   std::vector<double> motion_s;
+  // Seconds the robot moved until it saw the target (infinity = not found): a moving robot's lead numbers.
+  std::vector<double> seconds;
+  std::map<int, double> seconds_by_domain;
   double arm_planning_s = 0;
   size_t removals = 0;
   std::map<std::string, int> arm_failures;
@@ -164,6 +169,8 @@ LoadedResults LoadResults(const std::string& dir) {
     g.p_task.insert(g.p_task.end(), record.calibration_p_task.begin(), record.calibration_p_task.end());
     g.truth.insert(g.truth.end(), record.calibration_in.begin(), record.calibration_in.end());
     g.motion_s.push_back(record.episode.motion_s);
+    g.seconds.push_back(record.found() ? record.episode.motion_s : kNever);
+    g.seconds_by_domain[record.domain] = g.seconds.back();
     g.arm_planning_s += record.episode.arm_planning_s;
     g.removals += record.episode.removals.size();
     g.arm_refused_objects += record.episode.arm_refused_objects;
@@ -244,6 +251,10 @@ struct RowStats {
   int arm_failures = 0, arm_refused_objects = 0;
   std::map<std::string, int> arm_failures_by_kind;
   double removal_success = 1, object_success = 1;
+  // A moving robot's seconds to find the target, with their regret to the oracle (never where it was not found).
+  double seconds_median = 0, seconds_p90 = 0;
+  Interval seconds_median_ci, seconds_p90_ci;
+  MeanStats seconds_mean, seconds_regret;
 };
 
 // The rows in the suite's order; the medians' bootstrap seeds are drawn from *bootstrap_seed in that order.
@@ -307,6 +318,18 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
         row.arm_refused_objects = g.arm_refused_objects;
         const double objects = static_cast<double>(g.removals) + g.arm_refused_objects;
         row.object_success = objects > 0 ? static_cast<double>(g.removals) / objects : 1.0;
+        // Seeds of their own, so that adding these numbers left every other interval of the report as it was.
+        const uint64_t seconds_seed = kSecondsBootstrapSeed + 4 * rows.size();
+        std::sort(g.seconds.begin(), g.seconds.end());
+        row.seconds_median = SortedPercentile(g.seconds, 50);
+        row.seconds_p90 = SortedPercentile(g.seconds, 90);
+        row.seconds_median_ci = BootstrapMedian(g.seconds, kResamples, seconds_seed);
+        row.seconds_p90_ci = BootstrapPercentile(g.seconds, 90, kResamples, seconds_seed + 1);
+        row.seconds_mean = MeanWithInterval(g.seconds, seconds_seed + 2);
+        if (oracle != nullptr) {
+          const Group& o = r.groups.at({target.name, oracle->label});
+          row.seconds_regret = MeanWithInterval(PairedDifferences(g.seconds_by_domain, o.seconds_by_domain), seconds_seed + 3);
+        }
       }
       rows.push_back(std::move(row));
     }
@@ -314,14 +337,46 @@ std::vector<RowStats> Aggregate(LoadedResults& r, uint64_t* bootstrap_seed) {
   return rows;
 }
 
-// Every pair of the suite's policies on the domains both ran, per target.
+// A pair of policies over the domains both ran, from a value per domain (infinity: never found): the shares of
+// domains where each is lower, the mean difference where neither ever missed, and the verdict.
+struct PairedValues {
+  PairedComparison c;
+  MeanStats difference;  // mean over the domains of A's value minus B's; undefined if one never found the target
+  std::string verdict;   // "<label> <lower>" where the interval excludes 0, else "not separated"
+};
+
+std::optional<PairedValues> ComparePair(const std::map<int, double>& a, const std::map<int, double>& b,
+                                        const Entry& a_entry, const Entry& b_entry, const std::string& lower,
+                                        uint64_t shares_seed, uint64_t mean_seed) {
+  std::vector<double> values_a, values_b;
+  for (const auto& [domain, value] : a) {
+    const auto other = b.find(domain);
+    if (other == b.end()) continue;
+    values_a.push_back(value);
+    values_b.push_back(other->second);
+  }
+  if (values_a.empty()) return std::nullopt;
+  PairedValues pair{ComparePaired(values_a, values_b, kResamples, shares_seed), {}, ""};
+  std::vector<double> difference;
+  for (size_t d = 0; d < values_a.size(); ++d) difference.push_back(values_a[d] - values_b[d]);  // never: not finite
+  const bool finite = std::all_of(difference.begin(), difference.end(), [](double v) { return std::isfinite(v); });
+  if (finite) pair.difference = MeanWithInterval(difference, mean_seed);
+  // By the mean difference's interval where every domain was found by both; by the shares otherwise.
+  const Interval by = finite ? Interval{-pair.difference.ci.high, -pair.difference.ci.low} : pair.c.margin;
+  pair.verdict = by.low > 0.0    ? a_entry.label + " " + lower
+                 : by.high < 0.0 ? b_entry.label + " " + lower
+                                 : "not separated";
+  return pair;
+}
+
+// Every pair of the suite's policies on the domains both ran, per target: by items moved, and with a moving robot
+// by its seconds too.
 struct PairStats {
   const Entry* target;
   const Entry* a;
   const Entry* b;
-  PairedComparison c;
-  MeanStats difference;  // mean over the domains of A's items moved minus B's; undefined if one never found
-  std::string verdict;
+  PairedValues items;
+  std::optional<PairedValues> seconds;
 };
 
 std::vector<PairStats> Compare(const LoadedResults& r, uint64_t* bootstrap_seed) {
@@ -332,25 +387,17 @@ std::vector<PairStats> Compare(const LoadedResults& r, uint64_t* bootstrap_seed)
         const auto a = r.groups.find({target.name, r.policies[i].label});
         const auto b = r.groups.find({target.name, r.policies[j].label});
         if (a == r.groups.end() || b == r.groups.end()) continue;
-        std::vector<double> moved_a, moved_b;
-        for (const auto& [domain, moved] : a->second.moved_by_domain) {
-          const auto other = b->second.moved_by_domain.find(domain);
-          if (other == b->second.moved_by_domain.end()) continue;
-          moved_a.push_back(moved);
-          moved_b.push_back(other->second);
+        const std::optional<PairedValues> items =
+            ComparePair(a->second.moved_by_domain, b->second.moved_by_domain, r.policies[i], r.policies[j], "fewer",
+                        *bootstrap_seed, kMeanBootstrapSeed + 1000000 + pairs.size());
+        if (!items) continue;
+        ++*bootstrap_seed;
+        PairStats pair{&target, &r.policies[i], &r.policies[j], *items, std::nullopt};
+        if (r.moving_robot) {
+          pair.seconds = ComparePair(a->second.seconds_by_domain, b->second.seconds_by_domain, r.policies[i],
+                                     r.policies[j], "sooner", kSecondsBootstrapSeed + 1000000 + 2 * pairs.size(),
+                                     kSecondsBootstrapSeed + 1000001 + 2 * pairs.size());
         }
-        if (moved_a.empty()) continue;
-        PairStats pair{&target, &r.policies[i], &r.policies[j],
-                       ComparePaired(moved_a, moved_b, kResamples, (*bootstrap_seed)++), {}, ""};
-        std::vector<double> difference;
-        for (size_t d = 0; d < moved_a.size(); ++d) difference.push_back(moved_a[d] - moved_b[d]);  // never: not finite
-        const bool finite = std::all_of(difference.begin(), difference.end(), [](double v) { return std::isfinite(v); });
-        if (finite) pair.difference = MeanWithInterval(difference, kMeanBootstrapSeed + 1000000 + pairs.size());
-        // By the mean difference's interval where every domain was found by both; by the shares otherwise.
-        const Interval by = finite ? Interval{-pair.difference.ci.high, -pair.difference.ci.low} : pair.c.margin;
-        pair.verdict = by.low > 0.0    ? pair.a->label + " fewer"
-                       : by.high < 0.0 ? pair.b->label + " fewer"
-                                       : "not separated";
         pairs.push_back(std::move(pair));
       }
     }
@@ -414,22 +461,34 @@ nlohmann::json SummaryJson(const LoadedResults& r, const std::vector<RowStats>& 
       j["removal_success"] = row.removal_success;
       j["arm_refused_objects"] = row.arm_refused_objects;
       j["object_success"] = row.object_success;
+      j["seconds_median"] = Finite(row.seconds_median);
+      j["seconds_median_ci95"] = {Finite(row.seconds_median_ci.low), Finite(row.seconds_median_ci.high)};
+      j["seconds_p90"] = Finite(row.seconds_p90);
+      j["seconds_p90_ci95"] = {Finite(row.seconds_p90_ci.low), Finite(row.seconds_p90_ci.high)};
+      j["seconds_mean"] = Finite(row.seconds_mean.mean);
+      j["seconds_mean_ci95"] = Interval95(row.seconds_mean);
+      j["seconds_regret"] = row.seconds_regret.defined() ? Finite(row.seconds_regret.mean) : nlohmann::json(nullptr);
+      j["seconds_regret_ci95"] = Interval95(row.seconds_regret);
     }
     rows_json.push_back(std::move(j));
   }
+  // A pair's shares, mean difference and verdict; a_fewer and b_fewer are the shares of domains where each is lower.
+  const auto paired = [](const PairedValues& p) {
+    return nlohmann::json{{"domains", p.c.domains},
+                          {"a_fewer", p.c.a_fewer},
+                          {"b_fewer", p.c.b_fewer},
+                          {"margin_ci95", {p.c.margin.low, p.c.margin.high}},
+                          {"mean_difference", p.difference.defined() ? nlohmann::json(p.difference.mean) : nlohmann::json(nullptr)},
+                          {"mean_difference_ci95", Interval95(p.difference)},
+                          {"verdict_by", p.difference.defined() ? "mean_difference" : "margin"},
+                          {"verdict", p.verdict}};
+  };
   nlohmann::json comparisons = nlohmann::json::array();
   for (const PairStats& pair : pairs) {
-    comparisons.push_back({{"target", pair.target->name},
-                           {"a", pair.a->label},
-                           {"b", pair.b->label},
-                           {"domains", pair.c.domains},
-                           {"a_fewer", pair.c.a_fewer},
-                           {"b_fewer", pair.c.b_fewer},
-                           {"margin_ci95", {pair.c.margin.low, pair.c.margin.high}},
-                           {"mean_difference", pair.difference.defined() ? nlohmann::json(pair.difference.mean) : nlohmann::json(nullptr)},
-                           {"mean_difference_ci95", Interval95(pair.difference)},
-                           {"verdict_by", pair.difference.defined() ? "mean_difference" : "margin"},
-                           {"verdict", pair.verdict}});
+    nlohmann::json c = {{"target", pair.target->name}, {"a", pair.a->label}, {"b", pair.b->label}};
+    c.update(paired(pair.items));
+    if (pair.seconds) c["seconds"] = paired(*pair.seconds);
+    comparisons.push_back(std::move(c));
   }
   const std::optional<TaskId> task = ParseTaskId(r.task_id);
   return {{"suite", r.suite_name}, {"suite_hash", r.suite_hash},
@@ -580,21 +639,49 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
     }
     costs += "\n";
   }
-  std::string orderings =
-      "| target | A | B | domains | mean A − B | 95% CI | A fewer | B fewer | margin (A fewer − B fewer), 95% CI | "
-      "verdict |\n"
-      "|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
-  for (const PairStats& pair : pairs) {
-    orderings += fmt::format("| {} ({}) | {} | {} | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {}{} |\n",
-                             pair.target->name, pair.target->label, pair.a->label, pair.b->label, pair.c.domains,
-                             ShowMean(pair.difference, true), ShowInterval(pair.difference, true),
-                             100.0 * pair.c.a_fewer, 100.0 * pair.c.b_fewer, pair.c.margin.low, pair.c.margin.high,
-                             pair.verdict, pair.difference.defined() ? "" : " (by the shares)");
+  // The orderings by items moved, or by a moving robot's seconds ("fewer" then reads "less": fewer seconds).
+  const auto orderings = [&](bool seconds) {
+    std::string out = fmt::format(
+        "| target | A | B | domains | mean A − B{0} | 95% CI | A {1} | B {1} | margin (A {1} − B {1}), 95% CI | verdict |\n"
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---|\n",
+        seconds ? " (s)" : "", seconds ? "sooner" : "fewer");
+    for (const PairStats& pair : pairs) {
+      const PairedValues& p = seconds ? *pair.seconds : pair.items;
+      out += fmt::format("| {} ({}) | {} | {} | {} | {} | {} | {:.1f}% | {:.1f}% | {:+.3f} to {:+.3f} | {}{} |\n",
+                         pair.target->name, pair.target->label, pair.a->label, pair.b->label, p.c.domains,
+                         ShowMean(p.difference, true), ShowInterval(p.difference, true), 100.0 * p.c.a_fewer,
+                         100.0 * p.c.b_fewer, p.c.margin.low, p.c.margin.high, p.verdict,
+                         p.difference.defined() ? "" : " (by the shares)");
+    }
+    return out;
+  };
+  std::string report = fmt::format("# {} — {} trials\n\n", r.suite_name, r.trials);
+  if (r.moving_robot) {
+    // The robot's time leads: what a removal really costs, the paper's cost-per-item argument made real.
+    std::string seconds =
+        "| target | policy | trials | found | median s | 95% CI | 90th pct s | 95% CI | mean s | 95% CI | regret to "
+        "oracle (s) | 95% CI | items moved, median | items moved, mean |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const RowStats& row : rows) {
+      seconds += fmt::format("| {} ({}) | {} | {} | {:.1f}% | {} | {}–{} | {} | {}–{} | {} | {} | {} | {} | {} | {} |\n",
+                             row.target->name, row.target->label, row.policy->label, row.trials,
+                             100.0 * static_cast<double>(row.found) / static_cast<double>(row.trials),
+                             Show(row.seconds_median), Show(row.seconds_median_ci.low), Show(row.seconds_median_ci.high),
+                             Show(row.seconds_p90), Show(row.seconds_p90_ci.low), Show(row.seconds_p90_ci.high),
+                             ShowMean(row.seconds_mean), ShowInterval(row.seconds_mean), ShowMean(row.seconds_regret, true),
+                             ShowInterval(row.seconds_regret, true), Show(row.median), ShowMean(row.mean_moved));
+    }
+    report += fmt::format("## Robot seconds to find the target\n\nSeconds the robot moved until the target was seen "
+                          "(arm motions as executed, drives, carries and looks as charged; lower is better), with the "
+                          "items moved beside them. Trials that never found it count as never. Regret to oracle: the "
+                          "policy's seconds minus the oracle's on the same domains (those where the oracle found the "
+                          "target). 95% CI: percentile bootstrap over the trials or the domains (regret), {} "
+                          "resamples.\n\n",
+                          kResamples);
+    report += seconds + "\n## Items moved\n\n";
   }
-  std::string report = fmt::format("# {} — {} trials\n\nItems moved until the target was seen (lower is better). "
-                                   "Trials that never found it count as never (a percentile they reach reads "
-                                   "\"never\").\n\n",
-                                   r.suite_name, r.trials);
+  report += "Items moved until the target was seen (lower is better). Trials that never found it count as never (a "
+            "percentile they reach reads \"never\").\n\n";
   report += table;
   if (std::find(r.tags.begin(), r.tags.end(), "paper-fig4") != r.tags.end()) {
     const std::string differs = DiffersFromPaper(r.suite_json);
@@ -647,7 +734,15 @@ std::string ReportMarkdown(const LoadedResults& r, const std::vector<RowStats>& 
                           "mean difference's interval excludes 0; where one of the two never found the target on "
                           "some domain the mean is undefined, and the verdict goes by the shares' interval.\n\n",
                           kResamples);
-    report += orderings;
+    report += orderings(false);
+  }
+  if (!pairs.empty() && r.moving_robot) {
+    report += fmt::format("\n## Orderings by robot seconds\n\nThe same pairs by the seconds the robot moved until it "
+                          "saw the target: the mean over domains of A's seconds minus B's, the share of domains where "
+                          "each took less time, and their bootstrap intervals ({} resamples); the verdict names the "
+                          "policy that finds the target sooner when the interval excludes 0.\n\n",
+                          kResamples);
+    report += orderings(true);
   }
   return report;
 }
@@ -672,6 +767,7 @@ nlohmann::json WriteReport(const ReportOptions& options) {
     report += "\n";
     for (const Entry& target : results.targets) {
       report += fmt::format("![{0}](fig4_{0}.png) ", FileLabel(target.label));
+      if (results.moving_robot) report += fmt::format("![{0}, robot seconds](seconds_{0}.png) ", FileLabel(target.label));
     }
     report += "\n\n![footprint](fig5_footprint.png) ![reliability](reliability.png) ![reliability, the one "
               "target](reliability_one.png) ![reliability, given some target](reliability_task.png)\n";

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <thread>
 
@@ -245,6 +248,10 @@ TEST(BenchRunnerTest, ReportWritesTablesAndFigures) {
   EXPECT_NE(text.find("## Orderings"), std::string::npos);
   EXPECT_NE(text.find("## Calibration"), std::string::npos);
   EXPECT_NE(text.find("| regret to oracle |"), std::string::npos);
+  EXPECT_EQ(text.find("## Robot seconds"), std::string::npos) << "the shelf world's robot does not move";
+  EXPECT_FALSE(summary["rows"][0].contains("seconds_median"));
+  EXPECT_FALSE(summary["comparisons"][0].contains("seconds"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/seconds_small.png"));
   const auto missing = RunRummage("bench report " + Dir("no-such-results"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("context.json"), std::string::npos) << missing.err;
@@ -343,6 +350,95 @@ TEST(BenchRunnerTest, TheRobotMotionTableCountsRefusalsByAttemptAndByObject) {
   std::ifstream md_file(dir + "/report.md");
   const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("| 2 | 3 | 40.0% | 1 | 66.7% | no_ik 2, no_path 1 |"), std::string::npos) << md;
+}
+
+// With a robot that moves, the report leads with the seconds it took to find the target: median, 90th percentile and
+// mean with their intervals, the regret in seconds, and the pairs ordered by seconds as well as by items. Here
+// Systematic moves more items than the oracle but is given fewer seconds on every domain, so the two orderings
+// disagree; one of its pot trials never finds the target, which makes its pot seconds "never".
+TEST(BenchRunnerTest, TheRobotsSecondsLeadTheReportOfAMovingRobot) {
+  const std::string suite =
+      WriteTempFile("seconds.json", SuiteText(5, 7, R"([{"name": "systematic"}, {"name": "oracle"}])"));
+  const std::string dir = Dir("seconds");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(RunRummage("bench run " + suite + " -o " + dir + " --no-progress").exit_code, 0);
+  std::map<std::pair<std::string, std::string>, std::map<int, double>> seconds;  // (target, policy) -> domain -> s
+  std::string rewritten, line;
+  std::ifstream in(dir + "/trials.jsonl");
+  while (std::getline(in, line)) {
+    nlohmann::json record = nlohmann::json::parse(line);
+    const int domain = record["domain"].get<int>();
+    const bool systematic = record["policy"] == "systematic";
+    record["motion_s"] = systematic ? 10.0 + 3.0 * domain : 60.0 + domain;
+    if (systematic && record["target"] == "pot" && domain == 2) record["status"] = "gave_up";
+    const bool found = record["status"] == "found";
+    record["found"] = found;
+    seconds[{record["target"], record["policy_label"]}][domain] =
+        found ? record["motion_s"].get<double>() : std::numeric_limits<double>::infinity();
+    rewritten += record.dump() + "\n";
+  }
+  in.close();
+  std::ofstream(dir + "/trials.jsonl", std::ios::trunc) << rewritten;
+  const auto console = RunRummage("bench report " + dir);
+  ASSERT_EQ(console.exit_code, 0) << console.err;
+  EXPECT_NE(console.out.find("median s  regret s"), std::string::npos) << console.out;
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+  for (const auto& row : summary.at("rows")) {
+    const auto& mine = seconds.at({row["target"], row["policy_label"]});
+    const auto& oracle = seconds.at({row["target"], "oracle"});
+    std::vector<double> sorted;
+    double sum = 0, regret = 0;
+    for (const auto& [domain, s] : mine) {
+      sorted.push_back(s);
+      sum += s;
+      regret += s - oracle.at(domain);
+    }
+    std::sort(sorted.begin(), sorted.end());
+    ASSERT_EQ(sorted.size(), 5u);
+    const bool never = !std::isfinite(sum);
+    EXPECT_EQ(row["seconds_median"].get<double>(), sorted[2]) << row.dump();
+    if (never) {  // the 90th percentile falls on the trial that never found the target
+      EXPECT_TRUE(row["seconds_p90"].is_null()) << row.dump();
+      EXPECT_TRUE(row["seconds_mean"].is_null()) << row.dump();
+      EXPECT_TRUE(row["seconds_regret"].is_null()) << row.dump();
+      continue;
+    }
+    EXPECT_NEAR(row["seconds_p90"].get<double>(), sorted[3] + 0.6 * (sorted[4] - sorted[3]), 1e-9) << row.dump();
+    EXPECT_NEAR(row["seconds_mean"].get<double>(), sum / 5.0, 1e-9) << row.dump();
+    EXPECT_NEAR(row["seconds_regret"].get<double>(), regret / 5.0, 1e-9) << row.dump();
+    for (const char* key : {"seconds_median", "seconds_p90", "seconds_mean", "seconds_regret"}) {
+      const auto& ci = row[std::string(key) + "_ci95"];
+      EXPECT_LE(ci[0].get<double>(), row[key].get<double>() + 1e-12) << key << " " << row.dump();
+      EXPECT_GE(ci[1].get<double>(), row[key].get<double>() - 1e-12) << key << " " << row.dump();
+    }
+  }
+  ASSERT_EQ(summary.at("comparisons").size(), 2u);
+  for (const auto& c : summary.at("comparisons")) {
+    ASSERT_TRUE(c.contains("seconds")) << c.dump();
+    const auto& by_seconds = c["seconds"];
+    EXPECT_EQ(by_seconds["domains"].get<int>(), 5);
+    if (c["target"] == "cup") {  // Systematic is given 10-22 s against the oracle's 60-64 s on every domain
+      EXPECT_EQ(by_seconds["a_fewer"].get<double>(), 1.0) << c.dump();
+      EXPECT_EQ(by_seconds["verdict_by"], "mean_difference");
+      EXPECT_EQ(by_seconds["verdict"], "systematic sooner") << c.dump();
+      EXPECT_LT(by_seconds["mean_difference"].get<double>(), -38.0) << c.dump();
+      EXPECT_NE(c["verdict"], "systematic fewer") << "the items moved still order them as they were";
+    } else {  // pot: a never on one domain, so the verdict goes by the shares
+      EXPECT_EQ(by_seconds["verdict_by"], "margin") << c.dump();
+      EXPECT_TRUE(by_seconds["mean_difference"].is_null()) << c.dump();
+    }
+  }
+  std::ifstream md_file(dir + "/report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  const size_t lead = md.find("## Robot seconds to find the target"), items = md.find("## Items moved");
+  ASSERT_NE(lead, std::string::npos) << md;
+  ASSERT_NE(items, std::string::npos) << md;
+  EXPECT_LT(lead, items) << "the seconds lead";
+  EXPECT_NE(md.find("## Orderings by robot seconds"), std::string::npos) << md;
+  EXPECT_NE(md.find("| systematic sooner |"), std::string::npos) << md;
+  for (const char* file : {"seconds_small.png", "seconds_large.png", "fig4_small.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  }
 }
 
 // Records are read through one schema: a record of another schema version, a record twice, or records without
