@@ -27,11 +27,14 @@ class RemovalScoringPolicy final : public SamplingPolicy {
     // 1 / (1 - prod (1 - p)); expected cost ranks by a ratio, so only information gain's entropies change.
     const double some = given_some_target_ ? ProbabilityOfSomeTarget(presence) : 1.0;
     const double scale = some > 0.0 ? 1.0 / some : 1.0;
-    std::vector<int> objects;
-    std::vector<double> scores, fallback;
+    // Costs are asked for only where they can decide something: an object whose removal is predicted to reveal
+    // something, or, for the fallback, one in a container that may hide the target. Everything else scores 0 at any
+    // cost. A cost can be an arm plan (pr2-arm: seconds), and each plan is seeded by its object and scene alone, so
+    // asking for fewer changes no decision and no plan.
+    std::vector<int> objects, containers;
+    std::vector<double> values, costs;
     for (int c = 0; c < context.world.num_containers(); ++c) {
       for (int id : context.RemovableObjects(c)) {
-        const double cost = std::max(context.world.ActionCost(Action::Remove(id)), 1e-9);
         double value = 0.0;
         if (presence[static_cast<size_t>(c)] > 0.0) {
           const RevealPrediction prediction = PredictReveal(context, id);
@@ -45,14 +48,28 @@ class RemovalScoringPolicy final : public SamplingPolicy {
           }
         }
         objects.push_back(id);
-        scores.push_back(value / cost);
-        fallback.push_back(presence[static_cast<size_t>(c)] / cost);
+        containers.push_back(c);
+        values.push_back(value);
       }
     }
     if (objects.empty()) return Decision::GiveUp("no object can be taken out", std::move(presence));
+    costs.assign(objects.size(), -1.0);  // -1: not asked yet
+    const auto cost_of = [&](size_t i) {
+      if (costs[i] < 0.0) costs[i] = std::max(context.world.ActionCost(Action::Remove(objects[i])), 1e-9);
+      return costs[i];
+    };
+    std::vector<double> scores(objects.size(), 0.0);
+    for (size_t i = 0; i < objects.size(); ++i) {
+      if (values[i] != 0.0) scores[i] = values[i] / cost_of(i);
+    }
     int chosen = ArgmaxWithRandomTies(scores, context.rng);
     if (scores[static_cast<size_t>(chosen)] <= 1e-12) {
       // Rank containers by presence, then take that container's largest front object.
+      std::vector<double> fallback(objects.size(), 0.0);
+      for (size_t i = 0; i < objects.size(); ++i) {
+        const double p = presence[static_cast<size_t>(containers[i])];
+        if (p > 0.0) fallback[i] = p / cost_of(i);
+      }
       chosen = ArgmaxWithRandomTies(fallback, context.rng);
       const SeenObject* seen = context.belief.Find(objects[static_cast<size_t>(chosen)]);
       const int front = seen ? LargestFrontObject(context, seen->container) : -1;

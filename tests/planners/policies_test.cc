@@ -347,6 +347,56 @@ TEST(ExpectedCostPolicyTest, UsesTheCostsTheWorldReports) {
   EXPECT_EQ(first_choice(unit_choice, 50.0), 1 - unit_choice);
 }
 
+// A world that notes which removals a policy asked the price of (an arm plan each, in the pr2-arm world).
+class CostCountingWorld final : public World {
+ public:
+  explicit CostCountingWorld(ShelfWorld& inner) : inner_(inner) {}
+  int num_containers() const override { return inner_.num_containers(); }
+  const ContainerGeometry& container(int c) const override { return inner_.container(c); }
+  double ActionCost(const Action& a) const override {
+    if (a.kind == Action::Kind::kRemove) asked.insert(a.object);
+    return inner_.ActionCost(a);
+  }
+  StepResult Step(const Action& a) override { return inner_.Step(a); }
+  void Reset(uint64_t seed) override { inner_.Reset(seed); }
+  std::vector<int> RemovableObjects(int c) const override { return inner_.RemovableObjects(c); }
+  std::vector<int> ObjectsInView(int c) override { return inner_.ObjectsInView(c); }
+  mutable std::set<int> asked;
+
+ private:
+  ShelfWorld& inner_;
+};
+
+// A removal that can reveal nothing scores 0 at any price, so the reveal policies do not ask for its price: in the
+// pr2-arm world each price is an arm plan. The bowl against the back wall is removable but hides nothing.
+TEST(RevealPoliciesTest, AskThePriceOnlyOfRemovalsThatCanReveal) {
+  Domain d;
+  d.containers = {ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02}};
+  d.objects.push_back({Type("glass"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.12}}});
+  d.objects.push_back({Type("glass"), 0, Box3{{0.07, 0.0, 0.0}, {0.14, 0.07, 0.12}}});
+  d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
+  d.objects.push_back({Type("bowl"), 0, Box3{{0.22, 0.18, 0.0}, {0.38, 0.34, 0.08}}});
+  d.target_type = Type("cup");
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  for (const char* name : {"expected-cost", "info-gain"}) {
+    ShelfWorld shelf(d, ShelfWorldOptions{});
+    CostCountingWorld world(shelf);
+    const auto policy = registry.Create(name, registry.ValidateParams(name, nullptr, "t", "p"));
+    SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
+    Rng rng(5);
+    SearchContext context(world, belief, d.target_type, rng);
+    belief.Apply(world.Step(Action::Look(0)).observation);
+    policy->Reset(context);
+    const std::vector<int> removable = context.RemovableObjects(0);
+    ASSERT_NE(std::find(removable.begin(), removable.end(), 3), removable.end()) << "the bowl can be taken out";
+    const Action a = policy->Choose(context).action;
+    EXPECT_TRUE(world.asked.count(a.object)) << name << " chose " << a.object << " without its price";
+    EXPECT_FALSE(world.asked.count(3)) << name << " asked the price of the bowl, which can reveal nothing";
+    EXPECT_GE(world.asked.size(), 1u);
+  }
+}
+
 TEST(PolicyRegistryTest, ParametersAreTypedAndRanged) {
   PolicyRegistry registry;
   RegisterBuiltinPolicies(registry);
