@@ -226,8 +226,12 @@ def plot_found_within(trials, target_type, target_label, policies, colours, out_
     of_target = [t for t in trials if t.target == target_type]
     found_values = [value(t) for t in of_target if t.found]
     top = max(found_values, default=0)
-    # Integers: k = 0..max plus one more step, so the last level (reached at k = max) is visible as a segment.
-    ks = np.arange(0, top + 2) if integer else np.linspace(0.0, max(top, 1.0) * 1.05, 400)
+    # k = 0..max (seconds: 0 and every value reached) plus one more step, so the last level is visible as a segment.
+    # A resample's values are among these, so its steps fall on them too.
+    if integer:
+        ks = np.arange(0, top + 2)
+    else:
+        ks = np.concatenate(([0.0], np.unique(found_values), [max(top, 1.0) * 1.05]))
     rng = np.random.default_rng(seed=0)  # one generator per figure: each figure is reproducible alone
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for name, label in policies:
