@@ -320,6 +320,19 @@ class PricedWorld final : public World {
   double price_;
 };
 
+// A policy's first decision in `world` (domain d), after one look into container 0.
+Action FirstChoice(const std::string& name, World& world, const Domain& d) {
+  PolicyRegistry registry;
+  RegisterBuiltinPolicies(registry);
+  const auto policy = registry.Create(name, registry.ValidateParams(name, nullptr, "t", "p"));
+  SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
+  Rng rng(5);
+  SearchContext context(world, belief, d.target_type, rng);
+  belief.Apply(world.Step(Action::Look(0)).observation);
+  policy->Reset(context);
+  return policy->Choose(context).action;
+}
+
 TEST(ExpectedCostPolicyTest, UsesTheCostsTheWorldReports) {
   // Two glasses in front of the same deep shadow; either may uncover the cup behind them.
   Domain d;
@@ -328,18 +341,10 @@ TEST(ExpectedCostPolicyTest, UsesTheCostsTheWorldReports) {
   d.objects.push_back({Type("glass"), 0, Box3{{0.07, 0.0, 0.0}, {0.14, 0.07, 0.12}}});
   d.objects.push_back({Type("cup"), 0, Box3{{0.03, 0.20, 0.0}, {0.11, 0.28, 0.10}}});
   d.target_type = Type("cup");
-  PolicyRegistry registry;
-  RegisterBuiltinPolicies(registry);
   auto first_choice = [&](int expensive, double price) {
     ShelfWorld shelf(d, ShelfWorldOptions{});
     PricedWorld world(shelf, expensive, price);
-    const auto policy = registry.Create("expected-cost", registry.ValidateParams("expected-cost", nullptr, "t", "p"));
-    SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
-    Rng rng(5);
-    SearchContext context(world, belief, d.target_type, rng);
-    belief.Apply(world.Step(Action::Look(0)).observation);
-    policy->Reset(context);
-    return policy->Choose(context).action.object;
+    return FirstChoice("expected-cost", world, d).object;
   };
   const int unit_choice = first_choice(-1, 1.0);
   ASSERT_TRUE(unit_choice == 0 || unit_choice == 1);
@@ -377,20 +382,12 @@ TEST(RevealPoliciesTest, AskThePriceOnlyOfRemovalsThatCanReveal) {
   d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
   d.objects.push_back({Type("bowl"), 0, Box3{{0.22, 0.18, 0.0}, {0.38, 0.34, 0.08}}});
   d.target_type = Type("cup");
-  PolicyRegistry registry;
-  RegisterBuiltinPolicies(registry);
   for (const char* name : {"expected-cost", "info-gain"}) {
     ShelfWorld shelf(d, ShelfWorldOptions{});
     CostCountingWorld world(shelf);
-    const auto policy = registry.Create(name, registry.ValidateParams(name, nullptr, "t", "p"));
-    SearchBelief belief(KitchenPrior(), KitchenCatalog(), d.containers, policy->posterior_options());
-    Rng rng(5);
-    SearchContext context(world, belief, d.target_type, rng);
-    belief.Apply(world.Step(Action::Look(0)).observation);
-    policy->Reset(context);
-    const std::vector<int> removable = context.RemovableObjects(0);
+    const Action a = FirstChoice(name, world, d);
+    const std::vector<int> removable = world.RemovableObjects(0);  // after the look: seen objects only
     ASSERT_NE(std::find(removable.begin(), removable.end(), 3), removable.end()) << "the bowl can be taken out";
-    const Action a = policy->Choose(context).action;
     EXPECT_TRUE(world.asked.count(a.object)) << name << " chose " << a.object << " without its price";
     EXPECT_FALSE(world.asked.count(3)) << name << " asked the price of the bowl, which can reveal nothing";
     EXPECT_GE(world.asked.size(), 1u);
