@@ -278,8 +278,8 @@ TEST(OraclePolicyTest, WhereLooksAreRenderedItTakesOutWhatTheViewsSayRevealsTheT
   EXPECT_EQ(hidden_plan[1], 2);
 }
 
-TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
-  // A can in front of a deep shadow, a bowl against the back wall (nothing can be behind it).
+// Two glasses in front of a deep shadow hiding the cup, a bowl against the back wall (nothing can be behind it).
+Domain GlassesBeforeAShadowAndABowl() {
   Domain d;
   d.containers = {ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02}};
   d.objects.push_back({Type("glass"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.12}}});
@@ -287,6 +287,11 @@ TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
   d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
   d.objects.push_back({Type("bowl"), 0, Box3{{0.22, 0.18, 0.0}, {0.38, 0.34, 0.08}}});
   d.target_type = Type("cup");
+  return d;
+}
+
+TEST(RevealPoliciesTest, TakeOutTheObjectThatCanHideTheTarget) {
+  const Domain d = GlassesBeforeAShadowAndABowl();
   for (const char* policy : {"expected-cost", "info-gain"}) {
     Harness h(d, policy, 3);
     const Action a = h.Choose();
@@ -375,13 +380,7 @@ class CostCountingWorld final : public World {
 // A removal that can reveal nothing scores 0 at any price, so the reveal policies do not ask for its price: in the
 // pr2-arm world each price is an arm plan. The bowl against the back wall is removable but hides nothing.
 TEST(RevealPoliciesTest, AskThePriceOnlyOfRemovalsThatCanReveal) {
-  Domain d;
-  d.containers = {ContainerGeometry{"c", {0.40, 0.34, 0.30}, 0.02}};
-  d.objects.push_back({Type("glass"), 0, Box3{{0.0, 0.0, 0.0}, {0.07, 0.07, 0.12}}});
-  d.objects.push_back({Type("glass"), 0, Box3{{0.07, 0.0, 0.0}, {0.14, 0.07, 0.12}}});
-  d.objects.push_back({Type("cup"), 0, Box3{{0.02, 0.20, 0.0}, {0.10, 0.28, 0.10}}});
-  d.objects.push_back({Type("bowl"), 0, Box3{{0.22, 0.18, 0.0}, {0.38, 0.34, 0.08}}});
-  d.target_type = Type("cup");
+  const Domain d = GlassesBeforeAShadowAndABowl();
   for (const char* name : {"expected-cost", "info-gain"}) {
     ShelfWorld shelf(d, ShelfWorldOptions{});
     CostCountingWorld world(shelf);
